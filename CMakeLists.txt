@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.16)
+project(ktc VERSION 0.1.0
+        DESCRIPTION "Kinetic-theory transport coefficients for smooth-particle pair potentials"
+        LANGUAGES CXX)
+
+# Options default to "am I the top-level project?" so that ktc can be added as a subproject.
+set(KTC_MASTER_PROJECT OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(KTC_MASTER_PROJECT ON)
+endif()
+option(KTC_BUILD_APPS "Build the ktc command-line apps" ${KTC_MASTER_PROJECT})
+option(KTC_BUILD_TESTS "Build the ktc test suite" ${KTC_MASTER_PROJECT})
+option(KTC_BUILD_BENCH "Build the Google Benchmark programs" ${KTC_MASTER_PROJECT})
+option(KTC_BUILD_TOOLS "Build the reference-data generators in tools/" ${KTC_MASTER_PROJECT})
+option(KTC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(KtcWarnings)
+
+if(KTC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies (all from Debian packages; see scripts/install-deps.sh).
+find_package(Boost 1.71 REQUIRED)          # Boost.Math is header-only
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(lib)
+
+if(KTC_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  find_package(fmt REQUIRED)
+  add_subdirectory(apps)
+endif()
+
+if(KTC_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(KTC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(KTC_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+
+# ---- install and export --------------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ktc EXPORT ktcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY lib/include/ktc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ktcTargets NAMESPACE ktc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ktc)
+configure_package_config_file(cmake/ktcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ktcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ktc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ktcConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ktcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ktcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ktc)

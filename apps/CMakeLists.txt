@@ -1,0 +1,11 @@
+# Shared app plumbing: list parsing, output formats, error handling (not installed).
+add_library(ktc_app_support STATIC support/app_support.cpp)
+target_include_directories(ktc_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(ktc_app_support PUBLIC ktc::ktc CLI11::CLI11 fmt::fmt)
+ktc_set_warnings(ktc_app_support)
+
+add_executable(ktc-scatter ktc_scatter.cpp)
+target_link_libraries(ktc-scatter PRIVATE ktc_app_support)
+ktc_set_warnings(ktc-scatter)
+
+install(TARGETS ktc-scatter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,58 @@
+// ktc-scatter: the deflection angle χ(E, b) with its error estimate, one row per (E, b).
+// Columns (DESIGN.md): E,b,r0,chi,chi_err, then status,evaluations, and with --fig2 or
+// --small-angle the extra columns E2_sin2_chi and chi_small_angle.
+#include "app_support.hpp"
+
+#include <ktc/potential_spec.hpp>
+#include <ktc/scattering.hpp>
+
+#include <cmath>
+
+int main(int argc, char** argv) {
+  CLI::App cli{"ktc-scatter: classical deflection angle chi(E,b) for a pair potential.\n"
+               "E is the centre-of-mass energy, b the impact parameter (reduced units, range h = 1)."};
+  std::string spec = "lucy", e_list = "0.5,1,1.5,2.5,5", b_list = "0:0.9:10", format = "table";
+  double tol = 1e-13;
+  bool fig2 = false, small_angle = false;
+  cli.add_option("--potential", spec, "potential SPEC name[:key=value,...] (default lucy)");
+  cli.add_option("--E", e_list, "energies: a,b,c | start:stop:n | log:start:stop:n");
+  cli.add_option("--b", b_list, "impact parameters, same forms as --E");
+  cli.add_option("--format", format, "table | csv | json");
+  cli.add_option("--tol", tol, "absolute error target on chi (radians)");
+  cli.add_flag("--fig2", fig2,
+               "data of Hoover & Hess Fig. 2: E = 2.5,5,10,20, b = 0:1:51, with column E2_sin2_chi");
+  cli.add_flag("--small-angle", small_angle, "add the small-angle limit chi_small_angle");
+  cli.footer(ktc::potential_help() +
+             "\nExit status: 0 ok, 2 bad input, 3 some chi did not reach the tolerance (see status).");
+  return ktc::app::run("ktc-scatter", cli, argc, argv, [&]() {
+    const ktc::Potential pot = ktc::parse_potential(spec);
+    const auto fmt = ktc::app::parse_format(format);
+    if (fig2) {
+      if (cli.count("--E") || cli.count("--b")) throw ktc::app::BadInput("--fig2 sets --E and --b itself");
+      e_list = "2.5,5,10,20";
+      b_list = "0:1:51";
+    }
+    const auto Es = ktc::app::parse_list(e_list, "--E");
+    const auto bs = ktc::app::parse_list(b_list, "--b");
+    ktc::ScatteringOptions opt;
+    opt.abs_tol = tol;
+    ktc::app::Table t;
+    t.columns = {"E", "b", "r0", "chi", "chi_err", "status", "evaluations"};
+    if (fig2) t.columns.push_back("E2_sin2_chi");
+    if (small_angle) t.columns.push_back("chi_small_angle");
+    t.meta = {{"potential", pot.spec()}};
+    bool all_ok = true;
+    for (double E : Es)
+      for (double b : bs) {
+        const ktc::Deflection d = ktc::deflection(pot, E, b, opt);
+        all_ok = all_ok && d.status == ktc::Status::ok;
+        std::vector<ktc::app::Cell> row{E, b, d.r0, d.chi, d.error, std::string(ktc::to_string(d.status)),
+                                        d.evaluations};
+        if (fig2) row.emplace_back(E * E * std::sin(d.chi) * std::sin(d.chi));
+        if (small_angle) row.emplace_back(ktc::small_angle_deflection(pot, E, b, opt).chi);
+        t.rows.push_back(std::move(row));
+      }
+    ktc::app::print(t, fmt);
+    return all_ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+  });
+}

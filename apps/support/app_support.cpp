@@ -1,0 +1,167 @@
+#include "app_support.hpp"
+
+#include <ktc/error.hpp>
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+namespace ktc::app {
+namespace {
+
+double parse_number(const std::string& s, const std::string& option) {
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(x))
+    throw BadInput(option + ": \"" + s + "\" is not a finite number");
+  return x;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, sep)) out.push_back(item);
+  if (!s.empty() && s.back() == sep) out.emplace_back();
+  return out;
+}
+
+std::string format_cell(const Cell& c, bool full) {
+  if (const auto* d = std::get_if<double>(&c)) {
+    if (std::isnan(*d)) return "nan";
+    if (std::isinf(*d)) return *d > 0 ? "inf" : "-inf";
+    return full ? fmt::format("{:.17g}", *d) : fmt::format("{:.10g}", *d);
+  }
+  if (const auto* l = std::get_if<long>(&c)) return std::to_string(*l);
+  return std::get<std::string>(c);
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    o += ch;
+  }
+  return o + "\"";
+}
+
+std::string json_cell(const Cell& c) {
+  if (const auto* d = std::get_if<double>(&c)) {
+    if (!std::isfinite(*d)) return "null";  // JSON has no NaN/Inf
+    return fmt::format("{:.17g}", *d);
+  }
+  if (const auto* l = std::get_if<long>(&c)) return std::to_string(*l);
+  return json_string(std::get<std::string>(c));
+}
+
+}  // namespace
+
+std::vector<double> parse_list(const std::string& text, const std::string& option) {
+  if (text.empty()) throw BadInput(option + ": empty list");
+  std::vector<double> out;
+  if (text.find(':') != std::string::npos) {
+    auto parts = split(text, ':');
+    bool geometric = false;
+    if (!parts.empty() && parts[0] == "log") {
+      geometric = true;
+      parts.erase(parts.begin());
+    }
+    if (parts.size() != 3)
+      throw BadInput(option + ": range \"" + text + "\" must be start:stop:n or log:start:stop:n");
+    const double a = parse_number(parts[0], option), b = parse_number(parts[1], option);
+    const double nd = parse_number(parts[2], option);
+    if (nd < 1 || nd != std::floor(nd) || nd > 1e7)
+      throw BadInput(option + ": range \"" + text + "\" needs a whole number of points n >= 1");
+    const long n = static_cast<long>(nd);
+    if (geometric && !(a > 0 && b > 0)) throw BadInput(option + ": log range \"" + text + "\" needs start, stop > 0");
+    for (long i = 0; i < n; ++i) {
+      const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+      out.push_back(geometric ? a * std::pow(b / a, f) : a + (b - a) * f);
+    }
+    if (n > 1) out.back() = b;
+    return out;
+  }
+  for (const auto& item : split(text, ',')) out.push_back(parse_number(item, option));
+  return out;
+}
+
+Format parse_format(const std::string& text) {
+  if (text == "table") return Format::table;
+  if (text == "csv") return Format::csv;
+  if (text == "json") return Format::json;
+  throw BadInput("--format: \"" + text + "\" is not one of table, csv, json");
+}
+
+void print(const Table& t, Format f) {
+  std::string out;
+  if (f == Format::csv) {
+    for (std::size_t j = 0; j < t.columns.size(); ++j) out += (j ? "," : "") + t.columns[j];
+    out += "\n";
+    for (const auto& row : t.rows) {
+      for (std::size_t j = 0; j < row.size(); ++j) out += (j ? "," : "") + format_cell(row[j], true);
+      out += "\n";
+    }
+  } else if (f == Format::json) {
+    out += "{\"meta\": {";
+    for (std::size_t i = 0; i < t.meta.size(); ++i)
+      out += (i ? ", " : "") + json_string(t.meta[i].first) + ": " + json_string(t.meta[i].second);
+    out += "},\n \"rows\": [\n";
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      out += "  {";
+      for (std::size_t j = 0; j < t.rows[i].size(); ++j)
+        out += (j ? ", " : "") + json_string(t.columns[j]) + ": " + json_cell(t.rows[i][j]);
+      out += i + 1 < t.rows.size() ? "},\n" : "}\n";
+    }
+    out += " ]}\n";
+  } else {
+    std::vector<std::vector<std::string>> cells;
+    std::vector<std::size_t> width(t.columns.size());
+    for (std::size_t j = 0; j < t.columns.size(); ++j) width[j] = t.columns[j].size();
+    for (const auto& row : t.rows) {
+      cells.emplace_back();
+      for (std::size_t j = 0; j < row.size(); ++j) {
+        cells.back().push_back(format_cell(row[j], false));
+        width[j] = std::max(width[j], cells.back().back().size());
+      }
+    }
+    for (const auto& [k, v] : t.meta) out += "# " + k + ": " + v + "\n";
+    for (std::size_t j = 0; j < t.columns.size(); ++j) out += fmt::format("{:>{}}  ", t.columns[j], width[j]);
+    out += "\n";
+    for (const auto& row : cells) {
+      for (std::size_t j = 0; j < row.size(); ++j) out += fmt::format("{:>{}}  ", row[j], width[j]);
+      out += "\n";
+    }
+  }
+  std::cout << out << std::flush;
+}
+
+int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std::function<int()>& body) {
+  try {
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      std::cout << cli.help();
+      return exit_ok;
+    } catch (const CLI::ParseError& e) {
+      std::string m = e.what();
+      std::replace(m.begin(), m.end(), '\n', ' ');
+      std::cerr << prog << ": error: " << m << " (see --help)\n";
+      return exit_bad_input;
+    }
+    return body();
+  } catch (const BadInput& e) {
+    std::cerr << prog << ": error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const ktc::InvalidArgument& e) {
+    std::cerr << prog << ": error: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+}
+
+}  // namespace ktc::app

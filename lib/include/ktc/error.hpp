@@ -1,0 +1,58 @@
+#pragma once
+/// \file error.hpp
+/// Errors and numerical status codes.
+///
+/// Convention (DESIGN.md): bad input throws `ktc::InvalidArgument`, whose message names the
+/// function, the argument and the offending value. A numerical result that failed to converge is
+/// *not* an exception: it carries a `Status` the caller must read.
+#include <stdexcept>
+#include <string>
+
+namespace ktc {
+
+/// Base of every exception thrown by ktc.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Bad input: names the function, the argument and its value.
+class InvalidArgument : public Error {
+ public:
+  InvalidArgument(const std::string& function, const std::string& argument, const std::string& value,
+                  const std::string& why);
+  const std::string& function() const noexcept { return function_; }
+  const std::string& argument() const noexcept { return argument_; }
+
+ private:
+  std::string function_;
+  std::string argument_;
+};
+
+/// Formats a double for error messages (shortest round-trip form, "nan", "inf").
+std::string format_value(double x);
+
+/// Throws InvalidArgument unless x is finite and > 0.
+void require_positive(const char* function, const char* argument, double x);
+/// Throws InvalidArgument unless x is finite and >= 0.
+void require_nonnegative(const char* function, const char* argument, double x);
+/// Throws InvalidArgument unless x is finite.
+void require_finite(const char* function, const char* argument, double x);
+
+/// Outcome of a numerical computation.
+enum class Status {
+  ok,              ///< converged to the requested tolerance
+  max_intervals,   ///< adaptive quadrature ran out of subintervals; error estimate exceeds tolerance
+  max_iterations,  ///< an iteration (root finder) hit its limit
+  orbiting,        ///< attractive potential: the trajectory orbits (double turning point); χ diverges
+  degenerate,      ///< the quantity is ill defined at this point (e.g. b = 0 with E = φ(0))
+  missed_root,     ///< a consistency check found a turning point the root search had missed
+};
+
+/// Short lowercase name of a status ("ok", "max_intervals", ...).
+const char* to_string(Status s) noexcept;
+
+/// The worse (more severe) of two statuses; ok is the best.
+constexpr Status worst(Status a, Status b) noexcept { return static_cast<int>(a) >= static_cast<int>(b) ? a : b; }
+
+}  // namespace ktc

@@ -1,0 +1,501 @@
+#pragma once
+/// \file potential.hpp
+/// Radial pair potentials φ(r), shared by every stage of ktc.
+///
+/// Every concrete potential is a small value type with the same members:
+///   - `phi(r)`, `dphi(r)`   φ(r) and dφ/dr, energy and energy/length (reduced units, DESIGN.md);
+///   - `range()`             r beyond which φ ≡ 0 (`ktc::infinity` for an infinite-range potential);
+///   - `core()`              hard-core radius (φ = +∞ for r < core), 0 for soft potentials;
+///   - `phi0()`              φ(0) where finite, +∞ otherwise;
+///   - `dim()`               the space dimension D ∈ {2, 3} the potential is normalised for;
+///   - `knots()`             radii in (0, range) where φ is only piecewise smooth;
+///   - `monotone()`          true if φ is non-increasing (repulsive): then the turning point of a
+///                           collision is unique;
+///   - `name()`, `parameters()`.
+/// `Potential` holds any of them (a closed `std::variant`, so the numerical kernels are compiled
+/// for each type and inlined); `UserPotential` wraps a caller's callables.
+///
+/// The smooth-particle kernels are written with their support radius h as the range (the
+/// convention of Hoover & Hess 1996: "we set the range of the weighting function equal to unity"),
+/// and normalised to unit integral over D-dimensional space: ∫ φ(|x|) d^D x = 1.
+#include <ktc/constants.hpp>
+#include <ktc/error.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace ktc {
+
+/// Interior break points of a piecewise-smooth potential (at most four).
+struct Knots {
+  std::array<double, 4> r{};
+  int size = 0;
+};
+
+/// A named parameter value, for printing a potential's specification.
+using Parameter = std::pair<std::string, double>;
+
+/// ∫ over the D-ball of radius 1 of f(|x|) for the kernel shapes below: `norm[0]` is D = 2,
+/// `norm[1]` is D = 3. Each shape also states its knots (in q = r/h) and its value and
+/// derivative in q ∈ [0, 1].
+namespace shapes {
+
+/// Lucy (1977): (1 + 3q)(1 − q)³. Hoover & Hess 1996, Sec. 1: normalisations 5/πh² (2D), 105/16πh³ (3D).
+struct Lucy {
+  static constexpr const char* name = "lucy";
+  static constexpr int gl_points = 2;  ///< Gauss–Legendre points integrating f' exactly per piece
+  double f(double q) const {
+    const double u = 1 - q;
+    return (1 + 3 * q) * u * u * u;
+  }
+  double df(double q) const {
+    const double u = 1 - q;
+    return -12 * q * u * u;
+  }
+  std::array<double, 2> norm() const { return {pi / 5, 16 * pi / 105}; }
+  Knots knots() const { return {}; }
+};
+
+/// Hoover–Posch (Hoover & Hess 1996, Sec. 5; Phys. Rev. E 51 (1995) 273): (1 − q²)⁴.
+struct HooverPosch {
+  static constexpr const char* name = "hoover-posch";
+  static constexpr int gl_points = 4;  ///< Gauss–Legendre points integrating f' exactly per piece
+  double f(double q) const {
+    const double u = 1 - q * q;
+    return (u * u) * (u * u);
+  }
+  double df(double q) const {
+    const double u = 1 - q * q;
+    return -8 * q * u * u * u;
+  }
+  std::array<double, 2> norm() const { return {pi / 5, 512 * pi / 3465}; }
+  Knots knots() const { return {}; }
+};
+
+/// Cubic B-spline M4 (Monaghan & Lattanzio 1985) with support radius 1: x = 2q,
+/// f = 1 − 3x²/2 + 3x³/4 (x < 1), (2 − x)³/4 (1 ≤ x < 2).
+struct CubicSpline {
+  static constexpr const char* name = "cubic-spline";
+  static constexpr int gl_points = 2;  ///< Gauss–Legendre points integrating f' exactly per piece
+  double f(double q) const {
+    const double x = 2 * q;
+    if (x < 1) return 1 - 1.5 * x * x + 0.75 * x * x * x;
+    const double u = 2 - x;
+    return 0.25 * u * u * u;
+  }
+  double df(double q) const {
+    const double x = 2 * q;
+    if (x < 1) return 2 * (-3 * x + 2.25 * x * x);
+    const double u = 2 - x;
+    return 2 * (-0.75 * u * u);
+  }
+  std::array<double, 2> norm() const { return {7 * pi / 40, pi / 8}; }
+  Knots knots() const { return {{0.5}, 1}; }
+};
+
+/// Quintic spline M6 (Schoenberg 1946; Morris 1996) with support radius 1: x = 3q,
+/// f = (3 − x)⁵₊ − 6 (2 − x)⁵₊ + 15 (1 − x)⁵₊.
+struct QuinticSpline {
+  static constexpr const char* name = "quintic-spline";
+  static constexpr int gl_points = 3;  ///< Gauss–Legendre points integrating f' exactly per piece
+  static double p5(double u) { return u > 0 ? (u * u) * (u * u) * u : 0.0; }
+  static double p4(double u) { return u > 0 ? (u * u) * (u * u) : 0.0; }
+  double f(double q) const {
+    const double x = 3 * q;
+    return p5(3 - x) - 6 * p5(2 - x) + 15 * p5(1 - x);
+  }
+  double df(double q) const {
+    const double x = 3 * q;
+    return 3 * (-5 * p4(3 - x) + 30 * p4(2 - x) - 75 * p4(1 - x));
+  }
+  std::array<double, 2> norm() const { return {478 * pi / 63, 40 * pi / 9}; }
+  Knots knots() const { return {{1.0 / 3, 2.0 / 3}, 2}; }
+};
+
+/// Wendland C2 (Wendland 1995; Dehnen & Aly 2012, Table 1): (1 − q)⁴ (1 + 4q).
+struct WendlandC2 {
+  static constexpr const char* name = "wendland-c2";
+  static constexpr int gl_points = 3;  ///< Gauss–Legendre points integrating f' exactly per piece
+  double f(double q) const {
+    const double u = 1 - q;
+    return (u * u) * (u * u) * (1 + 4 * q);
+  }
+  double df(double q) const {
+    const double u = 1 - q;
+    return -20 * q * u * u * u;
+  }
+  std::array<double, 2> norm() const { return {pi / 7, 2 * pi / 21}; }
+  Knots knots() const { return {}; }
+};
+
+/// Wendland C4: (1 − q)⁶ (1 + 6q + 35q²/3).
+struct WendlandC4 {
+  static constexpr const char* name = "wendland-c4";
+  static constexpr int gl_points = 4;  ///< Gauss–Legendre points integrating f' exactly per piece
+  double f(double q) const {
+    const double u = 1 - q, u2 = u * u;
+    return u2 * u2 * u2 * (1 + 6 * q + 35.0 / 3 * q * q);
+  }
+  double df(double q) const {
+    const double u = 1 - q, u2 = u * u;
+    return -56.0 / 3 * q * (1 + 5 * q) * u2 * u2 * u;
+  }
+  std::array<double, 2> norm() const { return {pi / 9, 32 * pi / 495}; }
+  Knots knots() const { return {}; }
+};
+
+/// Wendland C6: (1 − q)⁸ (1 + 8q + 25q² + 32q³).
+struct WendlandC6 {
+  static constexpr const char* name = "wendland-c6";
+  static constexpr int gl_points = 6;  ///< Gauss–Legendre points integrating f' exactly per piece
+  double f(double q) const {
+    const double u = 1 - q, u2 = u * u, u4 = u2 * u2;
+    return u4 * u4 * (1 + q * (8 + q * (25 + 32 * q)));
+  }
+  double df(double q) const {
+    const double u = 1 - q, u2 = u * u, u4 = u2 * u2;
+    return -22 * q * (1 + q * (7 + 16 * q)) * u4 * u2 * u;
+  }
+  std::array<double, 2> norm() const { return {7 * pi / 78, 64 * pi / 1365}; }
+  Knots knots() const { return {}; }
+};
+
+/// Gaussian truncated at x_c = qc (x = qc·q) and shifted so that it is continuous at the cut:
+/// exp(−x²) − exp(−qc²). The shift keeps φ continuous (an unshifted cut is a potential step).
+struct TruncatedGaussian {
+  static constexpr const char* name = "gaussian";
+  double qc = 3;
+  double f(double q) const {
+    const double x = qc * q;
+    return std::exp(-x * x) - std::exp(-qc * qc);
+  }
+  /// (f(p + d) − f(p)) / d without cancellation, through expm1.
+  double fdiff_quotient(double p, double d) const {
+    const double x = qc * p, dx = qc * d;
+    if (dx == 0) return df(p);
+    return std::exp(-x * x) * std::expm1(-dx * (2 * x + dx)) / d;
+  }
+  double df(double q) const {
+    const double x = qc * q;
+    return -2 * qc * x * std::exp(-x * x);
+  }
+  std::array<double, 2> norm() const {
+    const double e = std::exp(-qc * qc);
+    const double n2 = pi / (qc * qc) * (1 - (1 + qc * qc) * e);
+    const double n3 = 4 * pi / (qc * qc * qc) * (root_pi / 4 * std::erf(qc) - (qc / 2 + qc * qc * qc / 3) * e);
+    return {n2, n3};
+  }
+  Knots knots() const { return {}; }
+};
+
+}  // namespace shapes
+
+/// Nodes x ≥ 0 and weights of the m-point Gauss–Legendre rule on [−1, 1], m = 2 … 6
+/// (Abramowitz & Stegun, Table 25.4, 20 digits).
+template <int M>
+struct GaussLegendreTable;
+template <>
+struct GaussLegendreTable<2> {
+  static constexpr double x[1] = {0.57735026918962576451};
+  static constexpr double w[1] = {1.0};
+};
+template <>
+struct GaussLegendreTable<3> {
+  static constexpr double x[2] = {0.0, 0.77459666924148337704};
+  static constexpr double w[2] = {0.88888888888888888889, 0.55555555555555555556};
+};
+template <>
+struct GaussLegendreTable<4> {
+  static constexpr double x[2] = {0.33998104358485626480, 0.86113631159405257522};
+  static constexpr double w[2] = {0.65214515486254614263, 0.34785484513745385737};
+};
+template <>
+struct GaussLegendreTable<5> {
+  static constexpr double x[3] = {0.0, 0.53846931010568309104, 0.90617984593866399280};
+  static constexpr double w[3] = {0.56888888888888888889, 0.47862867049936646804, 0.23692688505618908751};
+};
+template <>
+struct GaussLegendreTable<6> {
+  static constexpr double x[3] = {0.23861918608319690863, 0.66120938646626451366, 0.93246951420315202781};
+  static constexpr double w[3] = {0.46791393457269104739, 0.36076157304813860757, 0.17132449237917034504};
+};
+
+/// m-point Gauss–Legendre rule on [a, b]: exact for polynomials of degree 2m − 1.
+template <int M, class F>
+double gauss_legendre(F&& f, double a, double b) {
+  using T = GaussLegendreTable<M>;
+  const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+  double sum = 0;
+  for (std::size_t i = 0; i < sizeof(T::x) / sizeof(double); ++i) {
+    if (T::x[i] == 0)
+      sum += T::w[i] * f(c);
+    else
+      sum += T::w[i] * (f(c - h * T::x[i]) + f(c + h * T::x[i]));
+  }
+  return h * sum;
+}
+
+template <class S, class = void>
+struct has_fdiff : std::false_type {};
+template <class S>
+struct has_fdiff<S, std::void_t<decltype(std::declval<const S&>().fdiff_quotient(0.0, 0.0))>> : std::true_type {};
+
+/// φ(r0 + dr) − φ(r0) for any potential: the potential's own cancellation-free form where it has
+/// one (`phi_increment` member), else the plain difference for |dr| > r0/100, else five-point
+/// Gauss–Legendre quadrature of φ' over [r0, r0 + dr] (exact for φ' of degree ≤ 9; relative
+/// error ~(n dr/r0)^10/10! for an r^−n potential). Used for the radicand near a turning point.
+template <class P>
+double phi_increment(const P& p, double r0, double dr, long* evals = nullptr);
+
+/// A finite-range kernel φ(r) = A f(r/h) for r < h, 0 beyond, with f one of `shapes::*`.
+/// A defaults to the unit-integral normalisation 1 / (h^D ∫_{|q|<1} f) in dimension D.
+template <class Shape>
+class Kernel {
+ public:
+  /// dim ∈ {2, 3}; h > 0 is the range; amplitude > 0 overrides the normalisation (NaN: normalised).
+  explicit Kernel(int dim = 2, double h = 1.0, double amplitude = std::nan(""), Shape shape = {})
+      : shape_(shape), dim_(dim), h_(h) {
+    if (dim != 2 && dim != 3)
+      throw InvalidArgument(std::string(Shape::name), "dim", std::to_string(dim), "must be 2 or 3");
+    require_positive(Shape::name, "h", h);
+    const double n = shape_.norm()[dim == 2 ? 0 : 1];
+    a_ = std::isnan(amplitude) ? 1 / (n * std::pow(h, dim)) : amplitude;
+    require_positive(Shape::name, "amplitude", a_);
+    inv_h_ = 1 / h;
+  }
+  double phi(double r) const { return r < h_ ? a_ * shape_.f(r * inv_h_) : 0.0; }
+  /// φ(r0 + dr) − φ(r0) (dr ≥ 0) without cancellation. Polynomial shapes: Gauss–Legendre
+  /// quadrature of φ' over [r0, r0 + dr], split at the knots, with enough points to be exact; φ'
+  /// has one sign, so the sum cannot cancel. Other shapes: their own divided difference.
+  /// `evals`, if given, is incremented by the number of φ/φ' evaluations made.
+  double phi_increment(double r0, double dr, long* evals = nullptr) const {
+    if constexpr (has_fdiff<Shape>::value) {
+      if (evals) *evals += 2;
+      if (r0 + dr < h_ && r0 < h_) return a_ * dr * inv_h_ * shape_.fdiff_quotient(r0 * inv_h_, dr * inv_h_);
+      return phi(r0 + dr) - phi(r0);
+    } else {
+      // Work in offsets from r0 so that a tiny dr is used exactly (r0 + dr would round it).
+      double a = 0;
+      const double end = std::min(dr, h_ - r0);
+      double sum = 0;
+      const Knots k = knots();
+      auto dphi_at = [this, r0](double o) { return dphi(r0 + o); };
+      for (int i = 0; i <= k.size && a < end; ++i) {
+        const double b = (i < k.size) ? std::min(k.r[i] - r0, end) : end;
+        if (b > a) {
+          sum += gauss_legendre<Shape::gl_points>(dphi_at, a, b);
+          if (evals) *evals += Shape::gl_points;
+        }
+        a = std::max(a, b);
+      }
+      return sum;
+    }
+  }
+  double dphi(double r) const { return r < h_ ? a_ * inv_h_ * shape_.df(r * inv_h_) : 0.0; }
+  double range() const { return h_; }
+  double core() const { return 0; }
+  double phi0() const { return a_ * shape_.f(0); }
+  int dim() const { return dim_; }
+  bool monotone() const { return true; }
+  Knots knots() const {
+    Knots k = shape_.knots();
+    for (int i = 0; i < k.size; ++i) k.r[i] *= h_;
+    return k;
+  }
+  double amplitude() const { return a_; }
+  const Shape& shape() const { return shape_; }
+  std::string name() const { return Shape::name; }
+  std::vector<Parameter> parameters() const;
+
+ private:
+  Shape shape_;
+  int dim_;
+  double h_, a_, inv_h_;
+};
+
+using Lucy = Kernel<shapes::Lucy>;
+using HooverPosch = Kernel<shapes::HooverPosch>;
+using CubicSpline = Kernel<shapes::CubicSpline>;
+using QuinticSpline = Kernel<shapes::QuinticSpline>;
+using WendlandC2 = Kernel<shapes::WendlandC2>;
+using WendlandC4 = Kernel<shapes::WendlandC4>;
+using WendlandC6 = Kernel<shapes::WendlandC6>;
+using TruncatedGaussian = Kernel<shapes::TruncatedGaussian>;
+
+/// Hard disks (D = 2) or hard spheres (D = 3) of diameter σ: φ = +∞ for r < σ, 0 beyond.
+class HardSphere {
+ public:
+  explicit HardSphere(int dim = 3, double sigma = 1.0);
+  double phi(double r) const { return r < sigma_ ? infinity : 0.0; }
+  double dphi(double) const { return 0.0; }  // zero wherever it is defined (r ≠ σ)
+  double range() const { return sigma_; }
+  double core() const { return sigma_; }
+  double phi0() const { return infinity; }
+  int dim() const { return dim_; }
+  bool monotone() const { return true; }
+  Knots knots() const { return {}; }
+  std::string name() const { return dim_ == 2 ? "hard-disk" : "hard-sphere"; }
+  std::vector<Parameter> parameters() const;
+
+ private:
+  int dim_;
+  double sigma_;
+};
+
+/// Inverse power φ = ε (σ/r)^n, n > 0 (n = 2 in 2D has a closed-form χ).
+class InversePower {
+ public:
+  InversePower(int dim = 2, double n = 12, double eps = 1.0, double sigma = 1.0);
+  double phi(double r) const { return eps_ * std::pow(sigma_ / r, n_); }
+  double dphi(double r) const { return -n_ * phi(r) / r; }
+  double range() const { return infinity; }
+  double core() const { return 0; }
+  double phi0() const { return infinity; }
+  int dim() const { return dim_; }
+  bool monotone() const { return true; }
+  Knots knots() const { return {}; }
+  double exponent() const { return n_; }
+  std::string name() const { return "inverse-power"; }
+  std::vector<Parameter> parameters() const;
+
+ private:
+  int dim_;
+  double n_, eps_, sigma_;
+};
+
+/// Lennard-Jones 12-6: φ = 4ε [(σ/r)¹² − (σ/r)⁶]. Attractive: collisions can orbit.
+class LennardJones {
+ public:
+  explicit LennardJones(int dim = 3, double eps = 1.0, double sigma = 1.0);
+  double phi(double r) const {
+    const double s2 = (sigma_ / r) * (sigma_ / r), s6 = s2 * s2 * s2;
+    return 4 * eps_ * s6 * (s6 - 1);
+  }
+  double dphi(double r) const {
+    const double s2 = (sigma_ / r) * (sigma_ / r), s6 = s2 * s2 * s2;
+    return -24 * eps_ * s6 * (2 * s6 - 1) / r;
+  }
+  double range() const { return infinity; }
+  double core() const { return 0; }
+  double phi0() const { return infinity; }
+  int dim() const { return dim_; }
+  bool monotone() const { return false; }
+  Knots knots() const { return {}; }
+  double sigma() const { return sigma_; }
+  std::string name() const { return "lennard-jones"; }
+  std::vector<Parameter> parameters() const;
+
+ private:
+  int dim_;
+  double eps_, sigma_;
+};
+
+/// A caller's own potential. `phi` and `dphi` must be thread-safe to call concurrently.
+/// Set `monotone = false` for a potential with attraction (the turning-point search then scans
+/// for the outermost root); `range` may be `ktc::infinity`.
+struct UserPotentialSpec {
+  std::function<double(double)> phi;
+  std::function<double(double)> dphi;
+  double range = infinity;
+  int dim = 2;
+  bool monotone = true;
+  std::vector<double> knots;  ///< at most 4 interior break points
+  std::string name = "user";
+};
+
+class UserPotential {
+ public:
+  explicit UserPotential(UserPotentialSpec spec);
+  double phi(double r) const { return r < range_ ? spec_.phi(r) : 0.0; }
+  double dphi(double r) const { return r < range_ ? spec_.dphi(r) : 0.0; }
+  double range() const { return range_; }
+  double core() const { return 0; }
+  double phi0() const { return phi0_; }
+  int dim() const { return spec_.dim; }
+  bool monotone() const { return spec_.monotone; }
+  Knots knots() const { return knots_; }
+  std::string name() const { return spec_.name; }
+  std::vector<Parameter> parameters() const;
+
+ private:
+  UserPotentialSpec spec_;
+  double range_, phi0_;
+  Knots knots_;
+};
+
+template <class P, class = void>
+struct has_phi_increment : std::false_type {};
+template <class P>
+struct has_phi_increment<P, std::void_t<decltype(std::declval<const P&>().phi_increment(0.0, 0.0, nullptr))>>
+    : std::true_type {};
+
+template <class P>
+double phi_increment(const P& p, double r0, double dr, long* evals) {
+  if constexpr (has_phi_increment<P>::value) {
+    return p.phi_increment(r0, dr, evals);
+  } else {
+    if (!(std::abs(dr) <= 0.01 * r0)) {
+      if (evals) *evals += 2;
+      return p.phi(r0 + dr) - p.phi(r0);
+    }
+    if (evals) *evals += 5;
+    return gauss_legendre<5>([&p, r0](double o) { return p.dphi(r0 + o); }, 0.0, dr);
+  }
+}
+
+/// Any ktc potential. Cheap to copy (except UserPotential, which holds std::functions).
+class Potential {
+ public:
+  using Variant = std::variant<Lucy, HooverPosch, CubicSpline, QuinticSpline, WendlandC2, WendlandC4,
+                               WendlandC6, TruncatedGaussian, HardSphere, InversePower, LennardJones,
+                               UserPotential>;
+  template <class P, class = std::enable_if_t<std::is_constructible_v<Variant, P>>>
+  Potential(P p) : v_(std::move(p)) {}  // NOLINT: implicit by design
+
+  double phi(double r) const {
+    return std::visit([r](const auto& p) { return p.phi(r); }, v_);
+  }
+  double dphi(double r) const {
+    return std::visit([r](const auto& p) { return p.dphi(r); }, v_);
+  }
+  double range() const {
+    return std::visit([](const auto& p) { return p.range(); }, v_);
+  }
+  double core() const {
+    return std::visit([](const auto& p) { return p.core(); }, v_);
+  }
+  double phi0() const {
+    return std::visit([](const auto& p) { return p.phi0(); }, v_);
+  }
+  int dim() const {
+    return std::visit([](const auto& p) { return p.dim(); }, v_);
+  }
+  bool monotone() const {
+    return std::visit([](const auto& p) { return p.monotone(); }, v_);
+  }
+  Knots knots() const {
+    return std::visit([](const auto& p) { return p.knots(); }, v_);
+  }
+  std::string name() const {
+    return std::visit([](const auto& p) { return p.name(); }, v_);
+  }
+  std::vector<Parameter> parameters() const {
+    return std::visit([](const auto& p) { return p.parameters(); }, v_);
+  }
+  /// "name:key=value,..." — parseable by `parse_potential`.
+  std::string spec() const;
+
+  const Variant& variant() const { return v_; }
+
+ private:
+  Variant v_;
+};
+
+}  // namespace ktc

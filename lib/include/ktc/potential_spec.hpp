@@ -1,0 +1,31 @@
+#pragma once
+/// \file potential_spec.hpp
+/// Parsing of potential specifications for the apps: `name[:key=value,...]`, e.g. `lucy`,
+/// `lucy:dim=3,h=2`, `wendland-c2:dim=2`, `lennard-jones`, `inverse-power:n=2,eps=0.5`.
+#include <ktc/potential.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ktc {
+
+/// One entry of the potential catalogue: its name, aliases, keys and a one-line description.
+struct PotentialInfo {
+  std::string name;
+  std::vector<std::string> aliases;
+  std::vector<std::string> keys;
+  std::string description;
+};
+
+/// Every potential `parse_potential` understands.
+const std::vector<PotentialInfo>& potential_catalogue();
+
+/// Multi-line help text listing the catalogue (for `--help`).
+std::string potential_help();
+
+/// Parses a specification. `default_dim` is used when the spec has no `dim` key (hard-sphere and
+/// lennard-jones default to 3 and hard-disk to 2 regardless). Throws InvalidArgument naming the
+/// spec, the key or the value for an unknown name, an unknown key, a malformed or bad value.
+Potential parse_potential(const std::string& spec, int default_dim = 2);
+
+}  // namespace ktc

@@ -1,0 +1,180 @@
+#pragma once
+/// \file quadrature.hpp
+/// Globally adaptive Gauss–Kronrod quadrature with an absolute/relative error target,
+/// evaluation counting and a convergence status.
+///
+/// The rule is Gauss–Kronrod G_n/K_{2n+1} (nodes and weights from Boost.Math). Each subinterval's
+/// error is estimated with the QUADPACK heuristic (Piessens et al., QUADPACK, Springer 1983,
+/// routine QK21): err = I_asc · min(1, (200 |K − G| / I_asc)^{3/2}), where I_asc = ∫|f − K/(b−a)|,
+/// bounded below by 50 ε ∫|f|. The interval with the largest error is bisected until
+/// Σ err ≤ max(abs_tol, rel_tol · |Q|, 100 ε ∫|f|) or the interval budget is spent.
+///
+/// Use it for smooth integrands on finite intervals after endpoint singularities have been
+/// removed by substitution, with `breaks` at the integrand's known kinks. Do not use it for
+/// integrable endpoint singularities left in place (tanh–sinh is the tool for those).
+#include <ktc/constants.hpp>
+#include <ktc/error.hpp>
+
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace ktc {
+
+/// Tolerances and budget of `integrate`.
+struct QuadratureOptions {
+  double abs_tol = 1e-13;   ///< absolute error target
+  double rel_tol = 1e-13;   ///< relative error target (relative to |Q|)
+  int max_intervals = 200;  ///< subinterval budget
+};
+
+/// A quadrature result: value, error estimate, ∫|f| (so that L1/|Q| is the condition number),
+/// number of integrand evaluations, and status (ok or max_intervals).
+struct QuadratureResult {
+  double value = 0;
+  double error = 0;
+  double l1 = 0;
+  long evaluations = 0;
+  Status status = Status::ok;
+};
+
+namespace detail {
+
+/// One Gauss–Kronrod G_n/K_{2n+1} rule on [-1, 1] laid out flat: node x[i] >= 0, Kronrod weight
+/// wk[i], Gauss weight wg[i] (0 where the node is not a Gauss node).
+template <unsigned N>
+struct GKRule {
+  static constexpr unsigned half = (N + 1) / 2;
+  std::array<double, half> x{}, wk{}, wg{};
+  GKRule() {
+    using GK = boost::math::quadrature::gauss_kronrod<double, N>;
+    using G = boost::math::quadrature::gauss<double, (N - 1) / 2>;
+    const auto& a = GK::abscissa();
+    const auto& w = GK::weights();
+    const auto& gw = G::weights();
+    constexpr unsigned gauss_order = (N - 1) / 2;
+    for (unsigned i = 0; i < half; ++i) {
+      x[i] = a[i];
+      wk[i] = w[i];
+      // Boost's layout: Gauss nodes are the even indices when the Gauss order is odd (then the
+      // centre is a Gauss node), otherwise the odd indices.
+      const bool is_gauss = (gauss_order & 1u) ? (i % 2 == 0) : (i % 2 == 1);
+      wg[i] = is_gauss ? gw[i / 2] : 0.0;
+    }
+  }
+  static const GKRule& get() {
+    static const GKRule rule;  // immutable after thread-safe initialisation
+    return rule;
+  }
+};
+
+struct Segment {
+  double a, b, value, error, l1;
+};
+
+template <unsigned N, class F>
+Segment gk_segment(F& f, double a, double b) {
+  const auto& r = GKRule<N>::get();
+  const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+  double fv[2 * GKRule<N>::half];
+  const double f0 = f(c);
+  double k = f0 * r.wk[0], g = f0 * r.wg[0], l1 = std::abs(f0) * r.wk[0];
+  fv[0] = f0;
+  for (unsigned i = 1; i < GKRule<N>::half; ++i) {
+    const double fp = f(c + h * r.x[i]), fm = f(c - h * r.x[i]);
+    fv[2 * i - 1] = fp;
+    fv[2 * i] = fm;
+    k += (fp + fm) * r.wk[i];
+    g += (fp + fm) * r.wg[i];
+    l1 += (std::abs(fp) + std::abs(fm)) * r.wk[i];
+  }
+  const double mean = 0.5 * k;  // K / (b − a) in the [-1,1] normalisation (weights sum to 2)
+  double asc = std::abs(fv[0] - mean) * r.wk[0];
+  for (unsigned i = 1; i < GKRule<N>::half; ++i)
+    asc += (std::abs(fv[2 * i - 1] - mean) + std::abs(fv[2 * i] - mean)) * r.wk[i];
+  double err = std::abs(k - g);
+  if (asc != 0 && err != 0) err = asc * std::min(1.0, std::pow(200 * err / asc, 1.5));
+  err = std::max(err, 50 * epsilon * l1);
+  return {a, b, k * h, err * std::abs(h), l1 * std::abs(h)};
+}
+
+}  // namespace detail
+
+/// ∫ f over [breaks[0], breaks[n−1]], split at every interior break point (sorted ascending).
+/// Rule order N ∈ {15, 21, 31, 41, 51, 61}: N evaluations per subinterval.
+template <unsigned N = 21, class F>
+QuadratureResult integrate(F&& f, const double* breaks, std::size_t n, const QuadratureOptions& opt = {}) {
+  QuadratureResult res;
+  if (n < 2) return res;
+  long count = 0;
+  auto counted = [&](double x) {
+    ++count;
+    return f(x);
+  };
+  // Small-buffer storage: no heap allocation for the common case.
+  constexpr std::size_t kStack = 32;
+  std::array<detail::Segment, kStack> stack_buf;
+  std::vector<detail::Segment> heap_buf;
+  detail::Segment* seg = stack_buf.data();
+  std::size_t cap = kStack, used = 0;
+  auto push = [&](const detail::Segment& s) {
+    if (used == cap) {
+      if (heap_buf.empty()) heap_buf.assign(seg, seg + used);
+      cap *= 2;
+      heap_buf.resize(cap);  // keeps the first `used` segments
+      seg = heap_buf.data();
+    }
+    seg[used++] = s;
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    if (breaks[i + 1] > breaks[i]) push(detail::gk_segment<N>(counted, breaks[i], breaks[i + 1]));
+  auto totals = [&](double& q, double& e, double& l1) {
+    q = e = l1 = 0;
+    for (std::size_t i = 0; i < used; ++i) {
+      q += seg[i].value;
+      e += seg[i].error;
+      l1 += seg[i].l1;
+    }
+  };
+  double q, e, l1;
+  totals(q, e, l1);
+  // The target never goes below the rounding floor 100 ε ∫|f| (each segment's estimate is at least
+  // 50 ε of its own ∫|f|): past it bisection only adds rounding.
+  while (e > std::max({opt.abs_tol, opt.rel_tol * std::abs(q), 100 * epsilon * l1})) {
+    if (static_cast<int>(used) >= opt.max_intervals) {
+      res.status = Status::max_intervals;
+      break;
+    }
+    std::size_t worst_i = 0;
+    for (std::size_t i = 1; i < used; ++i)
+      if (seg[i].error > seg[worst_i].error) worst_i = i;
+    const detail::Segment s = seg[worst_i];
+    const double mid = 0.5 * (s.a + s.b);
+    if (!(mid > s.a && mid < s.b)) {  // interval at machine resolution: cannot refine further
+      res.status = Status::max_intervals;
+      break;
+    }
+    seg[worst_i] = detail::gk_segment<N>(counted, s.a, mid);
+    push(detail::gk_segment<N>(counted, mid, s.b));
+    totals(q, e, l1);
+  }
+  res.value = q;
+  res.error = e;
+  res.l1 = l1;
+  res.evaluations = count;
+  return res;
+}
+
+/// ∫_a^b f, no interior break points.
+template <unsigned N = 21, class F>
+QuadratureResult integrate(F&& f, double a, double b, const QuadratureOptions& opt = {}) {
+  const double br[2] = {a, b};
+  return integrate<N>(std::forward<F>(f), br, 2, opt);
+}
+
+}  // namespace ktc

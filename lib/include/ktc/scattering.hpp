@@ -1,0 +1,61 @@
+#pragma once
+/// \file scattering.hpp
+/// Classical two-body scattering in a central potential: the turning point r0(E, b) and the
+/// deflection angle
+///
+///     χ(E, b) = π − 2b ∫_{r0}^∞ dr / (r² √(1 − b²/r² − φ(r)/E)),
+///
+/// E the centre-of-mass energy μg²/2 and b the impact parameter (Hirschfelder, Curtiss & Bird
+/// 1954, Eq. 1.5-5; Hoover & Hess 1996, Sec. 5). χ does not depend on the space dimension.
+///
+/// Method. Beyond a finite range R the integral is closed form (2 arcsin(b/R)). On [r0, R] the
+/// substitution r = r0 exp(T s²), T = ln(R/r0), removes the 1/√(r − r0) singularity and resolves
+/// both the scale r0 and the scale R when r0 ≪ R (E > φ(0) or E ≈ φ(0) with small b); for an
+/// infinite range u = r0/r = 1 − t² is used. The radicand is evaluated as G(r) − G(r0) with the
+/// b² part in cancellation-free form, so an r0 that is off by one ulp perturbs χ by O(ulp), not
+/// O(√ulp). Adaptive Gauss–Kronrod (ktc/quadrature.hpp) is split at the potential's knots.
+///
+/// Limits: b = 0 gives χ = π for E < φ(0) (head-on bounce) and χ = 0 for E > φ(0) (the pair
+/// passes through); at E = φ(0) exactly with b = 0 the angle is undefined (status degenerate,
+/// χ = π/2 ± π/2). b ≥ range gives χ = 0. For attractive potentials an exact double turning
+/// point is reported as Status::orbiting; close to it the quadrature refines around the
+/// near-double root.
+#include <ktc/error.hpp>
+#include <ktc/potential.hpp>
+
+namespace ktc {
+
+/// Tolerance and budget for χ.
+struct ScatteringOptions {
+  double abs_tol = 1e-13;   ///< absolute error target on χ (radians)
+  int max_intervals = 200;  ///< quadrature subinterval budget
+};
+
+/// The distance of closest approach.
+struct TurningPoint {
+  double r0 = 0;         ///< 0 when the pair passes through (b = 0, E > φ(0))
+  long evaluations = 0;  ///< potential evaluations (φ and φ' each count one)
+  Status status = Status::ok;
+};
+
+/// A deflection angle with its error estimate.
+struct Deflection {
+  double chi = 0;        ///< radians; in (−∞, π]
+  double error = 0;      ///< estimated absolute error of chi
+  double r0 = 0;         ///< turning point used
+  long evaluations = 0;  ///< potential evaluations (turning point + quadrature)
+  Status status = Status::ok;
+};
+
+/// r0(E, b): the outermost root of 1 − b²/r² − φ(r)/E. Throws InvalidArgument for E ≤ 0, b < 0, NaN.
+TurningPoint turning_point(const Potential& p, double E, double b);
+
+/// χ(E, b) with an error estimate. Throws InvalidArgument for E ≤ 0, b < 0, NaN or a bad option.
+Deflection deflection(const Potential& p, double E, double b, const ScatteringOptions& opt = {});
+
+/// The small-angle (high-energy) limit χ ≈ −(b/E) ∫_b^∞ φ'(r) dr / √(r² − b²) (first order in
+/// φ/E; Landau & Lifshitz, Mechanics §20, Eq. 20.4 in 3D form). Evaluated with r² = b² + y².
+/// Not defined for a hard core (throws InvalidArgument).
+Deflection small_angle_deflection(const Potential& p, double E, double b, const ScatteringOptions& opt = {});
+
+}  // namespace ktc

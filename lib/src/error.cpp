@@ -1,0 +1,52 @@
+#include "ktc/error.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace ktc {
+
+InvalidArgument::InvalidArgument(const std::string& function, const std::string& argument,
+                                 const std::string& value, const std::string& why)
+    : Error(function + ": invalid argument " + argument + " = " + value + " (" + why + ")"),
+      function_(function),
+      argument_(argument) {}
+
+std::string format_value(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[32];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  return buf;
+}
+
+void require_finite(const char* function, const char* argument, double x) {
+  if (!std::isfinite(x)) throw InvalidArgument(function, argument, format_value(x), "must be finite");
+}
+
+void require_positive(const char* function, const char* argument, double x) {
+  if (!std::isfinite(x) || !(x > 0))
+    throw InvalidArgument(function, argument, format_value(x), "must be finite and > 0");
+}
+
+void require_nonnegative(const char* function, const char* argument, double x) {
+  if (!std::isfinite(x) || !(x >= 0))
+    throw InvalidArgument(function, argument, format_value(x), "must be finite and >= 0");
+}
+
+const char* to_string(Status s) noexcept {
+  switch (s) {
+    case Status::ok: return "ok";
+    case Status::max_intervals: return "max_intervals";
+    case Status::max_iterations: return "max_iterations";
+    case Status::orbiting: return "orbiting";
+    case Status::degenerate: return "degenerate";
+    case Status::missed_root: return "missed_root";
+  }
+  return "unknown";
+}
+
+}  // namespace ktc

@@ -1,0 +1,390 @@
+#include "ktc/scattering.hpp"
+
+#include "ktc/constants.hpp"
+#include "ktc/quadrature.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ktc {
+namespace {
+
+/// Counts potential evaluations around a concrete potential type.
+template <class P>
+struct Counted {
+  const P& p;
+  long n = 0;
+  double phi(double r) {
+    ++n;
+    return p.phi(r);
+  }
+  double dphi(double r) {
+    ++n;
+    return p.dphi(r);
+  }
+  /// φ(r0 + dr) − φ(r0) without cancellation (potential.hpp).
+  double increment(double r0, double dr) { return phi_increment(p, r0, dr, &n); }
+  /// H(r) = r²(1 − φ(r)/E) − b², whose outermost root is the turning point, evaluated to avoid
+  /// the two cancellations that matter: r² − b² when r ≈ b (b near the range, large E), and
+  /// E − φ(r) when φ(r) ≈ E ≈ φ(0) (near the barrier top), there as (E − φ(0)) − (φ(r) − φ(0)).
+  double H(double E, double b, double r, double phi_r) {
+    if (phi_r <= 0.5 * E) return (r - b) * (r + b) - r * r * (phi_r / E);
+    const double phi0 = p.phi0();
+    const double e_minus_phi =
+        (std::isfinite(phi0) && r < p.range()) ? (E - phi0) - increment(0.0, r) : E - phi_r;
+    return r * r * (e_minus_phi / E) - b * b;
+  }
+  double H(double E, double b, double r) { return H(E, b, r, phi(r)); }
+};
+
+/// Insertion sort for the handful of quadrature break points (std::sort trips a GCC 12
+/// -Warray-bounds false positive on tiny arrays).
+void sort_small(double* x, std::size_t n) {
+  for (std::size_t i = 1; i < n; ++i)
+    for (std::size_t j = i; j > 0 && x[j] < x[j - 1]; --j) std::swap(x[j], x[j - 1]);
+}
+
+void check_inputs(const char* fn, double E, double b) {
+  require_positive(fn, "E", E);
+  require_nonnegative(fn, "b", b);
+}
+
+/// Length scale for the turning-point scan of a non-monotone, infinite-range potential.
+template <class P>
+double scan_scale(const P& p) {
+  if constexpr (std::is_same_v<P, LennardJones>) return p.sigma();
+  return std::isfinite(p.range()) ? p.range() : 1.0;
+}
+
+/// Radius where φ(r) = E for a monotone potential with E < φ(0) (the head-on turning point).
+template <class P>
+double head_on_radius(Counted<P>& c, double E, long& iters) {
+  double lo = c.p.core(), hi = c.p.range();
+  if (!std::isfinite(hi)) {
+    hi = 1;
+    while (c.phi(hi) > E) hi *= 2;
+  }
+  // Bisection: φ(lo) > E ≥ φ(hi); φ is monotone. 60 halvings reach the last ulp for hi ≈ 1.
+  for (iters = 0; iters < 200; ++iters) {
+    const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
+    (c.phi(mid) > E ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+/// Safeguarded Newton on H(r) = r²(1 − φ/E) − b² inside a sign-changing bracket [lo, hi]
+/// (H(lo) < 0 < H(hi)).
+template <class P>
+double newton_bracketed(Counted<P>& c, double E, double b, double lo, double hi, double hlo, double hhi,
+                        Status& status) {
+  double x = lo + (hi - lo) * (-hlo) / (hhi - hlo);
+  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+  for (int it = 0; it < 100; ++it) {
+    const double phi = c.phi(x);
+    const double h = c.H(E, b, x, phi);
+    if (h == 0) return x;
+    (h < 0 ? lo : hi) = x;
+    const double dh = 2 * x * (1 - phi / E) - x * x * c.dphi(x) / E;
+    double xn = x - h / dh;
+    if (!(xn > lo && xn < hi) || !std::isfinite(xn)) xn = 0.5 * (lo + hi);
+    // Converged. The sign of H(r0) at the last ulp does not matter: the quadrature uses the
+    // radicand in the form G(r) − G(r0), which vanishes at the computed r0 by construction.
+    if (std::abs(xn - x) <= 2 * epsilon * x || !(lo < hi)) return xn;
+    x = xn;
+  }
+  status = Status::max_iterations;
+  return hi;
+}
+
+struct RootInfo {
+  double r0 = 0;
+  Status status = Status::ok;
+  double r_near_double = 0;  ///< location of a near-double root above r0 (0: none)
+};
+
+/// Outermost turning point for b > 0.
+template <class P>
+RootInfo find_turning_point(Counted<P>& c, double E, double b) {
+  RootInfo out;
+  const P& p = c.p;
+  auto H = [&](double r) { return c.H(E, b, r); };
+  if (p.monotone()) {
+    // For φ' ≤ 0, H is negative where φ ≥ E and increasing where φ < E: one root, above b
+    // (H(b) = −b²φ(b)/E < 0 whenever φ(b) > 0).
+    double lo = std::max(b, p.core());
+    double hlo = H(lo);
+    if (hlo >= 0) {  // hard wall reached with the radicand still positive, or φ(b) = 0
+      out.r0 = lo;
+      return out;
+    }
+    double hi = p.range();
+    if (!std::isfinite(hi)) {
+      hi = 2 * lo;
+      while (H(hi) <= 0) hi *= 2;
+    }
+    out.r0 = newton_bracketed(c, E, b, lo, hi, hlo, H(hi), out.status);
+    return out;
+  }
+  // Non-monotone (attractive) potential: descending geometric scan from above all structure. The
+  // outermost root is either where H first turns ≤ 0 on the grid, or inside a dip of H between
+  // grid points (b just above an orbiting impact parameter): every local minimum of G = H/r² on
+  // the grid is refined by golden section, and one that reaches G ≤ 0 brackets the root. The
+  // smallest positive minimum is handed to the quadrature as a break point (near-double root).
+  double hi = std::isfinite(p.range()) ? p.range() : 4 * std::max(b, scan_scale(p));
+  while (H(hi) <= 0) hi *= 2;
+  const double ratio = 0.98;
+  auto G = [&](double x) { return H(x) / (x * x); };
+  auto golden_min = [&](double a, double d, double& gmin_out) {
+    const double gr = 0.5 * (std::sqrt(5.0) - 1);
+    double x1 = d - gr * (d - a), x2 = a + gr * (d - a), g1 = G(x1), g2 = G(x2);
+    for (int it = 0; it < 100 && (d - a) > 4 * epsilon * d; ++it) {
+      if (g1 < g2) {
+        d = x2, x2 = x1, g2 = g1, x1 = d - gr * (d - a), g1 = G(x1);
+      } else {
+        a = x1, x1 = x2, g1 = g2, x2 = a + gr * (d - a), g2 = G(x2);
+      }
+      if (std::min(g1, g2) <= 0) break;  // a root pair: no need to locate the minimum exactly
+    }
+    const double xm = g1 < g2 ? x1 : x2;
+    gmin_out = std::min(g1, g2);
+    return xm;
+  };
+  double r_up = hi, g_up = G(hi);   // grid point above the current one
+  double r_c = hi * ratio, g_c = G(r_c);
+  double best_gmin = infinity;
+  for (int it = 0; it < 20000; ++it) {
+    if (g_c <= 0) {  // plain sign change on the grid
+      out.r0 = newton_bracketed(c, E, b, r_c, r_up, g_c * r_c * r_c, g_up * r_up * r_up, out.status);
+      break;
+    }
+    const double r_dn = r_c * ratio, g_dn = G(r_dn);
+    if (g_c < g_up && g_c <= g_dn) {  // local minimum of G on the grid: look between the neighbours
+      double gm;
+      const double rm = golden_min(r_dn, r_up, gm);
+      if (gm <= 0) {
+        out.r0 = newton_bracketed(c, E, b, rm, r_up, gm * rm * rm, g_up * r_up * r_up, out.status);
+        break;
+      }
+      if (gm < best_gmin) {
+        best_gmin = gm;
+        out.r_near_double = rm;
+      }
+    }
+    r_up = r_c, g_up = g_c, r_c = r_dn, g_c = g_dn;
+    if (it == 19999) {
+      out.status = Status::max_iterations;
+      out.r0 = r_c;
+      return out;
+    }
+  }
+  if (!(best_gmin < 0.25) || !(out.r_near_double > out.r0)) out.r_near_double = 0;
+  // Exact double root: the radial velocity and its derivative vanish together — orbiting.
+  const double dh = 2 * out.r0 * (1 - c.phi(out.r0) / E) - out.r0 * out.r0 * c.dphi(out.r0) / E;
+  if (!(dh * out.r0 > 64 * epsilon * (out.r0 * out.r0 + b * b))) out.status = Status::orbiting;
+  return out;
+}
+
+template <class P>
+TurningPoint turning_point_impl(const P& p, double E, double b) {
+  Counted<P> c{p};
+  TurningPoint tp;
+  if (b >= p.range()) {
+    tp.r0 = b;
+    return tp;
+  }
+  if (b == 0) {
+    if (E > p.phi0() && p.monotone()) {
+      tp.r0 = 0;  // passes through the centre
+    } else if (E == p.phi0()) {
+      tp.r0 = 0;
+      tp.status = Status::degenerate;
+    } else if (p.monotone()) {
+      long it = 0;
+      tp.r0 = std::isfinite(p.phi0()) || p.core() == 0 ? head_on_radius(c, E, it) : p.core();
+      if (p.core() > 0) tp.r0 = p.core();
+    } else {
+      // Non-monotone head-on: outermost root of 1 − φ/E, via the b → 0 scan on H = r²(1 − φ/E).
+      RootInfo ri = find_turning_point(c, E, 0.0);
+      tp.r0 = ri.r0;
+      tp.status = ri.status == Status::orbiting ? Status::ok : ri.status;
+    }
+    tp.evaluations = c.n;
+    return tp;
+  }
+  RootInfo ri = find_turning_point(c, E, b);
+  tp.r0 = ri.r0;
+  tp.status = ri.status;
+  tp.evaluations = c.n;
+  return tp;
+}
+
+template <class P>
+Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptions& opt) {
+  Deflection d;
+  const double R = p.range();
+  if (b >= R) {  // no interaction
+    d.r0 = b;
+    return d;
+  }
+  if (p.core() > 0 && p.core() >= R) {  // pure hard core: χ = π − 2 arcsin(b/σ)
+    d.r0 = p.core();
+    d.chi = pi - 2 * std::asin(b / R);
+    d.error = 2 * epsilon * pi;
+    return d;
+  }
+  if (b == 0) {
+    const TurningPoint tp = turning_point_impl(p, E, b);
+    d.r0 = tp.r0;
+    d.evaluations = tp.evaluations;
+    d.status = tp.status;
+    if (tp.status == Status::degenerate) {
+      d.chi = half_pi;
+      d.error = half_pi;
+    } else {
+      d.chi = (tp.r0 == 0) ? 0.0 : pi;
+    }
+    return d;
+  }
+  Counted<P> c{p};
+  const RootInfo ri = find_turning_point(c, E, b);
+  const double r0 = ri.r0;
+  d.r0 = r0;
+  d.status = ri.status;
+  if (ri.status == Status::orbiting) {
+    d.chi = -infinity;
+    d.error = infinity;
+    d.evaluations = c.n;
+    return d;
+  }
+  const double phi_r0 = c.phi(r0);
+  const double b2 = b * b, inv_r0sq = 1 / (r0 * r0);
+  QuadratureOptions qo;
+  qo.abs_tol = 0.5 * opt.abs_tol;
+  qo.rel_tol = 0;
+  qo.max_intervals = opt.max_intervals;
+  QuadratureResult q;
+  double chi_outer;
+  bool missed = false;  // the radicand went negative beyond rounding: a turning point was missed
+  if (std::isfinite(R)) {
+    // r = r0 exp(T s²), s ∈ [0, 1]; dr = 2 T s r ds.
+    const double T = std::log1p((R - r0) / r0);
+    auto integrand = [&](double s) {
+      const double dr = r0 * std::expm1(T * s * s);  // r − r0, accurate for small s
+      const double r = r0 + dr;
+      const double t1 = b2 * dr * (r + r0) * inv_r0sq / (r * r), t2 = c.increment(r0, dr) / E;
+      const double g = t1 - t2;
+      if (g < -1e-12 * (std::abs(t1) + std::abs(t2))) missed = true;
+      return g > 0 ? 4 * b * T * s / (r * std::sqrt(g)) : 0.0;
+    };
+    double br[8];
+    std::size_t nb = 0;
+    br[nb++] = 0;
+    const Knots k = p.knots();
+    for (int i = 0; i < k.size; ++i)
+      if (k.r[i] > r0 && k.r[i] < R) br[nb++] = std::sqrt(std::log(k.r[i] / r0) / T);
+    if (ri.r_near_double > r0 && ri.r_near_double < R) br[nb++] = std::sqrt(std::log(ri.r_near_double / r0) / T);
+    br[nb++] = 1;
+    sort_small(br, nb);
+    q = integrate<21>(integrand, br, nb, qo);
+    chi_outer = 2 * std::asin(b / R);
+  } else {
+    // u = r0 / r = 1 − t², t ∈ [0, 1]; du = −2t dt; 1 − u² = t²(2 − t²).
+    const double beta = b / r0;
+    auto integrand = [&](double t) {
+      const double t2 = t * t, u = 1 - t2;
+      if (u <= 0) return 4 * beta * t / std::sqrt(beta * beta + phi_r0 / E);  // r = ∞: φ = 0
+      // r = r0 / u, so r − r0 = r0 t² / u.
+      const double a1 = beta * beta * t2 * (2 - t2), a2 = c.increment(r0, r0 * t2 / u) / E;
+      const double g = a1 - a2;
+      if (g < -1e-12 * (std::abs(a1) + std::abs(a2))) missed = true;
+      return g > 0 ? 4 * beta * t / std::sqrt(g) : 0.0;
+    };
+    double br[3];
+    std::size_t nb = 0;
+    br[nb++] = 0;
+    if (ri.r_near_double > r0) br[nb++] = std::sqrt(1 - r0 / ri.r_near_double);
+    br[nb++] = 1;
+    q = integrate<21>(integrand, br, nb, qo);
+    chi_outer = 0;
+  }
+  d.chi = pi - chi_outer - q.value;
+  // Quadrature error, rounding in the assembly, and the effect of an r0 that is a few ulp off:
+  // for free motion ∂χ/∂r0 = −2/√(R² − r0²), which dominates as b → R.
+  const double dr0 = 4 * epsilon * r0;
+  const double r0_term = std::isfinite(R) ? 2 * dr0 / std::sqrt((R - r0) * (R + r0)) : 2 * dr0 / r0;
+  d.error = q.error + 4 * epsilon * (pi + std::abs(q.value)) + r0_term;
+  d.status = worst(d.status, q.status);
+  if (missed) d.status = Status::missed_root;
+  d.evaluations = c.n;
+  return d;
+}
+
+template <class P>
+Deflection small_angle_impl(const P& p, double E, double b, const ScatteringOptions& opt) {
+  Deflection d;
+  d.r0 = b;
+  const double R = p.range();
+  if (b >= R || b == 0) return d;
+  Counted<P> c{p};
+  QuadratureOptions qo;
+  qo.abs_tol = 0.5 * opt.abs_tol;
+  qo.rel_tol = 0;
+  qo.max_intervals = opt.max_intervals;
+  QuadratureResult q;
+  const double scale = -b / E;
+  if (std::isfinite(R)) {
+    // χ ≈ −(b/E) ∫_0^Y φ'(r)/r dy with r = √(b² + y²), Y = √(R² − b²).
+    auto integrand = [&](double y) {
+      const double r = std::hypot(b, y);
+      return scale * c.dphi(r) / r;
+    };
+    double br[7];
+    std::size_t nb = 0;
+    br[nb++] = 0;
+    const Knots k = p.knots();
+    for (int i = 0; i < k.size; ++i)
+      if (k.r[i] > b) br[nb++] = std::sqrt((k.r[i] - b) * (k.r[i] + b));
+    br[nb++] = std::sqrt((R - b) * (R + b));
+    sort_small(br, nb);
+    q = integrate<21>(integrand, br, nb, qo);
+  } else {
+    // y = b x / (1 − x), x ∈ [0, 1).
+    auto integrand = [&](double x) {
+      if (x >= 1) return 0.0;
+      const double y = b * x / (1 - x), r = std::hypot(b, y);
+      return scale * c.dphi(r) / r * b / ((1 - x) * (1 - x));
+    };
+    q = integrate<21>(integrand, 0.0, 1.0, qo);
+  }
+  d.chi = q.value;
+  d.error = q.error;
+  d.evaluations = c.n;
+  d.status = q.status;
+  return d;
+}
+
+}  // namespace
+
+TurningPoint turning_point(const Potential& p, double E, double b) {
+  check_inputs("turning_point", E, b);
+  return std::visit([&](const auto& q) { return turning_point_impl(q, E, b); }, p.variant());
+}
+
+Deflection deflection(const Potential& p, double E, double b, const ScatteringOptions& opt) {
+  check_inputs("deflection", E, b);
+  require_positive("deflection", "opt.abs_tol", opt.abs_tol);
+  if (opt.max_intervals < 1)
+    throw InvalidArgument("deflection", "opt.max_intervals", std::to_string(opt.max_intervals), "must be >= 1");
+  return std::visit([&](const auto& q) { return deflection_impl(q, E, b, opt); }, p.variant());
+}
+
+Deflection small_angle_deflection(const Potential& p, double E, double b, const ScatteringOptions& opt) {
+  check_inputs("small_angle_deflection", E, b);
+  require_positive("small_angle_deflection", "opt.abs_tol", opt.abs_tol);
+  if (p.core() > 0)
+    throw InvalidArgument("small_angle_deflection", "potential", p.name(), "no small-angle limit for a hard core");
+  return std::visit([&](const auto& q) { return small_angle_impl(q, E, b, opt); }, p.variant());
+}
+
+}  // namespace ktc

@@ -1,0 +1,62 @@
+include(Catch)
+
+add_executable(ktc_tests
+  main.cpp
+  test_error.cpp
+  test_quadrature.cpp
+  test_potential.cpp
+  test_potential_spec.cpp
+  test_scattering.cpp
+)
+target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2)
+target_compile_definitions(ktc_tests PRIVATE KTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+ktc_set_warnings(ktc_tests)
+catch_discover_tests(ktc_tests)
+
+# Each public header compiles on its own: one translation unit per header.
+set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering)
+set(_header_tus)
+foreach(h IN LISTS KTC_PUBLIC_HEADERS)
+  set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_${h}.cpp)
+  file(WRITE ${_tu}.in "#include <ktc/${h}.hpp>\n#include <ktc/${h}.hpp>\n")
+  configure_file(${_tu}.in ${_tu} COPYONLY)
+  list(APPEND _header_tus ${_tu})
+endforeach()
+add_library(ktc_header_check OBJECT ${_header_tus})
+target_link_libraries(ktc_header_check PRIVATE ktc::ktc)
+ktc_set_warnings(ktc_header_check)
+add_test(NAME headers_compile_alone
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ktc_header_check)
+
+# The apps: bad input exits 2 with a one-line message; good input exits 0.
+if(KTC_BUILD_APPS)
+  function(ktc_app_test name expected_rc)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} -DEXPECTED=${expected_rc} "-DCMD=${ARGN}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake)
+  endfunction()
+  set(S $<TARGET_FILE:ktc-scatter>)
+  ktc_app_test(app_scatter_ok 0 ${S} --E 1,2.5 --b 0.1,0.5)
+  ktc_app_test(app_scatter_csv 0 ${S} --format csv --E 1 --b 0:0.9:4)
+  ktc_app_test(app_scatter_json 0 ${S} --format json --E 1 --b 0.5)
+  ktc_app_test(app_scatter_fig2 0 ${S} --fig2)
+  ktc_app_test(app_scatter_bad_E 2 ${S} --E -1 --b 0.5)
+  ktc_app_test(app_scatter_nan_E 2 ${S} --E nan --b 0.5)
+  ktc_app_test(app_scatter_bad_b 2 ${S} --E 1 --b -0.5)
+  ktc_app_test(app_scatter_bad_potential 2 ${S} --potential nosuch)
+  ktc_app_test(app_scatter_bad_parameter 2 ${S} --potential lucy:h=-1)
+  ktc_app_test(app_scatter_bad_key 2 ${S} --potential lucy:foo=1)
+  ktc_app_test(app_scatter_bad_format 2 ${S} --format xml)
+  ktc_app_test(app_scatter_empty_list 2 ${S} --E "")
+  ktc_app_test(app_scatter_bad_range 2 ${S} --b 0:1:0)
+endif()
+
+# A downstream project finds the installed package with find_package(ktc) and links ktc::ktc.
+add_test(NAME downstream_find_package
+         COMMAND ${CMAKE_COMMAND}
+                 -DKTC_BUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 600)
