@@ -264,7 +264,7 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
   qo.rel_tol = 0;
   qo.max_intervals = opt.max_intervals;
   QuadratureResult q;
-  double chi_outer;
+  double chi_free;  // deflection of free motion with the same closest approach, closed form
   bool missed = false;  // the radicand went negative beyond rounding: a turning point was missed
   if (std::isfinite(R)) {
     // r = r0 exp(T s²), s ∈ [0, 1]; dr = 2 T s r ds.
@@ -272,10 +272,13 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
     auto integrand = [&](double s) {
       const double dr = r0 * std::expm1(T * s * s);  // r − r0, accurate for small s
       const double r = r0 + dr;
-      const double t1 = b2 * dr * (r + r0) * inv_r0sq / (r * r), t2 = c.increment(r0, dr) / E;
-      const double g = t1 - t2;
-      if (g < -1e-12 * (std::abs(t1) + std::abs(t2))) missed = true;
-      return g > 0 ? 4 * b * T * s / (r * std::sqrt(g)) : 0.0;
+      const double A = b2 * dr * (r + r0) * inv_r0sq / (r * r);  // b²(1/r0² − 1/r²)
+      const double D = -c.increment(r0, dr) / E;                 // (φ(r0) − φ(r))/E
+      const double g = A + D;
+      if (g < -1e-12 * (A + std::abs(D))) missed = true;
+      if (!(g > 0) || !(A > 0)) return 0.0;
+      const double sa = std::sqrt(A), sg = std::sqrt(g);
+      return 4 * b * T * s / r * D / (sa * sg * (sa + sg));
     };
     double br[8];
     std::size_t nb = 0;
@@ -287,18 +290,25 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
     br[nb++] = 1;
     sort_small(br, nb);
     q = integrate<21>(integrand, br, nb, qo);
-    chi_outer = 2 * std::asin(b / R);
+    // 2[acos(b/R) − acos(r0/R)] in a cancellation-free form (x = b/R < y = r0/R):
+    // asin((y − x)(y + x) / (y √(1 − x²) + x √(1 − y²))).
+    const double x = b / R, y = r0 / R;
+    const double num = ((r0 - b) / R) * (y + x);
+    const double den = y * std::sqrt((1 - x) * (1 + x)) + x * std::sqrt((1 - y) * (1 + y));
+    chi_free = 2 * std::asin(std::min(1.0, num / den));
   } else {
     // u = r0 / r = 1 − t², t ∈ [0, 1]; du = −2t dt; 1 − u² = t²(2 − t²).
     const double beta = b / r0;
     auto integrand = [&](double t) {
       const double t2 = t * t, u = 1 - t2;
-      if (u <= 0) return 4 * beta * t / std::sqrt(beta * beta + phi_r0 / E);  // r = ∞: φ = 0
-      // r = r0 / u, so r − r0 = r0 t² / u.
-      const double a1 = beta * beta * t2 * (2 - t2), a2 = c.increment(r0, r0 * t2 / u) / E;
-      const double g = a1 - a2;
-      if (g < -1e-12 * (std::abs(a1) + std::abs(a2))) missed = true;
-      return g > 0 ? 4 * beta * t / std::sqrt(g) : 0.0;
+      const double A = beta * beta * t2 * (2 - t2);  // β²(1 − u²)
+      // r = r0/u, so r − r0 = r0 t²/u; at u = 0 (r = ∞) φ = 0.
+      const double D = u > 0 ? -c.increment(r0, r0 * t2 / u) / E : phi_r0 / E;
+      const double g = A + D;
+      if (g < -1e-12 * (A + std::abs(D))) missed = true;
+      if (!(g > 0) || !(A > 0)) return 0.0;
+      const double sa = std::sqrt(A), sg = std::sqrt(g);
+      return 4 * beta * t * D / (sa * sg * (sa + sg));
     };
     double br[3];
     std::size_t nb = 0;
@@ -306,14 +316,14 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
     if (ri.r_near_double > r0) br[nb++] = std::sqrt(1 - r0 / ri.r_near_double);
     br[nb++] = 1;
     q = integrate<21>(integrand, br, nb, qo);
-    chi_outer = 0;
+    chi_free = 0;
   }
-  d.chi = pi - chi_outer - q.value;
-  // Quadrature error, rounding in the assembly, and the effect of an r0 that is a few ulp off:
-  // for free motion ∂χ/∂r0 = −2/√(R² − r0²), which dominates as b → R.
+  d.chi = chi_free + q.value;
+  // Quadrature error, rounding in the assembly, and the effect of r0 being known only to a few
+  // ulp: for free motion ∂χ/∂r0 = −2/√(R² − r0²) (finite range), ~2/r0 (infinite range).
   const double dr0 = 4 * epsilon * r0;
   const double r0_term = std::isfinite(R) ? 2 * dr0 / std::sqrt((R - r0) * (R + r0)) : 2 * dr0 / r0;
-  d.error = q.error + 4 * epsilon * (pi + std::abs(q.value)) + r0_term;
+  d.error = q.error + 4 * epsilon * (chi_free + std::abs(q.value)) + r0_term;
   d.status = worst(d.status, q.status);
   if (missed) d.status = Status::missed_root;
   d.evaluations = c.n;
