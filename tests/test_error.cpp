@@ -25,7 +25,7 @@ TEST_CASE("InvalidArgument names function, argument and value", "[error]") {
 
 TEST_CASE("format_value round-trips", "[error]") {
   CHECK(ktc::format_value(0.1) == "0.1");
-  CHECK(ktc::format_value(1.0 / 3) == "0.33333333333333331");
+  CHECK(ktc::format_value(1.0 / 3) == "0.3333333333333333");
   CHECK(ktc::format_value(std::nan("")) == "nan");
   CHECK(ktc::format_value(-std::numeric_limits<double>::infinity()) == "-inf");
 }

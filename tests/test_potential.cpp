@@ -52,7 +52,9 @@ TEST_CASE("Lucy's normalisation is the paper's", "[potential][lucy]") {
   // The expanded form of Table 4: (5/πh²)[1 − 6(r/h)² + 8(r/h)³ − 3(r/h)⁴].
   for (double r : {0.0, 0.1, 0.37, 0.5, 0.9, 0.999}) {
     const double expanded = 5 / pi * (1 - 6 * r * r + 8 * r * r * r - 3 * r * r * r * r);
-    CHECK(Lucy(2).phi(r) == Approx(expanded).epsilon(1e-14).margin(1e-15));
+    // The expanded form cancels near r = 1 (terms of size 8 summing to ~1e-8): its own rounding
+    // error is ~8 ε absolute, hence the margin.
+    CHECK(Lucy(2).phi(r) == Approx(expanded).epsilon(1e-14).margin(16 * epsilon));
   }
   CHECK(Lucy(2).phi(1.0) == 0);
   CHECK(Lucy(2).phi(3.0) == 0);

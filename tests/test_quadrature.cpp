@@ -12,8 +12,10 @@ TEST_CASE("Gauss-Kronrod integrates polynomials and smooth functions", "[quadrat
   const auto r = integrate<21>(poly, 0.0, 2.0);
   const double exact = std::pow(2.0, 21) / 21 - 8 + 2;
   CHECK(r.value == Approx(exact).epsilon(1e-15));
-  CHECK(r.evaluations == 21);
   CHECK(r.status == ktc::Status::ok);
+  CHECK(std::abs(r.value - exact) <= r.error);
+  // The G10 part is not exact for x^20, so the (conservative) estimate may ask for a bisection.
+  CHECK(r.evaluations % 21 == 0);
 
   const auto e = integrate<15>([](double x) { return std::exp(x); }, 0.0, 1.0);
   CHECK(std::abs(e.value - std::expm1(1.0)) <= 4 * ktc::epsilon);

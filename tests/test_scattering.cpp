@@ -121,9 +121,14 @@ TEST_CASE("both sides of E = phi(0)", "[scattering][chi][lucy][limits]") {
   CHECK(deflection(lucy, 0.5 * phi0, 0.0).chi == pi);
   CHECK(deflection(lucy, 2.0 * phi0, 0.0).chi == 0);
   CHECK(deflection(lucy, 2.0 * phi0, 0.0).r0 == 0);
-  // ... and continuously so as b → 0.
-  CHECK(std::abs(deflection(lucy, 0.999 * phi0, 1e-9).chi - pi) < 1e-6);
-  CHECK(std::abs(deflection(lucy, 1.001 * phi0, 1e-9).chi) < 1e-6);
+  // ... and continuously so as b → 0, linearly in b on both sides.
+  for (double f : {0.999, 1.001}) {
+    const double target = f < 1 ? pi : 0.0;
+    const double d7 = std::abs(deflection(lucy, f * phi0, 1e-7).chi - target);
+    const double d9 = std::abs(deflection(lucy, f * phi0, 1e-9).chi - target);
+    CHECK(d9 < 1e-5);
+    CHECK(d7 / d9 == Approx(100).epsilon(1e-3));
+  }
   // At E = φ(0) exactly: with φ ≈ φ0 − c r² near 0 the radicand is ≈ (c/E) r² − b²/r², for which
   // 2b ∫ dr / (r² √(c r²/E − b²/r²)) = π/2 over the small-r region; so χ → π/2 as b → 0, and the
   // rest of the orbit adds O(√b).
@@ -153,7 +158,8 @@ TEST_CASE("range, cold and hot limits", "[scattering][chi][limits]") {
   // Just inside the range χ is tiny and positive.
   const Deflection edge = deflection(lucy, 1.0, 1 - 1e-9);
   CHECK(edge.chi >= 0);
-  CHECK(edge.chi < 1e-15);
+  CHECK(edge.chi <= edge.error);  // the true value is ~1e-27; χ here is known to its error bar
+  CHECK(edge.error < 1e-10);
   // Cold: Lucy's potential becomes a hard disk of diameter h, with 1 − r0 ∝ E^{1/3}.
   std::vector<double> dev;
   for (double E : {1e-6, 1e-9, 1e-12}) {
@@ -291,7 +297,17 @@ TEST_CASE("turning point and evaluation counts", "[scattering][r0]") {
   for (double E : {0.01, 1.0, 3.0})
     for (double b : {0.1, 0.6}) {
       const TurningPoint tp = turning_point(lucy, E, b);
-      CHECK(tp.r0 * tp.r0 * (1 - lucy.phi(tp.r0) / E) == Approx(b * b).epsilon(1e-13));
+      // r0 is within 2 ulp of the root: r² − b² − r² φ(r)/E (in long double, with Lucy's
+      // polynomial written out) changes sign between r0 − 2 ulp and r0 + 2 ulp.
+      auto resid = [&](double r) {
+        const long double rl = r, u = 1 - rl;
+        const long double phi = static_cast<long double>(lucy.phi0()) * (1 + 3 * rl) * u * u * u;
+        return rl * rl - static_cast<long double>(b) * b - rl * rl * phi / E;
+      };
+      double lo = tp.r0, hi = tp.r0;
+      for (int i = 0; i < 2; ++i) lo = std::nextafter(lo, 0.0), hi = std::nextafter(hi, 2.0);
+      CHECK(resid(lo) <= 0);
+      CHECK(resid(hi) >= 0);
       CHECK(tp.evaluations > 0);
     }
   const Deflection d = deflection(lucy, 1.0, 0.5);

@@ -30,8 +30,9 @@ struct Counted {
   double H(double E, double b, double r, double phi_r) {
     if (phi_r <= 0.5 * E) return (r - b) * (r + b) - r * r * (phi_r / E);
     const double phi0 = p.phi0();
-    const double e_minus_phi =
-        (std::isfinite(phi0) && r < p.range()) ? (E - phi0) - increment(0.0, r) : E - phi_r;
+    // The detour through φ(0) only pays where φ(r) is itself close to φ(0).
+    const bool near_top = std::isfinite(phi0) && phi_r > (2.0 / 3) * phi0 && r < p.range();
+    const double e_minus_phi = near_top ? (E - phi0) - increment(0.0, r) : E - phi_r;
     return r * r * (e_minus_phi / E) - b * b;
   }
   double H(double E, double b, double r) { return H(E, b, r, phi(r)); }
@@ -78,6 +79,16 @@ double head_on_radius(Counted<P>& c, double E, long& iters) {
 template <class P>
 double newton_bracketed(Counted<P>& c, double E, double b, double lo, double hi, double hlo, double hhi,
                         Status& status) {
+  auto polish = [&](double r) {
+    double hr = c.H(E, b, r);
+    const double dir = hr < 0 ? infinity : 0.0;
+    for (int k = 0; k < 8 && hr != 0; ++k) {
+      const double r1 = std::nextafter(r, dir), h1 = c.H(E, b, r1);
+      if ((h1 < 0) != (hr < 0)) return std::abs(h1) < std::abs(hr) ? r1 : r;
+      r = r1, hr = h1;
+    }
+    return r;
+  };
   double x = lo + (hi - lo) * (-hlo) / (hhi - hlo);
   if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
   for (int it = 0; it < 100; ++it) {
@@ -88,9 +99,10 @@ double newton_bracketed(Counted<P>& c, double E, double b, double lo, double hi,
     const double dh = 2 * x * (1 - phi / E) - x * x * c.dphi(x) / E;
     double xn = x - h / dh;
     if (!(xn > lo && xn < hi) || !std::isfinite(xn)) xn = 0.5 * (lo + hi);
-    // Converged. The sign of H(r0) at the last ulp does not matter: the quadrature uses the
-    // radicand in the form G(r) − G(r0), which vanishes at the computed r0 by construction.
-    if (std::abs(xn - x) <= 2 * epsilon * x || !(lo < hi)) return xn;
+    // Converged to a few ulp: polish by walking ulp by ulp to the sign change of H and keep the
+    // neighbour with the smaller |H|. (The sign of H(r0) itself does not matter: the quadrature
+    // uses the radicand in the form G(r) − G(r0), which vanishes at the computed r0.)
+    if (std::abs(xn - x) <= 2 * epsilon * x || !(lo < hi)) return polish(xn);
     x = xn;
   }
   status = Status::max_iterations;
