@@ -280,9 +280,27 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
   bool missed = false;  // the radicand went negative beyond rounding: a turning point was missed
   if (std::isfinite(R)) {
     // r = r0 exp(T s²), s ∈ [0, 1]; dr = 2 T s r ds.
-    const double T = std::log1p((R - r0) / r0);
+    // Two maps of s ∈ [0, 1] onto [r0, R], both with r − r0 ∝ s² near the turning point:
+    // geometric r = r0 exp(T s²) when r0 ≪ R (it resolves the scales r0 and R alike), and the
+    // cheaper quadratic r = r0 + (R − r0) s² otherwise.
+    const double L = R - r0;
+    const bool geometric = r0 < 0.25 * R;
+    const double T = geometric ? std::log1p(L / r0) : 0.0;
+    auto map = [&](double s, double& dr, double& jac) {  // r − r0 and (dr/ds)/s
+      if (geometric) {
+        dr = r0 * std::expm1(T * s * s);
+        jac = 2 * T * (r0 + dr);
+      } else {
+        dr = L * s * s;
+        jac = 2 * L;
+      }
+    };
+    auto inverse_map = [&](double r) {
+      return geometric ? std::sqrt(std::log(r / r0) / T) : std::sqrt((r - r0) / L);
+    };
     auto integrand = [&](double s) {
-      const double dr = r0 * std::expm1(T * s * s);  // r − r0, accurate for small s
+      double dr, jac;
+      map(s, dr, jac);
       const double r = r0 + dr;
       const double A = b2 * dr * (r + r0) * inv_r0sq / (r * r);  // b²(1/r0² − 1/r²)
       const double D = -c.increment(r0, dr) / E;                 // (φ(r0) − φ(r))/E
@@ -290,18 +308,18 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
       if (g < -1e-12 * (A + std::abs(D))) missed = true;
       if (!(g > 0) || !(A > 0)) return 0.0;
       const double sa = std::sqrt(A), sg = std::sqrt(g);
-      return 4 * b * T * s / r * D / (sa * sg * (sa + sg));
+      return 2 * b * jac * s / (r * r) * D / (sa * sg * (sa + sg));
     };
     double br[8];
     std::size_t nb = 0;
     br[nb++] = 0;
     const Knots k = p.knots();
     for (int i = 0; i < k.size; ++i)
-      if (k.r[i] > r0 && k.r[i] < R) br[nb++] = std::sqrt(std::log(k.r[i] / r0) / T);
-    if (ri.r_near_double > r0 && ri.r_near_double < R) br[nb++] = std::sqrt(std::log(ri.r_near_double / r0) / T);
+      if (k.r[i] > r0 && k.r[i] < R) br[nb++] = inverse_map(k.r[i]);
+    if (ri.r_near_double > r0 && ri.r_near_double < R) br[nb++] = inverse_map(ri.r_near_double);
     br[nb++] = 1;
     sort_small(br, nb);
-    q = integrate<21>(integrand, br, nb, qo);
+    q = integrate<31>(integrand, br, nb, qo);
     // 2[acos(b/R) − acos(r0/R)] in a cancellation-free form (x = b/R < y = r0/R):
     // asin((y − x)(y + x) / (y √(1 − x²) + x √(1 − y²))).
     const double x = b / R, y = r0 / R;
@@ -327,7 +345,7 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
     br[nb++] = 0;
     if (ri.r_near_double > r0) br[nb++] = std::sqrt(1 - r0 / ri.r_near_double);
     br[nb++] = 1;
-    q = integrate<21>(integrand, br, nb, qo);
+    q = integrate<31>(integrand, br, nb, qo);
     chi_free = 0;
   }
   d.chi = chi_free + q.value;
@@ -369,7 +387,7 @@ Deflection small_angle_impl(const P& p, double E, double b, const ScatteringOpti
       if (k.r[i] > b) br[nb++] = std::sqrt((k.r[i] - b) * (k.r[i] + b));
     br[nb++] = std::sqrt((R - b) * (R + b));
     sort_small(br, nb);
-    q = integrate<21>(integrand, br, nb, qo);
+    q = integrate<31>(integrand, br, nb, qo);
   } else {
     // y = b x / (1 − x), x ∈ [0, 1).
     auto integrand = [&](double x) {
