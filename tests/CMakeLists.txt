@@ -52,6 +52,8 @@ if(KTC_BUILD_APPS)
 endif()
 
 # A downstream project finds the installed package with find_package(ktc) and links ktc::ktc.
+# (Not in the sanitizer build: the downstream project is built without -fsanitize.)
+if(NOT KTC_SANITIZE)
 add_test(NAME downstream_find_package
          COMMAND ${CMAKE_COMMAND}
                  -DKTC_BUILD_DIR=${CMAKE_BINARY_DIR}
@@ -60,3 +62,4 @@ add_test(NAME downstream_find_package
                  -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs ktc's build dependencies from Debian packages if any is missing (needs root or sudo).
+set -euo pipefail
+pkgs=(build-essential cmake libgsl-dev libboost-dev libeigen3-dev catch2 libcli11-dev libfmt-dev libbenchmark-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
