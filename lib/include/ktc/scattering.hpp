@@ -8,12 +8,14 @@
 /// E the centre-of-mass energy μg²/2 and b the impact parameter (Hirschfelder, Curtiss & Bird
 /// 1954, Eq. 1.5-5; Hoover & Hess 1996, Sec. 5). χ does not depend on the space dimension.
 ///
-/// Method. Beyond a finite range R the integral is closed form (2 arcsin(b/R)). On [r0, R] the
-/// substitution r = r0 exp(T s²), T = ln(R/r0), removes the 1/√(r − r0) singularity and resolves
-/// both the scale r0 and the scale R when r0 ≪ R (E > φ(0) or E ≈ φ(0) with small b); for an
-/// infinite range u = r0/r = 1 − t² is used. The radicand is evaluated as G(r) − G(r0) with the
-/// b² part in cancellation-free form, so an r0 that is off by one ulp perturbs χ by O(ulp), not
-/// O(√ulp). Adaptive Gauss–Kronrod (ktc/quadrature.hpp) is split at the potential's knots.
+/// Method. With A = b²(1/r0² − 1/r²) and D = (φ(r0) − φ(r))/E the radicand is A + D, and the free
+/// motion with the same closest approach is subtracted in closed form:
+///     χ = 2[arccos(b/R) − arccos(r0/R)] + 2b ∫_{r0}^{R} D / (r² √A √(A+D) (√A + √(A+D))) dr,
+/// R the range (for R = ∞ the bracket is 0 and u = r0/r = 1 − t² is used). On [r0, R] the map
+/// r − r0 ∝ s² (quadratic, or r = r0 exp(T s²) when r0 < R/4, which resolves the scales r0 and R
+/// alike) makes the integrand regular; adaptive Gauss–Kronrod G15/K31 (ktc/quadrature.hpp) is split
+/// at the potential's knots and at a near-double turning point. D is computed without
+/// cancellation from offsets r − r0, so an r0 that is off by an ulp perturbs χ by O(ulp).
 ///
 /// Limits: b = 0 gives χ = π for E < φ(0) (head-on bounce) and χ = 0 for E > φ(0) (the pair
 /// passes through); at E = φ(0) exactly with b = 0 the angle is undefined (status degenerate,
