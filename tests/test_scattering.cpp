@@ -59,7 +59,9 @@ TEST_CASE("2D inverse-square potential: chi = pi (1 - b / sqrt(b^2 + C/E))", "[s
     for (double E : {1e-3, 0.1, 1.0, 10.0, 1e3})
       for (double b : {1e-3, 0.1, 0.5, 1.0, 2.0, 10.0}) {
         const Deflection d = deflection(p, E, b);
-        const double exact = pi * (1 - b / std::sqrt(b * b + C / E));
+        // 1 − b/√(b² + a) written without cancellation, a = C/E.
+        const double a = C / E, root = std::sqrt(b * b + a);
+        const double exact = pi * a / (root * (root + b));
         INFO("C=" << C << " E=" << E << " b=" << b);
         CHECK(std::abs(d.chi - exact) <= 1e-12);
         CHECK(std::abs(d.chi - exact) <= d.error);
@@ -155,11 +157,14 @@ TEST_CASE("range, cold and hot limits", "[scattering][chi][limits]") {
     CHECK(d.chi == 0);
     CHECK(d.r0 == b);
   }
-  // Just inside the range χ is tiny and positive.
+  // Just inside the range χ is tiny (~5e-22; φ ~ (1 − r)³ ~ 1e-27 there), positive, known to a
+  // small relative error, and — φ/E being ~1e-27 — equal to its small-angle limit within the two
+  // error estimates.
   const Deflection edge = deflection(lucy, 1.0, 1 - 1e-9);
-  CHECK(edge.chi >= 0);
-  CHECK(edge.chi <= edge.error);  // the true value is ~1e-27; χ here is known to its error bar
-  CHECK(edge.error < 1e-10);
+  const Deflection edge_sa = small_angle_deflection(lucy, 1.0, 1 - 1e-9);
+  CHECK(edge.chi > 0);
+  CHECK(edge.error < 1e-5 * edge.chi);
+  CHECK(std::abs(edge.chi - edge_sa.chi) <= edge.error + edge_sa.error);
   // Cold: Lucy's potential becomes a hard disk of diameter h, with 1 − r0 ∝ E^{1/3}.
   std::vector<double> dev;
   for (double E : {1e-6, 1e-9, 1e-12}) {
@@ -169,13 +174,17 @@ TEST_CASE("range, cold and hot limits", "[scattering][chi][limits]") {
   }
   CHECK(dev[0] / dev[1] == Approx(10).epsilon(0.02));
   CHECK(dev[1] / dev[2] == Approx(10).epsilon(0.02));
-  // Hot: finite, non-negative, small, and within rounding of the small-angle limit.
-  for (double E : {1e8, 1e12, 1e16}) {
+  // Hot: χ keeps its relative accuracy, so χ/χ_sa − 1 ∝ 1/E stays visible up to E = 1e10.
+  std::vector<double> scaled;
+  for (double E : {1e6, 1e8, 1e10}) {
     const Deflection d = deflection(lucy, E, 0.5);
     const Deflection s = small_angle_deflection(lucy, E, 0.5);
     CHECK(d.status == Status::ok);
-    CHECK(std::abs(d.chi - s.chi) <= d.error + 1e-7 * s.chi);
+    CHECK(d.error < 1e-13 * d.chi);
+    scaled.push_back((d.chi / s.chi - 1) * E);
   }
+  CHECK(scaled[1] == Approx(scaled[0]).epsilon(1e-3));
+  CHECK(scaled[2] == Approx(scaled[0]).epsilon(1e-3));
 }
 
 TEST_CASE("scaling relations", "[scattering][chi][scaling]") {

@@ -27,15 +27,17 @@ struct Counted {
   /// H(r) = r²(1 − φ(r)/E) − b², whose outermost root is the turning point, evaluated to avoid
   /// the two cancellations that matter: r² − b² when r ≈ b (b near the range, large E), and
   /// E − φ(r) when φ(r) ≈ E ≈ φ(0) (near the barrier top), there as (E − φ(0)) − (φ(r) − φ(0)).
-  double H(double E, double b, double r, double phi_r) {
-    if (phi_r <= 0.5 * E) return (r - b) * (r + b) - r * r * (phi_r / E);
+  /// `rb` is r − b, passed separately so that a root just above b (high E, b near the range)
+  /// keeps its relative accuracy.
+  double H(double E, double b, double r, double rb, double phi_r) {
+    if (phi_r <= 0.5 * E) return rb * (r + b) - r * r * (phi_r / E);
     const double phi0 = p.phi0();
     // The detour through φ(0) only pays where φ(r) is itself close to φ(0).
     const bool near_top = std::isfinite(phi0) && phi_r > (2.0 / 3) * phi0 && r < p.range();
     const double e_minus_phi = near_top ? (E - phi0) - increment(0.0, r) : E - phi_r;
     return r * r * (e_minus_phi / E) - b * b;
   }
-  double H(double E, double b, double r) { return H(E, b, r, phi(r)); }
+  double H(double E, double b, double r) { return H(E, b, r, r - b, phi(r)); }
 };
 
 /// Insertion sort for the handful of quadrature break points (std::sort trips a GCC 12
@@ -59,14 +61,14 @@ double scan_scale(const P& p) {
 
 /// Radius where φ(r) = E for a monotone potential with E < φ(0) (the head-on turning point).
 template <class P>
-double head_on_radius(Counted<P>& c, double E, long& iters) {
+double head_on_radius(Counted<P>& c, double E) {
   double lo = c.p.core(), hi = c.p.range();
   if (!std::isfinite(hi)) {
     hi = 1;
     while (c.phi(hi) > E) hi *= 2;
   }
   // Bisection: φ(lo) > E ≥ φ(hi); φ is monotone. 60 halvings reach the last ulp for hi ≈ 1.
-  for (iters = 0; iters < 200; ++iters) {
+  for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
     if (!(mid > lo && mid < hi)) break;
     (c.phi(mid) > E ? lo : hi) = mid;
@@ -74,34 +76,41 @@ double head_on_radius(Counted<P>& c, double E, long& iters) {
   return hi;
 }
 
-/// Safeguarded Newton on H(r) = r²(1 − φ/E) − b² inside a sign-changing bracket [lo, hi]
-/// (H(lo) < 0 < H(hi)).
+/// Safeguarded Newton on H(r) = r²(1 − φ/E) − b² inside a sign-changing bracket [base, top]
+/// (H(base) = hlo < 0 < H(top) = hhi), iterating on the offset d = r − base so that the root
+/// comes out to a few ulp of d, not of r. Returns d.
 template <class P>
-double newton_bracketed(Counted<P>& c, double E, double b, double lo, double hi, double hlo, double hhi,
+double newton_bracketed(Counted<P>& c, double E, double b, double base, double top, double hlo, double hhi,
                         Status& status) {
-  auto polish = [&](double r) {
-    double hr = c.H(E, b, r);
-    const double dir = hr < 0 ? infinity : 0.0;
-    for (int k = 0; k < 8 && hr != 0; ++k) {
-      const double r1 = std::nextafter(r, dir), h1 = c.H(E, b, r1);
-      if ((h1 < 0) != (hr < 0)) return std::abs(h1) < std::abs(hr) ? r1 : r;
-      r = r1, hr = h1;
-    }
-    return r;
+  const double base_b = base - b;  // exact when base = b
+  auto Hd = [&](double d) {
+    const double r = base + d;
+    return c.H(E, b, r, base_b + d, c.phi(r));
   };
-  double x = lo + (hi - lo) * (-hlo) / (hhi - hlo);
+  // Walk ulp by ulp (of d) to the sign change of H and keep the neighbour with the smaller |H|.
+  // (The sign of H(r0) itself does not matter: the quadrature uses the radicand in the form
+  // G(r) − G(r0), which vanishes at the computed r0.)
+  auto polish = [&](double d) {
+    double hd = Hd(d);
+    const double dir = hd < 0 ? infinity : 0.0;
+    for (int k = 0; k < 8 && hd != 0; ++k) {
+      const double d1 = std::nextafter(d, dir), h1 = Hd(d1);
+      if ((h1 < 0) != (hd < 0)) return std::abs(h1) < std::abs(hd) ? d1 : d;
+      d = d1, hd = h1;
+    }
+    return d;
+  };
+  double lo = 0, hi = top - base;
+  double x = hi * (-hlo) / (hhi - hlo);
   if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
   for (int it = 0; it < 100; ++it) {
-    const double phi = c.phi(x);
-    const double h = c.H(E, b, x, phi);
+    const double r = base + x, phi = c.phi(r);
+    const double h = c.H(E, b, r, base_b + x, phi);
     if (h == 0) return x;
     (h < 0 ? lo : hi) = x;
-    const double dh = 2 * x * (1 - phi / E) - x * x * c.dphi(x) / E;
+    const double dh = 2 * r * (1 - phi / E) - r * r * c.dphi(r) / E;
     double xn = x - h / dh;
     if (!(xn > lo && xn < hi) || !std::isfinite(xn)) xn = 0.5 * (lo + hi);
-    // Converged to a few ulp: polish by walking ulp by ulp to the sign change of H and keep the
-    // neighbour with the smaller |H|. (The sign of H(r0) itself does not matter: the quadrature
-    // uses the radicand in the form G(r) − G(r0), which vanishes at the computed r0.)
     if (std::abs(xn - x) <= 2 * epsilon * x || !(lo < hi)) return polish(xn);
     x = xn;
   }
@@ -111,6 +120,8 @@ double newton_bracketed(Counted<P>& c, double E, double b, double lo, double hi,
 
 struct RootInfo {
   double r0 = 0;
+  double r0_minus_b = 0;     ///< r0 − b, to a few ulp of itself where the root search allows it
+  double r0_minus_b_err = 0;  ///< its uncertainty
   Status status = Status::ok;
   double r_near_double = 0;  ///< location of a near-double root above r0 (0: none)
 };
@@ -128,6 +139,7 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
     double hlo = H(lo);
     if (hlo >= 0) {  // hard wall reached with the radicand still positive, or φ(b) = 0
       out.r0 = lo;
+      out.r0_minus_b = lo - b;
       return out;
     }
     double hi = p.range();
@@ -135,7 +147,14 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
       hi = 2 * lo;
       while (H(hi) <= 0) hi *= 2;
     }
-    out.r0 = newton_bracketed(c, E, b, lo, hi, hlo, H(hi), out.status);
+    const double d = newton_bracketed(c, E, b, lo, hi, hlo, H(hi), out.status);
+    out.r0 = lo + d;
+    out.r0_minus_b = (lo - b) + d;
+    // d solves d(2b + d) = r²φ(r)/E with φ taken at the rounded r = b + d: its relative error is
+    // that of φ under a one-ulp change of r, ε r|φ'|/φ (large just inside the range, where φ
+    // vanishes like (h − r)³).
+    const double phi_r0 = c.phi(out.r0), cond = phi_r0 > 0 ? out.r0 * std::abs(c.dphi(out.r0)) / phi_r0 : 0.0;
+    out.r0_minus_b_err = 4 * epsilon * (std::abs(lo - b) + d * (1 + cond));
     return out;
   }
   // Non-monotone (attractive) potential: descending geometric scan from above all structure. The
@@ -167,7 +186,7 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
   double best_gmin = infinity;
   for (int it = 0; it < 20000; ++it) {
     if (g_c <= 0) {  // plain sign change on the grid
-      out.r0 = newton_bracketed(c, E, b, r_c, r_up, g_c * r_c * r_c, g_up * r_up * r_up, out.status);
+      out.r0 = r_c + newton_bracketed(c, E, b, r_c, r_up, g_c * r_c * r_c, g_up * r_up * r_up, out.status);
       break;
     }
     const double r_dn = r_c * ratio, g_dn = G(r_dn);
@@ -175,7 +194,7 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
       double gm;
       const double rm = golden_min(r_dn, r_up, gm);
       if (gm <= 0) {
-        out.r0 = newton_bracketed(c, E, b, rm, r_up, gm * rm * rm, g_up * r_up * r_up, out.status);
+        out.r0 = rm + newton_bracketed(c, E, b, rm, r_up, gm * rm * rm, g_up * r_up * r_up, out.status);
         break;
       }
       if (gm < best_gmin) {
@@ -191,6 +210,8 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
     }
   }
   if (!(best_gmin < 0.25) || !(out.r_near_double > out.r0)) out.r_near_double = 0;
+  out.r0_minus_b = out.r0 - b;
+  out.r0_minus_b_err = 4 * epsilon * out.r0;
   // Exact double root: the radial velocity and its derivative vanish together — orbiting.
   const double dh = 2 * out.r0 * (1 - c.phi(out.r0) / E) - out.r0 * out.r0 * c.dphi(out.r0) / E;
   if (!(dh * out.r0 > 64 * epsilon * (out.r0 * out.r0 + b * b))) out.status = Status::orbiting;
@@ -212,9 +233,7 @@ TurningPoint turning_point_impl(const P& p, double E, double b) {
       tp.r0 = 0;
       tp.status = Status::degenerate;
     } else if (p.monotone()) {
-      long it = 0;
-      tp.r0 = std::isfinite(p.phi0()) || p.core() == 0 ? head_on_radius(c, E, it) : p.core();
-      if (p.core() > 0) tp.r0 = p.core();
+      tp.r0 = p.core() > 0 ? p.core() : head_on_radius(c, E);
     } else {
       // Non-monotone head-on: outermost root of 1 − φ/E, via the b → 0 scan on H = r²(1 − φ/E).
       RootInfo ri = find_turning_point(c, E, 0.0);
@@ -323,7 +342,7 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
     // 2[acos(b/R) − acos(r0/R)] in a cancellation-free form (x = b/R < y = r0/R):
     // asin((y − x)(y + x) / (y √(1 − x²) + x √(1 − y²))).
     const double x = b / R, y = r0 / R;
-    const double num = ((r0 - b) / R) * (y + x);
+    const double num = (ri.r0_minus_b / R) * (y + x);
     const double den = y * std::sqrt((1 - x) * (1 + x)) + x * std::sqrt((1 - y) * (1 + y));
     chi_free = 2 * std::asin(std::min(1.0, num / den));
   } else {
@@ -349,11 +368,11 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
     chi_free = 0;
   }
   d.chi = chi_free + q.value;
-  // Quadrature error, rounding in the assembly, and the effect of r0 being known only to a few
-  // ulp: for free motion ∂χ/∂r0 = −2/√(R² − r0²) (finite range), ~2/r0 (infinite range).
-  const double dr0 = 4 * epsilon * r0;
-  const double r0_term = std::isfinite(R) ? 2 * dr0 / std::sqrt((R - r0) * (R + r0)) : 2 * dr0 / r0;
-  d.error = q.error + 4 * epsilon * (chi_free + std::abs(q.value)) + r0_term;
+  // Quadrature error; rounding in the assembly and in the radicand (the computed radicand is that
+  // of a problem with b and E perturbed by a few ε, hence a relative term); and the uncertainty of
+  // r0 − b in the closed-form part (∂/∂r0 of 2 arccos(r0/R) is −2/√(R² − r0²)).
+  const double r0_term = std::isfinite(R) ? 2 * ri.r0_minus_b_err / std::sqrt((R - r0) * (R + r0)) : 0.0;
+  d.error = q.error + 8 * epsilon * (chi_free + std::abs(q.value)) + r0_term;
   d.status = worst(d.status, q.status);
   if (missed) d.status = Status::missed_root;
   d.evaluations = c.n;
