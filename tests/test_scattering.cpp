@@ -255,6 +255,12 @@ TEST_CASE("Lennard-Jones: attraction, rainbow and orbiting", "[scattering][chi][
     CHECK(d.r0 < rc * (1 + 10 * std::sqrt(delta)));
     chis.push_back(d.chi);
   }
+  // At b_c itself (to rounding) the double root is detected: χ is undetermined there.
+  const Deflection at = deflection(p, E, bc);
+  CHECK(at.status == Status::orbiting);
+  CHECK(std::isinf(at.error));
+  // Close to it the error estimate grows with the conditioning of r0 (∝ 1/(b − b_c)).
+  CHECK(deflection(p, E, bc * (1 + 1e-8)).error > deflection(p, E, bc * (1 + 1e-4)).error);
   const double step = chis[1] - chis[0];
   CHECK(step < -1);
   CHECK(chis[2] - chis[1] == Approx(step).epsilon(1e-3));

@@ -122,6 +122,7 @@ struct RootInfo {
   double r0 = 0;
   double r0_minus_b = 0;     ///< r0 − b, to a few ulp of itself where the root search allows it
   double r0_minus_b_err = 0;  ///< its uncertainty
+  double chi_conditioning_err = 0;  ///< χ error from the r0 uncertainty near a double root
   Status status = Status::ok;
   double r_near_double = 0;  ///< location of a near-double root above r0 (0: none)
 };
@@ -212,9 +213,22 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
   if (!(best_gmin < 0.25) || !(out.r_near_double > out.r0)) out.r_near_double = 0;
   out.r0_minus_b = out.r0 - b;
   out.r0_minus_b_err = 4 * epsilon * out.r0;
-  // Exact double root: the radial velocity and its derivative vanish together — orbiting.
-  const double dh = 2 * out.r0 * (1 - c.phi(out.r0) / E) - out.r0 * out.r0 * c.dphi(out.r0) / E;
-  if (!(dh * out.r0 > 64 * epsilon * (out.r0 * out.r0 + b * b))) out.status = Status::orbiting;
+  // Double root: the radial velocity and its derivative vanish together — orbiting. Decided by the
+  // conditioning of the root: H is known to ~4ε of its terms, so r0 is uncertain by
+  // δr0 = noise/|H'(r0)|; at a double root δr0 ~ √noise, and χ, which diverges like ln(r0 − r_c),
+  // is then undetermined. Declared orbiting when δr0 > 1e-9 r0.
+  const double phi0r = c.phi(out.r0);
+  const double dh = 2 * out.r0 * (1 - phi0r / E) - out.r0 * out.r0 * c.dphi(out.r0) / E;
+  const double noise = 4 * epsilon * (out.r0 * out.r0 * (1 + std::abs(phi0r) / E) + b * b);
+  out.r0_minus_b_err = std::max(out.r0_minus_b_err, noise / std::abs(dh));
+  if (!(noise < 1e-9 * out.r0 * std::abs(dh))) out.status = Status::orbiting;
+  // Close to a double root χ ≈ −c ln(r0 − r_c) + const with c ≈ 1 (twice that from inside), and
+  // r0 − r_c ≈ H'/H'', so the r0 uncertainty costs ≈ 2|H''| noise / H'² in χ. H'' by a central
+  // difference of H'.
+  auto dH = [&](double r) { return 2 * r * (1 - c.phi(r) / E) - r * r * c.dphi(r) / E; };
+  const double step = 1e-4 * out.r0;
+  const double d2h = (dH(out.r0 + step) - dH(out.r0 - step)) / (2 * step);
+  out.chi_conditioning_err = 2 * std::abs(d2h) * noise / (dh * dh);
   return out;
 }
 
@@ -372,7 +386,7 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
   // of a problem with b and E perturbed by a few ε, hence a relative term); and the uncertainty of
   // r0 − b in the closed-form part (∂/∂r0 of 2 arccos(r0/R) is −2/√(R² − r0²)).
   const double r0_term = std::isfinite(R) ? 2 * ri.r0_minus_b_err / std::sqrt((R - r0) * (R + r0)) : 0.0;
-  d.error = q.error + 8 * epsilon * (chi_free + std::abs(q.value)) + r0_term;
+  d.error = q.error + 8 * epsilon * (chi_free + std::abs(q.value)) + r0_term + ri.chi_conditioning_err;
   d.status = worst(d.status, q.status);
   if (missed) d.status = Status::missed_root;
   d.evaluations = c.n;
