@@ -7,6 +7,7 @@ add_library(ktc
   src/cross_section_table.cpp
   src/collision.cpp
   src/chapman_enskog.cpp
+  src/sonine.cpp
   src/viscosity_fit.cpp
   src/virial.cpp
   src/scaling.cpp

@@ -15,7 +15,7 @@ namespace ktc {
 namespace {
 
 constexpr int L = max_cross_section_order;
-using Vec = std::array<double, 2 * L>;  // [0, L): 1 − cos^l χ (l = 1 … L) weighted; [L, 2L): χ-error bound
+using Vec = std::array<double, 2 * L>;  // [0, lmax): 1 − cos^l χ (l = 1 … lmax) weighted; [lmax, 2 lmax): χ-error bound
 
 /// F(r) = φ + rφ'/2: orbiting at energy E where F = E on a descending branch (barrier top of the
 /// effective potential φ + Eb²/r²).
@@ -71,11 +71,11 @@ double brent_root(const Potential& p, double E, double a, double b, long& evals)
 }
 
 /// 1 − cos^l χ for l = 1 … L, without cancellation, and |d/dχ| of each.
-void deflection_weights(double chi, double* f, double* df) {
+void deflection_weights(double chi, double* f, double* df, int n = L) {
   const double s = std::sin(0.5 * chi);
   const double one_minus_c = 2 * s * s, c = std::cos(chi), sn = std::abs(std::sin(chi));
   double geom = 1, cpow = 1;  // 1 + c + … + c^{l−1}, c^{l−1}
-  for (int l = 1; l <= L; ++l) {
+  for (int l = 1; l <= n; ++l) {
     f[l - 1] = one_minus_c * geom;
     df[l - 1] = l * std::abs(cpow) * sn;
     cpow *= c;
@@ -249,14 +249,14 @@ CrossSections cross_sections(const Potential& p, double E, int lmax, const Cross
       // At (or numerically indistinguishable from) an orbiting b, χ = −∞: 1 − cos^l χ ∈ [0, 2]
       // is undetermined; take the midpoint and carry its full half-width as propagated error, so
       // the total error decides whether Q meets its target.
-      for (int l = 0; l < L; ++l) v[l] = v[L + l] = std::abs(w);
+      for (int l = 0; l < lmax; ++l) v[l] = v[lmax + l] = std::abs(w);
       return v;
     }
     double f[L], df[L];
-    deflection_weights(d.chi, f, df);
-    for (int l = 0; l < L; ++l) {
+    deflection_weights(d.chi, f, df, lmax);
+    for (int l = 0; l < lmax; ++l) {
       v[l] = f[l] * w;
-      v[L + l] = df[l] * d.error * std::abs(w);
+      v[lmax + l] = df[l] * d.error * std::abs(w);
     }
     return v;
   };
@@ -331,15 +331,15 @@ CrossSections cross_sections(const Potential& p, double E, int lmax, const Cross
           }
           default: v = t > 0 ? integrand(pc.a / t, pc.a / (t * t), false) : Vec{}; break;
         }
-        std::copy(v.begin(), v.end(), out_v);
+        std::copy(v.begin(), v.begin() + 2 * lmax, out_v);
       },
-      2 * L, tau.data(), tau.size(), qo, static_cast<std::size_t>(lmax));
+      static_cast<std::size_t>(2 * lmax), tau.data(), tau.size(), qo, static_cast<std::size_t>(lmax));
   worst_status = worst(worst_status, res[0].status);
   std::array<double, L> q{}, e{}, prop{};
-  for (int l = 0; l < L; ++l) {
+  for (int l = 0; l < lmax; ++l) {
     q[l] = res[l].value;
     e[l] = res[l].error;
-    prop[l] = res[L + l].value;
+    prop[l] = res[lmax + l].value;
   }
 
   // The orbiting tails u > U1. Slopes over the last three unit steps; their changes decay

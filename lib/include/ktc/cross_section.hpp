@@ -31,7 +31,7 @@
 namespace ktc {
 
 /// The largest l for which Q^(l) is available.
-inline constexpr int max_cross_section_order = 8;
+inline constexpr int max_cross_section_order = 12;
 
 /// Tolerances and budget of the b-quadrature.
 struct CrossSectionOptions {
