@@ -8,6 +8,7 @@ add_library(ktc
   src/collision.cpp
   src/chapman_enskog.cpp
   src/sonine.cpp
+  src/sonine_transport.cpp
   src/viscosity_fit.cpp
   src/virial.cpp
   src/scaling.cpp

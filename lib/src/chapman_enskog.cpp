@@ -1,10 +1,5 @@
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/constants.hpp>
-#include <ktc/cross_section_table.hpp>
-
-#include <ktc/parallel.hpp>
-
-#include <algorithm>
 
 #include <cmath>
 
@@ -53,30 +48,10 @@ Transport first_order_transport(const Potential& p, double T, const CollisionOpt
 
 std::vector<Transport> first_order_transport(const Potential& p, const std::vector<double>& T,
                                              const CollisionOptions& opt, int threads) {
-  static const char* fn = "first_order_transport";
-  if (T.empty()) throw InvalidArgument(fn, "T", "{}", "needs at least one temperature");
-  for (double t : T) require_positive(fn, "T", t);
-  require_positive(fn, "opt.rel_tol", opt.rel_tol);
-  const auto [t_lo, t_hi] = std::minmax_element(T.begin(), T.end());
-  CrossSectionTableOptions to;
-  to.rel_tol = 0.1 * opt.rel_tol;
-  to.threads = threads;
-  to.controlled = {2};
-  if (opt.cross_section.rel_tol > 0) to.cross_section = opt.cross_section;
-  const double e_lo = collision_energy_min(*t_lo, opt.rel_tol, opt.boltzmann, p.dim());
-  const double e_hi = collision_energy_max(*t_hi, 2, p.dim(), opt.rel_tol, opt.boltzmann);
-  const CrossSectionTable table(p, e_lo, e_hi, 2, to);
-  const std::vector<double> breaks = cross_section_breaks(p);
-  // The temperatures, in parallel over `threads` workers (each result depends only on its T).
-  std::vector<Transport> out(T.size());
-  parallel_for(T.size(), threads, [&](std::size_t i) {
-    Transport r = first_order_transport(collision_integrals(table, breaks, T[i], 2, 2, opt, {{2, 2}}), opt);
-    r.cross_sections = table.cross_sections();
-    r.chi_evaluations = table.chi_evaluations();
-    r.evaluations = table.evaluations();
-    r.status = worst(r.status, table.status());
-    out[i] = r;
-  });
+  const std::vector<CollisionIntegrals> om = collision_integrals(p, T, 2, 2, opt, {{2, 2}}, threads);
+  std::vector<Transport> out;
+  out.reserve(om.size());
+  for (const CollisionIntegrals& o : om) out.push_back(first_order_transport(o, opt));
   return out;
 }
 

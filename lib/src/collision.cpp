@@ -1,6 +1,7 @@
 #include <ktc/collision.hpp>
 #include <ktc/constants.hpp>
 #include <ktc/cross_section_table.hpp>
+#include <ktc/parallel.hpp>
 #include <ktc/quadrature.hpp>
 
 #include "golden.hpp"
@@ -275,6 +276,55 @@ CollisionIntegrals collision_integrals(const CrossSectionTable& table, const std
     }
     return cs;
   });
+}
+
+std::vector<CollisionIntegrals> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax, int smax,
+                                                    const CollisionOptions& opt,
+                                                    const std::vector<OmegaIndex>& controlled, int threads) {
+  static const char* fn = "collision_integrals(T list)";
+  if (T.empty()) throw InvalidArgument(fn, "T", "{}", "needs at least one temperature");
+  for (double t : T) validate(fn, t, lmax, smax, opt);
+  const auto [t_lo, t_hi] = std::minmax_element(T.begin(), T.end());
+  CrossSectionTableOptions to;
+  to.rel_tol = 0.1 * opt.rel_tol;
+  to.threads = threads;
+  for (const OmegaIndex& c : controlled)
+    if (std::find(to.controlled.begin(), to.controlled.end(), c.l) == to.controlled.end()) to.controlled.push_back(c.l);
+  if (opt.cross_section.rel_tol > 0) to.cross_section = opt.cross_section;
+  const double e_lo = collision_energy_min(*t_lo, opt.rel_tol, opt.boltzmann, p.dim());
+  const double e_hi = collision_energy_max(*t_hi, smax, p.dim(), opt.rel_tol, opt.boltzmann);
+  const CrossSectionTable table(p, e_lo, e_hi, lmax, to);
+  const std::vector<double> breaks = cross_section_breaks(p);
+  std::vector<CollisionIntegrals> out(T.size());
+  parallel_for(T.size(), threads, [&](std::size_t i) {
+    CollisionIntegrals r = collision_integrals(table, breaks, T[i], lmax, smax, opt, controlled);
+    r.cross_sections = table.cross_sections();
+    r.chi_evaluations = table.chi_evaluations();
+    r.evaluations = table.evaluations();
+    r.status = worst(r.status, table.status());
+    out[i] = std::move(r);
+  });
+  return out;
+}
+
+CollisionIntegrals hard_sphere_collision_integrals(int dim, double T, int lmax, int smax, double sigma, double mass,
+                                                   double boltzmann) {
+  static const char* fn = "hard_sphere_collision_integrals";
+  if (dim != 2 && dim != 3) throw InvalidArgument(fn, "dim", format_value(dim), "must be 2 or 3");
+  if (lmax < 1) throw InvalidArgument(fn, "lmax", format_value(lmax), "must be ≥ 1");
+  if (smax < 1 || smax > 30) throw InvalidArgument(fn, "smax", format_value(smax), "must be in [1, 30]");
+  require_positive(fn, "sigma", sigma);
+  CollisionIntegrals out;
+  out.T = T;
+  out.dim = dim;
+  out.lmax = lmax;
+  out.smax = smax;
+  out.value.resize(static_cast<std::size_t>(lmax * smax));
+  out.error.assign(out.value.size(), 0.0);
+  for (int l = 1; l <= lmax; ++l)
+    for (int s = 1; s <= smax; ++s)
+      out.value[static_cast<std::size_t>((l - 1) * smax + (s - 1))] = hard_sphere_omega(dim, l, s, T, sigma, mass, boltzmann);
+  return out;
 }
 
 }  // namespace ktc

@@ -76,6 +76,22 @@ CollisionIntegrals collision_integrals(const CrossSectionTable& table, const std
                                        int lmax, int smax, const CollisionOptions& opt = {},
                                        const std::vector<OmegaIndex>& controlled = {});
 
+/// The same at many temperatures through one cross-section table over the energies all of them
+/// need (ktc/cross_section_table.hpp): the cross sections are paid for once, each temperature then
+/// costs a γ-quadrature over table look-ups. The table is refined on the orders l of the
+/// `controlled` pairs (all l when empty). Table nodes, then temperatures, are processed by
+/// `threads` workers; the result does not depend on their number. Every element reports the
+/// table's total work in its counters and the table's status folded into its own. Throws
+/// InvalidArgument for an empty list or a bad T.
+std::vector<CollisionIntegrals> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax, int smax,
+                                                    const CollisionOptions& opt = {},
+                                                    const std::vector<OmegaIndex>& controlled = {}, int threads = 1);
+
+/// Ω^(l,s) of hard disks (dim 2) or hard spheres (dim 3) of diameter σ in closed form, for any
+/// l ≥ 1 and 1 ≤ s ≤ 30 (error zero), in the layout of the numerical results.
+CollisionIntegrals hard_sphere_collision_integrals(int dim, double T, int lmax, int smax, double sigma,
+                                                   double mass = 1, double boltzmann = 1);
+
 /// The energy range the γ-quadrature at temperature T samples: below E_min the Maxwell weight is
 /// below 1e-3 rel_tol; above E_max the Gaussian tail of every moment up to smax is.
 double collision_energy_min(double T, double rel_tol, double boltzmann = 1, int dim = 2);

@@ -1,0 +1,78 @@
+#pragma once
+/// \file sonine_transport.hpp
+/// Chapman–Enskog viscosity and heat conductivity at Sonine order N = 1 … order, in D = 2 and 3.
+///
+/// With the bracket matrices b (viscosity, Sonine index α = D/2 + 1) and a (conductivity, α = D/2)
+/// of ktc/sonine.hpp, normalised so that b_00 = a_00 = Ω^(2,2), the order-N values are
+///
+///     η_N = η_1 Ω^(2,2) [b_N^{−1}]_00,     κ_N = κ_1 Ω^(2,2) [a_N^{−1}]_00,
+///
+/// b_N, a_N the leading N×N blocks and η_1, κ_1 the first approximation of ktc/chapman_enskog.hpp
+/// (3D: Chapman & Cowling ch. 7 and 9; 2D: the same variational solution with the 2D Sonine index).
+/// The matrices are factored in long double (Cholesky; a bracket matrix that is not positive
+/// definite is reported as status degenerate, never inverted). Per order the result carries
+///   - the error propagated from the Ω^(l,s) errors, |δ[b^{−1}]_00| ≤ Σ_pq |y_p| δb_pq |y_q|, y = b^{−1}e_0,
+///     plus the rounding of the cancelling sums (ε_ld Σ|c Ω|);
+///   - the condition number of the diagonally scaled matrix (how far the Sonine basis is from
+///     degenerate);
+/// and the sequence is tested for convergence: the converged order is the smallest N ≥ 2 from which
+/// every step up to the highest order computed satisfies |x_M − x_{M−1}| ≤ tol·|x_M| (one small
+/// step is not enough: soft potentials show near-stalls, e.g. Lucy at T = 10 between N = 3 and 4).
+#include <ktc/chapman_enskog.hpp>
+#include <ktc/collision.hpp>
+#include <ktc/sonine.hpp>
+
+#include <vector>
+
+namespace ktc {
+
+/// The highest Sonine order available for a numerically integrated potential (the brackets of
+/// order N use Q^(l) up to l = N + 1).
+inline constexpr int max_sonine_order = max_cross_section_order - 1;
+
+/// One transport coefficient along the Sonine sequence; index N − 1 holds order N.
+struct SonineSequence {
+  std::vector<double> value, error, condition;
+  int converged_order = 0;  ///< see above; 0 if the last step is still above tol
+  /// The value at order N (1 ≤ N ≤ size) and its ratio to first order.
+  double at(int N) const { return value.at(static_cast<std::size_t>(N - 1)); }
+  double ratio(int N) const { return at(N) / value.front(); }
+  int orders() const { return static_cast<int>(value.size()); }
+};
+
+struct SonineTransport {
+  double T = 0;
+  int dim = 0;
+  SonineSequence eta, kappa;
+  long cross_sections = 0, chi_evaluations = 0, evaluations = 0;
+  Status status = Status::ok;
+  /// (m/k) κ_N/η_N at order N (4 in 2D and 15/4 in 3D at N = 1).
+  double eucken_ratio(int N, double mass = 1, double boltzmann = 1) const {
+    return mass / boltzmann * kappa.at(N) / eta.at(N);
+  }
+};
+
+/// The l and s the brackets of order N need (both kinds).
+int sonine_lmax(int dim, int order);
+int sonine_smax(int dim, int order);
+
+/// η_N, κ_N for N = 1 … order from collision integrals that hold l ≤ sonine_lmax, s ≤ sonine_smax
+/// (for instance hard_sphere_collision_integrals, any order ≤ SonineBrackets::max_order).
+/// `tol` is the convergence test's tolerance. Throws InvalidArgument for a bad order or omega
+/// without the needed (l, s).
+SonineTransport sonine_transport(const CollisionIntegrals& omega, int order, double tol = 1e-6,
+                                 const CollisionOptions& opt = {});
+
+/// The same at temperature T: one γ-pass over the cross sections serves every Ω^(l,s) needed
+/// (1 ≤ order ≤ max_sonine_order); every one of them is controlled to opt.rel_tol.
+SonineTransport sonine_transport(const Potential& p, double T, int order, double tol = 1e-6,
+                                 const CollisionOptions& opt = {});
+
+/// The same at many temperatures through one shared cross-section table.
+std::vector<SonineTransport> sonine_transport(const Potential& p, const std::vector<double>& T, int order,
+                                              double tol = 1e-6, const CollisionOptions& opt = {}, int threads = 1);
+
+/// The pairs (l, s) the brackets of order N use.
+std::vector<OmegaIndex> sonine_omega_indices(int dim, int order);
+
+}  // namespace ktc

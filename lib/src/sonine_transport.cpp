@@ -1,0 +1,143 @@
+#include <ktc/sonine_transport.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace ktc {
+
+namespace {
+
+using MatrixL = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+using VectorL = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
+
+void check_order(const char* fn, int order, int highest) {
+  if (order < 1 || order > highest)
+    throw InvalidArgument(fn, "order", format_value(order), "must be in [1, " + std::to_string(highest) + "]");
+}
+
+/// The Sonine sequence of one coefficient: `first` is its first-order value times Ω^(2,2).
+SonineSequence solve_sequence(const SonineBrackets& br, const CollisionIntegrals& om, int order, double scale,
+                              double tol, Status& status) {
+  MatrixL B(order, order), dB(order, order);
+  for (int p = 0; p < order; ++p)
+    for (int q = p; q < order; ++q) {
+      const SonineBrackets::Value v = br.evaluate(p, q, om);
+      B(p, q) = B(q, p) = v.value;
+      dB(p, q) = dB(q, p) = v.error + std::numeric_limits<long double>::epsilon() * 4 * v.magnitude;
+    }
+  SonineSequence seq;
+  for (int N = 1; N <= order; ++N) {
+    const MatrixL b = B.topLeftCorner(N, N);
+    double value = std::numeric_limits<double>::quiet_NaN(), error = value, cond = value;
+    const Eigen::LLT<MatrixL> llt(b);
+    if (llt.info() == Eigen::Success) {
+      VectorL e0 = VectorL::Zero(N);
+      e0(0) = 1;
+      const VectorL y = llt.solve(e0);
+      long double err = 0;
+      for (int p = 0; p < N; ++p)
+        for (int q = 0; q < N; ++q) err += std::fabs(y(p)) * dB(p, q) * std::fabs(y(q));
+      value = static_cast<double>(scale * y(0));
+      error = static_cast<double>(scale * err);
+      // Condition of D^{-1/2} b D^{-1/2}, D = diag(b).
+      const VectorL d = b.diagonal().cwiseSqrt().cwiseInverse();
+      const MatrixL s = d.asDiagonal() * b * d.asDiagonal();
+      const Eigen::SelfAdjointEigenSolver<MatrixL> es(s, Eigen::EigenvaluesOnly);
+      const auto& ev = es.eigenvalues();
+      cond = static_cast<double>(ev(N - 1) / ev(0));
+    }
+    if (!std::isfinite(value) || !(value > 0) || !std::isfinite(error)) status = worst(status, Status::degenerate);
+    seq.value.push_back(value);
+    seq.error.push_back(error);
+    seq.condition.push_back(cond);
+  }
+  // Converged at N when every later step, up to the highest order computed, is within tol (a
+  // single small step is not enough: soft potentials show near-stalls between orders).
+  for (int N = order; N >= 2; --N) {
+    const double x = seq.value[static_cast<std::size_t>(N - 1)], x0 = seq.value[static_cast<std::size_t>(N - 2)];
+    if (!(std::abs(x - x0) <= tol * std::abs(x))) break;
+    seq.converged_order = N;
+  }
+  return seq;
+}
+
+}  // namespace
+
+std::vector<OmegaIndex> sonine_omega_indices(int dim, int order) {
+  check_order("sonine_omega_indices", order, SonineBrackets::max_order);
+  std::vector<OmegaIndex> out;
+  for (SonineKind k : {SonineKind::viscosity, SonineKind::conductivity}) {
+    const SonineBrackets& br = sonine_brackets(dim, k, order);
+    for (int p = 0; p < order; ++p)
+      for (int q = p; q < order; ++q)
+        for (const BracketTerm& t : br.terms(p, q))
+          if (std::none_of(out.begin(), out.end(), [&](const OmegaIndex& o) { return o.l == t.l && o.s == t.s; }))
+            out.push_back({t.l, t.s});
+  }
+  std::sort(out.begin(), out.end(), [](const OmegaIndex& a, const OmegaIndex& b) { return a.l != b.l ? a.l < b.l : a.s < b.s; });
+  return out;
+}
+
+int sonine_lmax(int dim, int order) {
+  check_order("sonine_lmax", order, SonineBrackets::max_order);
+  return std::max(sonine_brackets(dim, SonineKind::viscosity, order).lmax(),
+                  sonine_brackets(dim, SonineKind::conductivity, order).lmax());
+}
+
+int sonine_smax(int dim, int order) {
+  check_order("sonine_smax", order, SonineBrackets::max_order);
+  return std::max(sonine_brackets(dim, SonineKind::viscosity, order).smax(),
+                  sonine_brackets(dim, SonineKind::conductivity, order).smax());
+}
+
+SonineTransport sonine_transport(const CollisionIntegrals& om, int order, double tol, const CollisionOptions& opt) {
+  static const char* fn = "sonine_transport";
+  check_order(fn, order, SonineBrackets::max_order);
+  require_positive(fn, "tol", tol);
+  if (om.dim != 2 && om.dim != 3) throw InvalidArgument(fn, "omega.dim", format_value(om.dim), "must be 2 or 3");
+  const int lmax = sonine_lmax(om.dim, order), smax = sonine_smax(om.dim, order);
+  if (om.lmax < lmax || om.smax < smax)
+    throw InvalidArgument(fn, "omega", "lmax = " + std::to_string(om.lmax) + ", smax = " + std::to_string(om.smax),
+                          "order " + std::to_string(order) + " needs l ≤ " + std::to_string(lmax) + ", s ≤ " +
+                              std::to_string(smax));
+  const Transport first = first_order_transport(om, opt);
+  SonineTransport out;
+  out.T = om.T;
+  out.dim = om.dim;
+  out.status = first.status;
+  const double o22 = om.omega(2, 2);
+  out.eta = solve_sequence(sonine_brackets(om.dim, SonineKind::viscosity, order), om, order, first.eta * o22, tol,
+                           out.status);
+  out.kappa = solve_sequence(sonine_brackets(om.dim, SonineKind::conductivity, order), om, order,
+                             first.kappa * o22, tol, out.status);
+  out.cross_sections = om.cross_sections;
+  out.chi_evaluations = om.chi_evaluations;
+  out.evaluations = om.evaluations;
+  return out;
+}
+
+SonineTransport sonine_transport(const Potential& p, double T, int order, double tol, const CollisionOptions& opt) {
+  check_order("sonine_transport", order, max_sonine_order);
+  const CollisionIntegrals om = collision_integrals(p, T, sonine_lmax(p.dim(), order), sonine_smax(p.dim(), order), opt,
+                                                    sonine_omega_indices(p.dim(), order));
+  return sonine_transport(om, order, tol, opt);
+}
+
+std::vector<SonineTransport> sonine_transport(const Potential& p, const std::vector<double>& T, int order, double tol,
+                                              const CollisionOptions& opt, int threads) {
+  check_order("sonine_transport", order, max_sonine_order);
+  const std::vector<CollisionIntegrals> om =
+      collision_integrals(p, T, sonine_lmax(p.dim(), order), sonine_smax(p.dim(), order), opt,
+                          sonine_omega_indices(p.dim(), order), threads);
+  std::vector<SonineTransport> out;
+  out.reserve(om.size());
+  for (const CollisionIntegrals& o : om) out.push_back(sonine_transport(o, order, tol, opt));
+  return out;
+}
+
+}  // namespace ktc
