@@ -1,13 +1,17 @@
-// ktc-viscosity: first Chapman–Enskog viscosity η(T) and heat conductivity κ(T) of a dilute gas,
-// with error estimates, by quadrature over the collision cross sections; one row per temperature.
-// Columns (DESIGN.md): T,eta,eta_err,kappa,kappa_err,eta_fit,eta_over_fit, then
-// nD,nD_err,status,cross_sections,chi_evaluations,evaluations. Several temperatures share one
-// cross-section table (its work is reported in every row); one temperature uses the direct path.
-// --limits prints the cold and hot limit coefficients; --refit fits the two-term formula.
+// ktc-viscosity: Chapman–Enskog viscosity η(T) and heat conductivity κ(T) of a dilute gas at Sonine
+// order N (default 1, the paper's), with error estimates, by quadrature over the collision cross
+// sections; one row per temperature. Columns (DESIGN.md): T,eta,eta_err,kappa,kappa_err,eta_fit,
+// eta_over_fit, then nD,nD_err,status,cross_sections,chi_evaluations,evaluations,eta_order,
+// kappa_order. Several temperatures share one cross-section table (its work is reported in every
+// row); one temperature uses the direct path. --order converged picks, per coefficient, the order
+// from which successive values agree to --order-tol. --sequence prints every order with the
+// Boltzmann, BGK and Fokker–Planck ratios (m/k)κ/η; --limits prints the cold and hot limit
+// coefficients; --refit fits the two-term formula.
 #include "app_support.hpp"
 
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/potential_spec.hpp>
+#include <ktc/sonine_transport.hpp>
 #include <ktc/viscosity_fit.hpp>
 
 #include <cmath>
@@ -30,18 +34,69 @@ std::vector<ktc::Transport> compute(const ktc::Potential& pot, const std::vector
   return ktc::first_order_transport(pot, Ts, opt, threads);
 }
 
+std::vector<ktc::SonineTransport> compute_sonine(const ktc::Potential& pot, const std::vector<double>& Ts, int order,
+                                                 double tol, const ktc::CollisionOptions& opt, int threads) {
+  if (Ts.size() == 1) return {ktc::sonine_transport(pot, Ts[0], order, tol, opt)};
+  return ktc::sonine_transport(pot, Ts, order, tol, opt, threads);
+}
+
+/// --order: an integer 1 … max_sonine_order, or 0 / "converged" (returned as 0).
+int parse_order(const std::string& text) {
+  if (text == "converged" || text == "0") return 0;
+  std::size_t used = 0;
+  int n = -1;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || n < 1 || n > ktc::max_sonine_order)
+    throw ktc::app::BadInput("--order: '" + text + "' is not an order in 1 … " + std::to_string(ktc::max_sonine_order) +
+                             ", 0 or 'converged'");
+  return n;
+}
+
+/// The value of a Sonine sequence at `order`. For 0, the converged order N_c; its error adds the
+/// change up to the highest order computed and the last step there (an estimate of the tail):
+/// |x_max − x_Nc| + |x_max − x_{max−1}|. Unconverged: the highest order, flagged.
+struct Picked {
+  double value, error;
+  long order;
+  bool converged;
+};
+Picked pick(const ktc::SonineSequence& s, int order) {
+  if (order > 0) return {s.at(order), s.error.at(static_cast<std::size_t>(order - 1)), order, true};
+  const int top = s.orders();
+  const int n = s.converged_order > 0 ? s.converged_order : top;
+  const double tail = std::abs(s.at(top) - s.at(n)) + (top > 1 ? std::abs(s.at(top) - s.at(top - 1)) : 0.0);
+  return {s.at(n), s.error.at(static_cast<std::size_t>(n - 1)) + tail, n, s.converged_order > 0};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"ktc-viscosity: first Chapman-Enskog shear viscosity eta(T) and heat conductivity kappa(T)\n"
+  CLI::App cli{"ktc-viscosity: Chapman-Enskog shear viscosity eta(T) and heat conductivity kappa(T) at Sonine order N\n"
                "of a dilute gas (reduced units m = k = 1, range h = 1), by quadrature, with error estimates.\n"
                "Default: Lucy's 2D potential at the temperatures of Hoover & Hess (1996) Table 4."};
   std::string t_list = "0.01,0.03,0.1,0.3,1,3,10", format = "table";
   ktc::app::CommonOptions co;
-  bool limits = false, refit = false, omega = false;
+  bool limits = false, refit = false, omega = false, sequence = false;
+  std::string order_text = "1";
+  int max_order = ktc::max_sonine_order;
+  double order_tol = 1e-6;
   ktc::app::add_common_options(cli, co, "relative error target on eta and kappa (default 1e-10)", "particle mass (default 1; k = 1)");
   cli.add_option("--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n");
   cli.add_option("--format", format, "table | csv | json");
+  cli.add_option("--order", order_text,
+                 "Sonine order N of eta and kappa: 1 (default, the paper's first approximation) … " +
+                     std::to_string(ktc::max_sonine_order) +
+                     ", or 0 / converged: per coefficient, the order from which successive values agree to "
+                     "--order-tol (searched up to --max-order; eta_err then includes the last step)");
+  cli.add_option("--max-order", max_order, "highest order for --order converged and --sequence (default " + std::to_string(ktc::max_sonine_order) + ")");
+  cli.add_option("--order-tol", order_tol, "relative agreement of successive orders for 'converged' (default 1e-6)");
+  cli.add_flag("--sequence", sequence,
+               "print eta and kappa at every order 1 … --max-order, their ratios to first order, the condition "
+               "numbers of the bracket matrices, and (m/k) kappa/eta next to the BGK and Fokker-Planck values");
   cli.add_flag("--limits", limits, "print the cold and hot limit coefficients of eta instead");
   cli.add_flag("--omega", omega,
                "print the collision integrals Omega(1,1), Omega(2,2) and their reduced forms Omega* "
@@ -51,7 +106,8 @@ int main(int argc, char** argv) {
                "in log eta) and print a, c instead");
   cli.footer(ktc::potential_help() +
              "\nColumns: T,eta,eta_err,kappa,kappa_err,eta_fit,eta_over_fit,nD,nD_err,status,cross_sections,"
-             "chi_evaluations,evaluations.\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
+             "chi_evaluations,evaluations,eta_order,kappa_order (eta and kappa at that Sonine order; nD is first "
+             "order).\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
              "(Lucy 2D only, else nan). nD = number density x self-diffusion coefficient.\n"
              "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status).");
   return ktc::app::run("ktc-viscosity", cli, argc, argv, [&]() {
@@ -67,6 +123,15 @@ int main(int argc, char** argv) {
       ktc::app::print(t, fmt);
       return ktc::app::exit_ok;
     }
+    const int order = parse_order(order_text);
+    if (max_order < 1 || max_order > ktc::max_sonine_order)
+      throw ktc::app::BadInput("--max-order: " + std::to_string(max_order) + " is outside 1 … " +
+                               std::to_string(ktc::max_sonine_order));
+    if (!(order_tol > 0) || !std::isfinite(order_tol))
+      throw ktc::app::BadInput("--order-tol: " + ktc::format_value(order_tol) + " must be a positive number");
+    t.meta[1].second = order == 0 ? "converged (tolerance " + ktc::format_value(order_tol) + ", up to " +
+                                        std::to_string(max_order) + ")"
+                                  : std::to_string(order);
     const auto Ts = ktc::app::parse_list(t_list, "--T");
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol;
@@ -89,6 +154,44 @@ int main(int argc, char** argv) {
       if (!ok) std::fprintf(stderr, "ktc-viscosity: warning: some rows did not reach the tolerance (see the status column)\n");
       return ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
     }
+    if (sequence || order != 1) {
+      const int n_max = sequence || order == 0 ? max_order : order;
+      const auto res = compute_sonine(pot, Ts, n_max, order_tol, opt, co.threads);
+      bool ok = true;
+      if (sequence) {
+        t.columns = {"T", "order", "eta", "eta_err", "eta_over_first", "eta_condition", "kappa", "kappa_err",
+                     "kappa_over_first", "kappa_condition", "mk_kappa_over_eta", "bgk", "fokker_planck", "status"};
+        t.meta[1].second = "1 … " + std::to_string(n_max);
+        for (const auto& r : res) {
+          ok = ok && r.status == ktc::Status::ok;
+          for (int N = 1; N <= n_max; ++N) {
+            const auto i = static_cast<std::size_t>(N - 1);
+            t.rows.push_back({r.T, static_cast<long>(N), r.eta.at(N), r.eta.error[i], r.eta.ratio(N), r.eta.condition[i],
+                              r.kappa.at(N), r.kappa.error[i], r.kappa.ratio(N), r.kappa.condition[i],
+                              r.eucken_ratio(N, co.mass), ktc::bgk_eucken_ratio(pot.dim()),
+                              ktc::fokker_planck_eucken_ratio(pot.dim()), std::string(ktc::to_string(r.status))});
+          }
+        }
+      } else {
+        t.columns = {"T", "eta", "eta_err", "kappa", "kappa_err", "eta_fit", "eta_over_fit", "nD", "nD_err",
+                     "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order"};
+        for (const auto& r : res) {
+          const Picked e = pick(r.eta, order), k = pick(r.kappa, order);
+          ktc::Status st = r.status;
+          if (!e.converged || !k.converged) st = ktc::worst(st, ktc::Status::max_iterations);
+          ok = ok && st == ktc::Status::ok;
+          const double fit = paper_fit(pot, r.T, co.mass);
+          t.rows.push_back({r.T, e.value, e.error, k.value, k.error, fit, e.value / fit, r.first.diffusion,
+                            r.first.diffusion_error, std::string(ktc::to_string(st)), r.cross_sections,
+                            r.chi_evaluations, r.evaluations, e.order, k.order});
+        }
+      }
+      ktc::app::print(t, fmt);
+      if (!ok)
+        std::fprintf(stderr, "ktc-viscosity: warning: some rows did not reach the tolerance or did not converge in "
+                             "order (see the status column)\n");
+      return ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+    }
     const auto res = compute(pot, Ts, opt, co.threads);
     bool all_ok = true;
     for (const auto& r : res) all_ok = all_ok && r.status == ktc::Status::ok;
@@ -105,13 +208,13 @@ int main(int argc, char** argv) {
       return all_ok && f.status == ktc::Status::ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
     }
     t.columns = {"T", "eta", "eta_err", "kappa", "kappa_err", "eta_fit", "eta_over_fit", "nD", "nD_err",
-                 "status", "cross_sections", "chi_evaluations", "evaluations"};
+                 "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order"};
     for (std::size_t i = 0; i < Ts.size(); ++i) {
       const auto& r = res[i];
       const double fit = paper_fit(pot, Ts[i], co.mass);
       t.rows.push_back({Ts[i], r.eta, r.eta_error, r.kappa, r.kappa_error, fit, r.eta / fit, r.diffusion,
                         r.diffusion_error, std::string(ktc::to_string(r.status)), r.cross_sections,
-                        r.chi_evaluations, r.evaluations});
+                        r.chi_evaluations, r.evaluations, 1L, 1L});
     }
     ktc::app::print(t, fmt);
     if (!all_ok) std::fprintf(stderr, "%s: warning: some rows did not reach the tolerance (see the status column)\n", "ktc-viscosity");

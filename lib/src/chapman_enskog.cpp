@@ -10,6 +10,16 @@ double first_order_eucken_ratio(int dim) {
   return dim * (dim + 2) / (2.0 * (dim - 1));
 }
 
+double bgk_eucken_ratio(int dim) {
+  first_order_eucken_ratio(dim);  // validates dim
+  return 0.5 * (dim + 2);
+}
+
+double fokker_planck_eucken_ratio(int dim) {
+  first_order_eucken_ratio(dim);
+  return (dim + 2) / 3.0;
+}
+
 Transport first_order_transport(const CollisionIntegrals& om, const CollisionOptions& opt) {
   if (om.lmax < 2 || om.smax < 2)
     throw InvalidArgument("first_order_transport", "omega", "lmax = " + std::to_string(om.lmax) + ", smax = " + std::to_string(om.smax),

@@ -145,9 +145,9 @@ double hard_sphere_cross_section(int dim, int l, double sigma) {
   if (l < 1) throw InvalidArgument("hard_sphere_cross_section", "l", format_value(l), "must be ≥ 1");
   require_positive("hard_sphere_cross_section", "sigma", sigma);
   if (dim == 3) return pi * sigma * sigma * (1 - (1 + ((l % 2) ? -1.0 : 1.0)) / (2.0 * (l + 1)));
-  // (2x² − 1)^l has degree 2l; 10-point Gauss–Legendre is exact to degree 19, i.e. l ≤ 9.
-  if (l > 9) throw InvalidArgument("hard_sphere_cross_section", "l", format_value(l), "must be ≤ 9 in 2D");
-  const double integral = boost::math::quadrature::gauss<double, 10>::integrate(
+  // (2x² − 1)^l has degree 2l; 30-point Gauss–Legendre is exact to degree 59, i.e. l ≤ 29.
+  if (l > 29) throw InvalidArgument("hard_sphere_cross_section", "l", format_value(l), "must be ≤ 29 in 2D");
+  const double integral = boost::math::quadrature::gauss<double, 30>::integrate(
       [l](double x) { return 1 - std::pow(2 * x * x - 1, l); }, -1.0, 1.0);
   return sigma * integral;
 }

@@ -110,6 +110,7 @@ SonineTransport sonine_transport(const CollisionIntegrals& om, int order, double
   out.T = om.T;
   out.dim = om.dim;
   out.status = first.status;
+  out.first = first;
   const double o22 = om.omega(2, 2);
   out.eta = solve_sequence(sonine_brackets(om.dim, SonineKind::viscosity, order), om, order, first.eta * o22, tol,
                            out.status);

@@ -32,6 +32,15 @@ struct Transport {
 /// (m/k) κ/η at first order: D(D+2)/(2(D−1)) — 4 in 2D, 15/4 in 3D.
 double first_order_eucken_ratio(int dim);
 
+/// (m/k) κ/η of two kinetic models of the collision operator, for comparison with the Boltzmann
+/// value (Hoover & Hess 1996 quote 2 and 4/3 in 2D). The Krook–Boltzmann (BGK) equation relaxes
+/// every moment at one rate 1/τ: η = nkTτ, κ = ((D+2)/2)(k/m) nkTτ, ratio (D+2)/2. The Fokker–Planck
+/// (Rayleigh–Kramers) operator ζ∇_v·(v f + (kT/m)∇_v f) has Hermite eigenfunctions: the traceless
+/// v°v decays at 2ζ and the heat flux (v² − (D+2)kT/m)v at 3ζ, so η = nkT/(2ζ),
+/// κ = ((D+2)/2)(k/m) nkT/(3ζ), ratio (D+2)/3.
+double bgk_eucken_ratio(int dim);
+double fokker_planck_eucken_ratio(int dim);
+
 /// η, κ, nD from collision integrals that include (l, s) = (1, 1) and (2, 2).
 Transport first_order_transport(const CollisionIntegrals& omega, const CollisionOptions& opt = {});
 

@@ -44,6 +44,7 @@ struct SonineTransport {
   double T = 0;
   int dim = 0;
   SonineSequence eta, kappa;
+  Transport first;  ///< the first approximation from the same Ω (η, κ, and n·D from Ω^(1,1))
   long cross_sections = 0, chi_evaluations = 0, evaluations = 0;
   Status status = Status::ok;
   /// (m/k) κ_N/η_N at order N (4 in 2D and 15/4 in 3D at N = 1).
