@@ -14,6 +14,7 @@ add_executable(ktc_tests
   test_cross_section_table.cpp
   test_virial.cpp
   test_scaling.cpp
+  test_sonine.cpp
 )
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2)
 target_compile_definitions(ktc_tests PRIVATE KTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -22,7 +23,7 @@ catch_discover_tests(ktc_tests)
 
 # Each public header compiles on its own: one translation unit per header.
 set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering cross_section collision
-    chapman_enskog viscosity_fit cross_section_table virial scaling parallel)
+    chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport)
 set(_header_tus)
 foreach(h IN LISTS KTC_PUBLIC_HEADERS)
   set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_${h}.cpp)
@@ -73,6 +74,17 @@ if(KTC_BUILD_APPS)
   ktc_app_test(app_viscosity_bad_potential 2 ${V} --potential nosuch)
   ktc_app_test(app_viscosity_not_converged 3 ${V} --rtol 1e-15 --T 1)
   ktc_app_test(app_viscosity_overflow 3 ${V} --T 1e300)
+  ktc_app_test(app_viscosity_order 0 ${V} --order 4 --T 1)
+  ktc_app_test(app_viscosity_order_table 0 ${V} --order 3 --T 0.3,3 --format csv)
+  ktc_app_test(app_viscosity_converged 0 ${V} --order converged --T 1,3 --rtol 1e-8)
+  ktc_app_test(app_viscosity_converged_0 0 ${V} --order 0 --T 1 --rtol 1e-8 --format json)
+  ktc_app_test(app_viscosity_not_converged_order 3 ${V} --order converged --max-order 3 --T 1)
+  ktc_app_test(app_viscosity_sequence 0 ${V} --sequence --T 1 --max-order 5)
+  ktc_app_test(app_viscosity_sequence_3d 0 ${V} --sequence --potential hard-sphere --T 1 --max-order 4)
+  ktc_app_test(app_viscosity_bad_order 2 ${V} --order 12)
+  ktc_app_test(app_viscosity_bad_order_text 2 ${V} --order two)
+  ktc_app_test(app_viscosity_bad_max_order 2 ${V} --order converged --max-order 0)
+  ktc_app_test(app_viscosity_bad_order_tol 2 ${V} --order converged --order-tol -1)
   set(VI $<TARGET_FILE:ktc-virial>)
   ktc_app_test(app_virial_default 0 ${VI})
   ktc_app_test(app_virial_rho 0 ${VI} --rho 1,4,7,10 --format csv)
