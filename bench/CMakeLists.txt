@@ -9,3 +9,7 @@ ktc_set_warnings(ktc-bench-viscosity)
 add_executable(ktc-bench-virial bench_virial.cpp)
 target_link_libraries(ktc-bench-virial PRIVATE ktc::ktc benchmark::benchmark)
 ktc_set_warnings(ktc-bench-virial)
+
+add_executable(ktc-bench-sonine bench_sonine.cpp)
+target_link_libraries(ktc-bench-sonine PRIVATE ktc::ktc benchmark::benchmark)
+ktc_set_warnings(ktc-bench-sonine)
