@@ -19,3 +19,8 @@ add_executable(ktc-virial ktc_virial.cpp)
 target_link_libraries(ktc-virial PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-virial)
 install(TARGETS ktc-virial RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(ktc-bird ktc_bird.cpp)
+target_link_libraries(ktc-bird PRIVATE ktc_app_support)
+ktc_set_warnings(ktc-bird)
+install(TARGETS ktc-bird RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

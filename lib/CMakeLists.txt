@@ -9,6 +9,8 @@ add_library(ktc
   src/chapman_enskog.cpp
   src/sonine.cpp
   src/sonine_transport.cpp
+  src/chi_table.cpp
+  src/bird.cpp
   src/viscosity_fit.cpp
   src/virial.cpp
   src/scaling.cpp

@@ -1,0 +1,149 @@
+// ktc-bird: Bird's stochastic estimators of the dilute-gas viscosity (Hoover & Hess 1996, methods 2
+// and 3). `ktc-bird equilibrium`: the equilibrium collision chain, η = P/(Γ₁⟨δ²⟩) and the
+// analogous κ (expectation: the first Chapman–Enskog values). `ktc-bird shear`: homogeneous shear
+// at the rate 2ε̇/Γ₁, η(ε̇) = −P_xy/ε̇ (tends to the converged Boltzmann value as ε̇ → 0).
+// Columns (DESIGN.md): equilibrium T,eta,eta_stderr,collisions (then kappa,kappa_stderr,exact_chi,
+// status); shear T,rate,eta,eta_stderr,collisions (then pxy_over_p,normal_stress,
+// relaxation_collisions,block_relaxation_times,exact_chi,status). Rows run in parallel; row k
+// uses the seed --seed + k, so the output does not depend on --threads.
+#include "app_support.hpp"
+
+#include <ktc/bird.hpp>
+#include <ktc/chi_table.hpp>
+#include <ktc/parallel.hpp>
+#include <ktc/potential_spec.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::vector<double> kTable4T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
+const std::vector<double> kTable4Rate{0.2, 0.1, 0.05, 0.03, 0.01, 0.001, 0.0001};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"ktc-bird: Bird's stochastic estimators of the dilute-gas shear viscosity (and heat conductivity)\n"
+               "by simulated binary collisions. Default: Lucy's 2D potential at the temperatures (and, for shear,\n"
+               "the strain rates) of Hoover & Hess (1996) Table 4."};
+  cli.require_subcommand(1);
+  cli.fallthrough();
+  ktc::app::CommonOptions co;
+  co.rtol = 1e-6;
+  ktc::app::add_common_options(cli, co, "chi table tolerance in radians (default 1e-6; cells above it use the exact chi)",
+                               "particle mass (default 1; k = 1)");
+  std::string t_list, rate_list, format = "table";
+  long particles = -1, collisions = -1, equilibration = -1;
+  int blocks = 16;
+  std::uint64_t seed = 1;
+  double step = 0.5;
+  cli.add_option("--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's)");
+  cli.add_option("--N", particles, "particles (default 100000 equilibrium, 2000 shear)");
+  cli.add_option("--collisions", collisions, "collisions per row after equilibration (default 2e6 equilibrium, 2e7 shear)");
+  cli.add_option("--equilibration", equilibration, "collisions discarded first (default: 10 per particle / 10 relaxation times)");
+  cli.add_option("--blocks", blocks, "coarsest blocking level of the standard error (default 16)");
+  cli.add_option("--seed", seed, "random seed (row k uses seed + k; default 1)");
+  cli.add_option("--format", format, "table | csv | json");
+  cli.add_subcommand("equilibrium", "the equilibrium collision chain (first Chapman-Enskog eta and kappa)");
+  auto* sh = cli.add_subcommand("shear", "nonequilibrium homogeneous shear, eta at the strain rate 2 edot / Gamma1");
+  sh->add_option("--rate", rate_list,
+                 "rates 2 edot/Gamma1 (a list: every T at every rate; default: Table 4's rate for each T)");
+  sh->add_option("--step", step, "Gamma1 dt between thermostat rescalings and stress samples (default 0.5)");
+  cli.footer(ktc::potential_help() +
+             "\nColumns: equilibrium T,eta,eta_stderr,collisions,kappa,kappa_stderr,exact_chi,status;\n"
+             "shear T,rate,eta,eta_stderr,collisions,pxy_over_p,normal_stress,relaxation_collisions,"
+             "block_relaxation_times,exact_chi,status.\n"
+             "Exit status: 0 ok, 2 bad input, 3 a row is unreliable (see status).");
+  return ktc::app::run("ktc-bird", cli, argc, argv, [&]() {
+    const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
+    const auto fmt = ktc::app::parse_format(format);
+    const bool shear = sh->parsed();
+    const std::vector<double> Ts = t_list.empty() ? kTable4T : ktc::app::parse_list(t_list, "--T");
+    for (double T : Ts)
+      if (!(T > 0)) throw ktc::app::BadInput("--T: temperatures must be > 0");
+    if (blocks < 2) throw ktc::app::BadInput("--blocks must be >= 2");
+    if (particles == -1) particles = shear ? 2000 : 100000;
+    if (collisions == -1) collisions = shear ? 20000000 : 2000000;
+    if (particles < 2) throw ktc::app::BadInput("--N must be >= 2");
+    if (collisions < blocks) throw ktc::app::BadInput("--collisions must be >= --blocks");
+    if (!(step > 0)) throw ktc::app::BadInput("--step must be > 0");
+
+    // Rows: (T, rate) pairs.
+    std::vector<std::pair<double, double>> rows;
+    if (shear) {
+      if (rate_list.empty()) {
+        if (!t_list.empty() && Ts != kTable4T)
+          throw ktc::app::BadInput("--rate is needed unless --T is Table 4's temperatures");
+        for (std::size_t i = 0; i < Ts.size(); ++i) rows.emplace_back(Ts[i], kTable4Rate[i]);
+      } else {
+        const auto rates = ktc::app::parse_list(rate_list, "--rate");
+        for (double r : rates)
+          if (!(r > 0)) throw ktc::app::BadInput("--rate: rates must be > 0");
+        for (double T : Ts)
+          for (double r : rates) rows.emplace_back(T, r);
+      }
+    } else {
+      for (double T : Ts) rows.emplace_back(T, 0.0);
+    }
+
+    // One χ table for every row: E from 1e-4 kT_min to 40 kT_max (exact χ outside).
+    const auto [t_lo, t_hi] = std::minmax_element(Ts.begin(), Ts.end());
+    ktc::ChiTableOptions to;
+    to.tol = co.rtol;
+    to.threads = co.threads;
+    const ktc::ChiTable table(pot, 1e-4 * *t_lo, 40 * *t_hi, to);
+
+    ktc::app::Table t;
+    t.meta = {{"potential", pot.spec()},
+              {"method", shear ? "homogeneous shear" : "equilibrium collision chain"},
+              {"particles", std::to_string(particles)},
+              {"seed", std::to_string(seed)},
+              {"chi_table_error_bound", ktc::format_value(table.error_bound())},
+              {"chi_table_exact_cells", ktc::format_value(table.exact_cell_fraction())}};
+    std::vector<std::vector<ktc::app::Cell>> out(rows.size());
+    std::vector<char> ok(rows.size(), 1);
+    std::atomic<int> done{0};
+    const bool progress = static_cast<double>(collisions) * static_cast<double>(rows.size()) >= 1e8;
+    ktc::parallel_for(rows.size(), co.threads, [&](std::size_t k) {
+      const auto [T, rate] = rows[k];
+      ktc::BirdOptions bo;
+      bo.particles = particles;
+      bo.collisions = collisions;
+      bo.equilibration = equilibration;
+      bo.blocks = blocks;
+      bo.seed = seed + k;
+      bo.mass = co.mass;
+      if (shear) {
+        ktc::ShearOptions so;
+        so.bird = bo;
+        so.step = step;
+        const ktc::BirdShear r = ktc::bird_shear(table, T, rate, so);
+        ok[k] = r.status == ktc::Status::ok;
+        out[k] = {T, rate, r.eta, r.eta_stderr, r.collisions, r.pxy_over_p, r.normal_stress, r.relaxation_collisions,
+                  r.block_relaxation_times, r.exact_chi, std::string(ktc::to_string(r.status))};
+      } else {
+        const ktc::BirdEquilibrium r = ktc::bird_equilibrium(table, T, bo);
+        ok[k] = r.status == ktc::Status::ok;
+        out[k] = {T, r.eta, r.eta_stderr, r.collisions, r.kappa, r.kappa_stderr, r.exact_chi,
+                  std::string(ktc::to_string(r.status))};
+      }
+      const int d = ++done;
+      if (progress) std::fprintf(stderr, "ktc-bird: row %d of %zu done (T = %g)\n", d, rows.size(), T);
+    });
+    if (shear)
+      t.columns = {"T", "rate", "eta", "eta_stderr", "collisions", "pxy_over_p", "normal_stress",
+                   "relaxation_collisions", "block_relaxation_times", "exact_chi", "status"};
+    else
+      t.columns = {"T", "eta", "eta_stderr", "collisions", "kappa", "kappa_stderr", "exact_chi", "status"};
+    t.rows = out;
+    ktc::app::print(t, fmt);
+    const bool all_ok = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+    if (!all_ok)
+      std::fprintf(stderr, "ktc-bird: warning: some rows are unreliable (see the status column)\n");
+    return all_ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+  });
+}

@@ -1,0 +1,392 @@
+#include <ktc/bird.hpp>
+#include <ktc/constants.hpp>
+
+#include "random.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ktc {
+
+namespace {
+
+/// A homogeneous population of N velocities, three components per particle (z = 0 in 2D), so a
+/// particle is one cache line at most.
+struct Gas {
+  int dim = 2;
+  std::size_t n = 0;
+  std::vector<double> v;  ///< [3i + k]
+  double vmax2 = 0;       ///< a bound on max |v|² (only grows between rescalings)
+
+  double* at(std::size_t i) { return &v[3 * i]; }
+  const double* at(std::size_t i) const { return &v[3 * i]; }
+  double speed2(std::size_t i) const {
+    const double* a = at(i);
+    return a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+  }
+  double kinetic2() const {  // Σ v²
+    double s = 0;
+    for (double x : v) s += x * x;
+    return s;
+  }
+  void scale(double f) {
+    for (double& x : v) x *= f;
+    vmax2 *= f * f;
+  }
+};
+
+/// Maxwellian velocities with zero total momentum and kinetic energy exactly (D/2) N kT.
+Gas make_gas(int dim, std::size_t n, double kT, double m, detail::Rng& rng) {
+  Gas g;
+  g.dim = dim;
+  g.n = n;
+  g.v.assign(3 * n, 0.0);
+  const double s = std::sqrt(kT / m);
+  double mean[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < dim; ++k) {
+      g.v[3 * i + static_cast<std::size_t>(k)] = s * rng.normal();
+      mean[k] += g.v[3 * i + static_cast<std::size_t>(k)];
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < dim; ++k) g.v[3 * i + static_cast<std::size_t>(k)] -= mean[k] / static_cast<double>(n);
+  g.scale(std::sqrt(dim * static_cast<double>(n) * kT / m / g.kinetic2()));
+  g.vmax2 = 0;
+  for (std::size_t i = 0; i < n; ++i) g.vmax2 = std::max(g.vmax2, g.speed2(i));
+  return g;
+}
+
+/// A uniformly random ordered pair i ≠ j from one 64-bit draw.
+inline void random_pair(detail::Rng& rng, std::uint64_t n, std::size_t& i, std::size_t& j) {
+  const std::uint64_t r = rng.next();
+  i = static_cast<std::size_t>(((r >> 32) * n) >> 32);
+  j = static_cast<std::size_t>(((r & 0xffffffffULL) * (n - 1)) >> 32);
+  if (j >= i) ++j;
+}
+
+/// One binary collision of i and j: impact parameter, χ from the table, rotation of the relative
+/// velocity; momentum and energy are conserved to rounding.
+struct Collider {
+  const ChiTable& table;
+  double h, mass;
+  int dim;
+  long exact = 0;
+  double max_energy_error = 0;
+
+  void operator()(Gas& g, std::size_t i, std::size_t j, detail::Rng& rng) {
+    double* a = g.at(i);
+    double* c = g.at(j);
+    const double gx = a[0] - c[0], gy = a[1] - c[1], gz = a[2] - c[2];
+    const double g2 = gx * gx + gy * gy + gz * gz;
+    const double E = 0.25 * mass * g2;
+    double nx, ny, nz = 0;
+    bool ex = false;
+    if (dim == 2) {
+      const std::uint64_t r = rng.next();
+      const double b = h * static_cast<double>(r >> 11) * 0x1.0p-53;
+      const double chi = table.chi(E, b, &ex);
+      const double co = std::cos(chi), si = (r & 1) ? std::sin(chi) : -std::sin(chi);
+      nx = co * gx - si * gy;
+      ny = si * gx + co * gy;
+    } else {
+      const double b = h * std::sqrt(rng.uniform());
+      const double eps = 2 * pi * rng.uniform();
+      const double chi = table.chi(E, b, &ex);
+      const double co = std::cos(chi), si = std::sin(chi), ce = std::cos(eps), se = std::sin(eps);
+      const double gm = std::sqrt(g2), gp = std::sqrt(gy * gy + gz * gz);
+      if (gp > 1e-12 * gm) {
+        nx = gx * co + si * se * gp;
+        ny = gy * co + si * (gm * ce * gz - gx * gy * se) / gp;
+        nz = gz * co - si * (gm * ce * gy + gx * gz * se) / gp;
+      } else {
+        nx = gx * co;
+        ny = gm * si * ce;
+        nz = gm * si * se;
+      }
+    }
+    if (ex) ++exact;
+    const double n2 = nx * nx + ny * ny + nz * nz;
+    if (g2 > 0) max_energy_error = std::max(max_energy_error, std::abs(n2 - g2) / g2);
+    const double cx = 0.5 * (a[0] + c[0]), cy = 0.5 * (a[1] + c[1]), cz = 0.5 * (a[2] + c[2]);
+    a[0] = cx + 0.5 * nx;
+    a[1] = cy + 0.5 * ny;
+    a[2] = cz + 0.5 * nz;
+    c[0] = cx - 0.5 * nx;
+    c[1] = cy - 0.5 * ny;
+    c[2] = cz - 0.5 * nz;
+    g.vmax2 = std::max(g.vmax2, std::max(g.speed2(i), g.speed2(j)));
+  }
+};
+
+/// Viscosity and heat-flux trial functions of one particle (dimensionless: m v v/kT and
+/// (m v²/2kT − (D+2)/2) v/(kT/m)^{1/2}); components averaged in the estimator.
+struct Moments {
+  double s[3];  ///< shear components
+  double q[3];  ///< heat-flux components
+};
+
+inline Moments moments(const Gas& g, std::size_t i, double beta_m, double root_beta_m) {
+  // beta_m = m/kT
+  const double* a = g.at(i);
+  const double x = a[0], y = a[1], z = a[2];
+  const double w = 0.5 * beta_m * (x * x + y * y + z * z) - 0.5 * (g.dim + 2);
+  Moments mo{};
+  if (g.dim == 2) {
+    mo.s[0] = beta_m * x * y;
+    mo.s[1] = 0.5 * beta_m * (x * x - y * y);
+  } else {
+    mo.s[0] = beta_m * x * y;
+    mo.s[1] = beta_m * x * z;
+    mo.s[2] = beta_m * y * z;
+  }
+  mo.q[0] = w * x * root_beta_m;
+  mo.q[1] = w * y * root_beta_m;
+  mo.q[2] = w * z * root_beta_m;
+  return mo;
+}
+
+struct BlockStats {
+  double mean = 0, stderr_ = 0;
+};
+
+/// Mean and standard error of equal fine blocks by the blocking method (Flyvbjerg & Petersen
+/// 1989): the standard error of the block means is computed as neighbouring blocks are merged,
+/// down to `min_blocks` blocks, and the largest value is kept (correlations longer than a fine
+/// block make the fine-level value too small).
+BlockStats block_stats(std::vector<double> v, int min_blocks) {
+  BlockStats s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  while (static_cast<int>(v.size()) >= min_blocks) {
+    const double n = static_cast<double>(v.size());
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.stderr_ = std::max(s.stderr_, std::sqrt(ss / (n - 1) / n));
+    if (v.size() % 2) break;
+    std::vector<double> w(v.size() / 2);
+    for (std::size_t k = 0; k < w.size(); ++k) w[k] = 0.5 * (v[2 * k] + v[2 * k + 1]);
+    v.swap(w);
+  }
+  return s;
+}
+
+/// Fine blocks: min_blocks · 2^k, at most 64 min_blocks, each of at least one item.
+long fine_blocks(long items, int min_blocks) {
+  long f = min_blocks;
+  while (f * 2 <= 64L * min_blocks && f * 2 <= items) f *= 2;
+  return f;
+}
+
+void validate(const char* fn, double T, const BirdOptions& o) {
+  require_positive(fn, "T", T);
+  require_positive(fn, "opt.mass", o.mass);
+  require_positive(fn, "opt.boltzmann", o.boltzmann);
+  if (o.particles < 2) throw InvalidArgument(fn, "opt.particles", format_value(static_cast<double>(o.particles)), "must be ≥ 2");
+  if (o.particles > (1L << 31)) throw InvalidArgument(fn, "opt.particles", format_value(static_cast<double>(o.particles)), "must be < 2^31");
+  if (o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 2");
+  if (o.collisions < o.blocks)
+    throw InvalidArgument(fn, "opt.collisions", format_value(static_cast<double>(o.collisions)), "must be ≥ blocks");
+}
+
+}  // namespace
+
+double bird_collision_rate(int dim, double range, double T, double mass, double boltzmann) {
+  static const char* fn = "bird_collision_rate";
+  require_positive(fn, "range", range);
+  require_positive(fn, "T", T);
+  require_positive(fn, "mass", mass);
+  require_positive(fn, "boltzmann", boltzmann);
+  const double kT = boltzmann * T;
+  if (dim == 2) return 2 * range * std::sqrt(pi * kT / mass);
+  if (dim == 3) return pi * range * range * 4 * std::sqrt(kT / (pi * mass));
+  throw InvalidArgument(fn, "dim", format_value(dim), "must be 2 or 3");
+}
+
+BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOptions& opt) {
+  static const char* fn = "bird_equilibrium";
+  validate(fn, T, opt);
+  const Potential& p = table.potential();
+  const int dim = p.dim();
+  const double kT = opt.boltzmann * T, m = opt.mass, h = table.b_max();
+  detail::Rng rng(opt.seed);
+  const auto N = static_cast<std::size_t>(opt.particles);
+  Gas gas = make_gas(dim, N, kT, m, rng);
+  Collider collide{table, h, m, dim};
+  const double beta_m = m / kT, root_beta_m = std::sqrt(beta_m);
+  const int ns = dim == 2 ? 2 : 3;
+
+  BirdEquilibrium out;
+  out.T = T;
+  const long equil = opt.equilibration >= 0 ? opt.equilibration : 10 * opt.particles;
+  const long nfine = fine_blocks(opt.collisions, opt.blocks);
+  const long per_block = opt.collisions / nfine;
+  std::vector<double> d2(static_cast<std::size_t>(nfine)), dq2(d2.size());
+  long accepted = 0, candidates = 0;
+  const long total = equil + per_block * nfine;
+  double sum_s = 0, sum_q = 0;
+  while (accepted < total) {
+    std::size_t i, j;
+    random_pair(rng, N, i, j);
+    ++candidates;
+    const double* vi = gas.at(i);
+    const double* vj = gas.at(j);
+    const double gx = vi[0] - vj[0], gy = vi[1] - vj[1], gz = vi[2] - vj[2];
+    const double g2 = gx * gx + gy * gy + gz * gz;
+    const double u = rng.uniform();
+    if (u * u * 4 * gas.vmax2 >= g2) continue;  // accept with probability g / (2 max|v|)
+    const bool counted = accepted >= equil;
+    Moments a{}, b{};
+    if (counted) {
+      a = moments(gas, i, beta_m, root_beta_m);
+      b = moments(gas, j, beta_m, root_beta_m);
+    }
+    collide(gas, i, j, rng);
+    if (counted) {
+      const Moments a2 = moments(gas, i, beta_m, root_beta_m), b2 = moments(gas, j, beta_m, root_beta_m);
+      double s = 0, q = 0;
+      for (int k = 0; k < ns; ++k) {
+        const double d = 0.5 * (a.s[k] + b.s[k] - a2.s[k] - b2.s[k]);
+        s += d * d;
+      }
+      for (int k = 0; k < dim; ++k) {
+        const double d = 0.5 * (a.q[k] + b.q[k] - a2.q[k] - b2.q[k]);
+        q += d * d;
+      }
+      sum_s += s / ns;
+      sum_q += q / dim;
+      const long c = accepted - equil + 1;
+      if (c % per_block == 0) {
+        const auto blk = static_cast<std::size_t>(c / per_block - 1);
+        d2[blk] = sum_s / static_cast<double>(per_block);
+        dq2[blk] = sum_q / static_cast<double>(per_block);
+        sum_s = sum_q = 0;
+      }
+    }
+    ++accepted;
+  }
+  const BlockStats s = block_stats(d2, opt.blocks), q = block_stats(dq2, opt.blocks);
+  out.delta2 = s.mean;
+  out.delta2_stderr = s.stderr_;
+  out.delta_q2 = q.mean;
+  out.delta_q2_stderr = q.stderr_;
+  out.collision_rate = bird_collision_rate(dim, h, T, m, opt.boltzmann);
+  out.eta = kT / (out.collision_rate * s.mean);
+  out.eta_stderr = out.eta * s.stderr_ / s.mean;
+  const double c2 = 0.25 * (dim + 2) * (dim + 2);
+  out.kappa = opt.boltzmann * (kT / m) * c2 / (out.collision_rate * q.mean);
+  out.kappa_stderr = out.kappa * q.stderr_ / q.mean;
+  out.collisions = per_block * nfine;
+  out.candidates = candidates;
+  out.exact_chi = collide.exact;
+  out.max_energy_error = collide.max_energy_error;
+  if (!std::isfinite(out.eta) || !std::isfinite(out.kappa)) out.status = Status::degenerate;
+  return out;
+}
+
+BirdShear bird_shear(const ChiTable& table, double T, double rate, const ShearOptions& sopt) {
+  static const char* fn = "bird_shear";
+  const BirdOptions& opt = sopt.bird;
+  validate(fn, T, opt);
+  require_positive(fn, "rate", rate);
+  require_positive(fn, "opt.step", sopt.step);
+  const Potential& p = table.potential();
+  const int dim = p.dim();
+  const double kT = opt.boltzmann * T, m = opt.mass, h = table.b_max();
+  const auto N = static_cast<std::size_t>(opt.particles);
+
+  // Units: number density n = 1 of collision partners, so Γ₁ = σ_tot⟨g⟩ and time is in 1/Γ₁.
+  const double sigma_g = bird_collision_rate(dim, h, T, m, opt.boltzmann);  // n σ_tot ⟨g⟩
+  const double sigma_tot = dim == 2 ? 2 * h : pi * h * h;
+  const double gamma1 = sigma_g, dt = sopt.step / gamma1, edot = 0.5 * rate * gamma1;
+
+  // The stress relaxation time, from a short equilibrium chain: N/(2⟨δ²⟩) collisions.
+  BirdOptions probe = opt;
+  probe.collisions = std::max<long>(50000, 20L * opt.blocks);
+  probe.equilibration = 0;
+  probe.seed = opt.seed ^ 0x5bd1e995ULL;
+  probe.particles = std::min<long>(opt.particles, 2000);
+  const BirdEquilibrium eq = bird_equilibrium(table, T, probe);
+  BirdShear out;
+  out.T = T;
+  out.rate = rate;
+  out.relaxation_collisions = static_cast<double>(opt.particles) / (2 * eq.delta2);
+
+  detail::Rng rng(opt.seed);
+  Gas gas = make_gas(dim, N, kT, m, rng);
+  Collider collide{table, h, m, dim};
+  std::vector<double> t_last(N, 0.0);
+  const double beta_m = m / kT, target2 = dim * static_cast<double>(N) * kT / m;
+  auto advance = [&](std::size_t i, double t) {  // dv_x/dt = −ε̇ v_y, exactly
+    double* a = gas.at(i);
+    a[0] -= edot * (t - t_last[i]) * a[1];
+    t_last[i] = t;
+  };
+
+  const double per_step = 0.5 * static_cast<double>(opt.particles) * sopt.step;  // expected collisions
+  const long equil = opt.equilibration >= 0 ? opt.equilibration : static_cast<long>(10 * out.relaxation_collisions);
+  const long equil_steps = static_cast<long>(std::ceil(static_cast<double>(equil) / per_step));
+  const long prod_steps = std::max<long>(opt.blocks, static_cast<long>(std::ceil(static_cast<double>(opt.collisions) / per_step)));
+  const long nfine = fine_blocks(prod_steps, opt.blocks);
+  const long steps_per_block = std::max<long>(1, prod_steps / nfine);
+  const long total_steps = equil_steps + steps_per_block * nfine;
+  std::vector<double> pxy(static_cast<std::size_t>(nfine), 0.0), nxy(pxy.size(), 0.0);
+  double carry = 0, t0 = 0;
+  long accepted = 0, candidates = 0, misses = 0;
+  for (long step = 0; step < total_steps; ++step) {
+    const double gmax = 2 * std::sqrt(gas.vmax2) * (1 + edot * dt) * 1.05;
+    const double want = static_cast<double>(opt.particles) * sigma_tot * gmax * dt / 2 + carry;
+    const long M = static_cast<long>(want);
+    carry = want - static_cast<double>(M);
+    for (long k = 0; k < M; ++k) {
+      const double t = t0 + dt * (static_cast<double>(k) + 0.5) / static_cast<double>(M);
+      std::size_t i, j;
+      random_pair(rng, N, i, j);
+      ++candidates;
+      advance(i, t);
+      advance(j, t);
+      const double* a = gas.at(i);
+      const double* c = gas.at(j);
+      const double gx = a[0] - c[0], gy = a[1] - c[1], gz = a[2] - c[2];
+      const double g2 = gx * gx + gy * gy + gz * gz;
+      if (g2 > gmax * gmax) ++misses;
+      const double u = rng.uniform() * gmax;
+      if (u * u >= g2) continue;
+      collide(gas, i, j, rng);
+      if (step >= equil_steps) ++accepted;
+    }
+    t0 += dt;
+    for (std::size_t i = 0; i < N; ++i) advance(i, t0);
+    gas.scale(std::sqrt(target2 / gas.kinetic2()));
+    gas.vmax2 = 0;
+    for (std::size_t i = 0; i < N; ++i) gas.vmax2 = std::max(gas.vmax2, gas.speed2(i));
+    if (step >= equil_steps) {
+      double sxy = 0, sn = 0;
+      for (std::size_t i = 0; i < N; ++i) {
+        const double* a = gas.at(i);
+        sxy += a[0] * a[1];
+        sn += a[0] * a[0] - a[1] * a[1];
+      }
+      const auto blk = static_cast<std::size_t>((step - equil_steps) / steps_per_block);
+      pxy[blk] += beta_m * sxy / static_cast<double>(N) / static_cast<double>(steps_per_block);
+      nxy[blk] += beta_m * sn / static_cast<double>(N) / static_cast<double>(steps_per_block);
+    }
+  }
+  const BlockStats s = block_stats(pxy, opt.blocks), q = block_stats(nxy, opt.blocks);
+  out.pxy_over_p = s.mean;
+  out.normal_stress = q.mean;
+  out.eta = -kT * s.mean / edot;  // n = 1
+  out.eta_stderr = kT * s.stderr_ / edot;
+  out.collisions = accepted;
+  out.candidates = candidates;
+  out.steps = total_steps;
+  out.exact_chi = collide.exact;
+  // The coarsest blocks the error analysis uses, in relaxation times.
+  out.block_relaxation_times =
+      static_cast<double>(steps_per_block * nfine / opt.blocks) * per_step / out.relaxation_collisions;
+  if (out.block_relaxation_times < 2 || misses > 0) out.status = Status::max_iterations;
+  if (!std::isfinite(out.eta)) out.status = Status::degenerate;
+  return out;
+}
+
+}  // namespace ktc

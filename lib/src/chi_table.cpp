@@ -1,0 +1,178 @@
+#include <ktc/chi_table.hpp>
+#include <ktc/constants.hpp>
+#include <ktc/parallel.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ktc {
+
+namespace {
+
+/// Lagrange weights of the 4 equally spaced nodes 0, 1, 2, 3 at position u.
+inline void lagrange4(double u, double w[4]) {
+  const double a = u, b = u - 1, c = u - 2, d = u - 3;
+  w[0] = -b * c * d / 6;
+  w[1] = a * c * d / 2;
+  w[2] = -a * b * d / 2;
+  w[3] = a * b * c / 6;
+}
+
+constexpr double gap = 1e-6;  // relative half-width of the exact band around φ(0)
+
+}  // namespace
+
+// Energy variables: below φ(0) x = ln(E/(φ(0) − E)) (ln E when cold, −ln(φ(0) − E) at the barrier
+// top); above, x = ln(E − φ(0)); without a soft core in range, x = ln E. b = b_max s², s uniform.
+double ChiTable::x_of(int side, double E) const {
+  if (side < 0) return std::log(E / (phi0_ - E));
+  if (side > 0) return std::log(E - phi0_);
+  return std::log(E);
+}
+
+double ChiTable::b_of(double s) const {
+  const double c = std::sin(0.5 * pi * s);
+  return b_max_ * c * c;
+}
+
+double ChiTable::s_of(double b) const { return std::asin(std::sqrt(b / b_max_)) * (2 / pi); }
+
+double ChiTable::e_of(int side, double x) const {
+  if (side < 0) return phi0_ / (1 + std::exp(-x));
+  if (side > 0) return phi0_ + std::exp(x);
+  return std::exp(x);
+}
+
+ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTableOptions& opt)
+    : p_(p), opt_(opt), e_min_(E_min), e_max_(E_max) {
+  static const char* fn = "ChiTable";
+  require_positive(fn, "E_min", E_min);
+  require_positive(fn, "E_max", E_max);
+  if (!(E_max > E_min)) throw InvalidArgument(fn, "E_max", format_value(E_max), "must exceed E_min");
+  if (!std::isfinite(p.range()))
+    throw InvalidArgument(fn, "potential", p.spec(), "needs a finite range (impact parameters uniform over it)");
+  if (opt.energy_nodes < 16) throw InvalidArgument(fn, "opt.energy_nodes", format_value(opt.energy_nodes), "must be ≥ 16");
+  if (opt.b_nodes < 8) throw InvalidArgument(fn, "opt.b_nodes", format_value(opt.b_nodes), "must be ≥ 8");
+  require_positive(fn, "opt.tol", opt.tol);
+  b_max_ = p.range();
+  phi0_ = p.phi0();
+  if (std::holds_alternative<HardSphere>(p.variant())) {
+    closed_form_ = true;
+    return;
+  }
+  nb_ = opt.b_nodes;
+  db_ = 1.0 / (nb_ - 1);
+  const bool split = std::isfinite(phi0_) && p.core() == 0 && E_min < phi0_ * (1 - gap) && E_max > phi0_ * (1 + gap);
+  auto setup = [&](Grid& g, int side, double a, double b, int n) {
+    g.side = side;
+    g.nx = std::max(8, n);
+    g.x0 = a;
+    g.dx = (b - a) / (g.nx - 1);
+    g.v.assign(static_cast<std::size_t>(g.nx * nb_), 0.0);
+    g.exact.assign(static_cast<std::size_t>((g.nx - 1) * (nb_ - 1)), 0);
+  };
+  if (split) {
+    gap_lo_ = phi0_ * (1 - gap);
+    gap_hi_ = phi0_ * (1 + gap);
+    const double a0 = x_of(-1, E_min), a1 = x_of(-1, gap_lo_), b0 = x_of(1, gap_hi_), b1 = x_of(1, E_max);
+    const int n_lo = static_cast<int>(std::lround(opt.energy_nodes * (a1 - a0) / (a1 - a0 + b1 - b0)));
+    setup(lo_, -1, a0, a1, n_lo);
+    setup(hi_, 1, b0, b1, opt.energy_nodes - n_lo);
+  } else {
+    gap_lo_ = gap_hi_ = 0;
+    setup(hi_, 0, std::log(E_min), std::log(E_max), opt.energy_nodes);
+  }
+  long evals = 0;
+  std::vector<long> row_evals;
+  for (Grid* g : {&lo_, &hi_}) {
+    if (g->nx == 0) continue;
+    row_evals.assign(static_cast<std::size_t>(g->nx), 0);
+    parallel_for(static_cast<std::size_t>(g->nx), opt.threads, [&](std::size_t i) {
+      const double E = e_of(g->side, g->x0 + g->dx * static_cast<double>(i));
+      for (int j = 0; j < nb_; ++j) {
+        const double s = db_ * j;
+        g->v[i * static_cast<std::size_t>(nb_) + static_cast<std::size_t>(j)] = exact_chi(E, b_of(s));
+        ++row_evals[i];
+      }
+    });
+    for (long r : row_evals) evals += r;
+  }
+  // Centre checks: mark the cells the stencil does not serve to tol.
+  double worst = 0;
+  long marked = 0, cells = 0;
+  for (Grid* g : {&lo_, &hi_}) {
+    if (g->nx == 0) continue;
+    const std::size_t ncx = static_cast<std::size_t>(g->nx - 1), ncb = static_cast<std::size_t>(nb_ - 1);
+    std::vector<double> row_worst(ncx, 0.0);
+    std::vector<long> row_marked(ncx, 0);
+    parallel_for(ncx, opt.threads, [&](std::size_t i) {
+      const double x = g->x0 + g->dx * (static_cast<double>(i) + 0.5);
+      const double E = e_of(g->side, x);
+      for (std::size_t j = 0; j < ncb; ++j) {
+        const double s = db_ * (static_cast<double>(j) + 0.5);
+        const double err = std::abs(interpolate(*g, x, s) - exact_chi(E, b_of(s)));
+        if (!(err <= opt.tol)) {
+          g->exact[i * ncb + j] = 1;
+          ++row_marked[i];
+        } else {
+          row_worst[i] = std::max(row_worst[i], err);
+        }
+      }
+    });
+    for (std::size_t i = 0; i < ncx; ++i) {
+      worst = std::max(worst, row_worst[i]);
+      marked += row_marked[i];
+    }
+    cells += static_cast<long>(ncx * ncb);
+    evals += static_cast<long>(ncx * ncb);
+  }
+  bound_ = 4 * worst;
+  exact_fraction_ = cells > 0 ? static_cast<double>(marked) / static_cast<double>(cells) : 0.0;
+  build_evaluations_ = evals;
+}
+
+double ChiTable::exact_chi(double E, double b) const {
+  if (closed_form_) {
+    const double s = p_.range();
+    return b < s ? 2 * std::acos(b / s) : 0.0;
+  }
+  if (b >= b_max_) return 0.0;
+  return deflection(p_, E, b, opt_.exact).chi;
+}
+
+double ChiTable::interpolate(const Grid& g, double x, double s) const {
+  const double fx = (x - g.x0) / g.dx, fb = s / db_;
+  const int ix = std::clamp(static_cast<int>(fx) - 1, 0, g.nx - 4);
+  const int jb = std::clamp(static_cast<int>(fb) - 1, 0, nb_ - 4);
+  double wx[4], wb[4];
+  lagrange4(fx - ix, wx);
+  lagrange4(fb - jb, wb);
+  double sum = 0;
+  for (int a = 0; a < 4; ++a) {
+    const double* row = &g.v[static_cast<std::size_t>((ix + a) * nb_ + jb)];
+    sum += wx[a] * (wb[0] * row[0] + wb[1] * row[1] + wb[2] * row[2] + wb[3] * row[3]);
+  }
+  return sum;
+}
+
+double ChiTable::chi(double E, double b, bool* exact) const {
+  b = std::abs(b);
+  if (closed_form_) return exact_chi(E, b);
+  if (b >= b_max_) return 0.0;
+  if (!(E >= e_min_ && E <= e_max_) || (E > gap_lo_ && E < gap_hi_)) {
+    if (exact) *exact = true;
+    return exact_chi(E, b);
+  }
+  const Grid& g = E <= gap_lo_ && lo_.nx > 0 ? lo_ : hi_;
+  const double x = x_of(g.side, E), s = s_of(b);
+  const double fx = (x - g.x0) / g.dx, fb = s / db_;
+  const int i = std::clamp(static_cast<int>(fx), 0, g.nx - 2), j = std::clamp(static_cast<int>(fb), 0, nb_ - 2);
+  if (g.exact[static_cast<std::size_t>(i * (nb_ - 1) + j)]) {
+    if (exact) *exact = true;
+    return exact_chi(E, b);
+  }
+  return interpolate(g, x, s);
+}
+
+}  // namespace ktc
