@@ -15,6 +15,7 @@ add_executable(ktc_tests
   test_virial.cpp
   test_scaling.cpp
   test_sonine.cpp
+  test_bird.cpp
 )
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2)
 target_compile_definitions(ktc_tests PRIVATE KTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -23,7 +24,7 @@ catch_discover_tests(ktc_tests)
 
 # Each public header compiles on its own: one translation unit per header.
 set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering cross_section collision
-    chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport)
+    chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport chi_table bird)
 set(_header_tus)
 foreach(h IN LISTS KTC_PUBLIC_HEADERS)
   set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_${h}.cpp)
@@ -85,6 +86,18 @@ if(KTC_BUILD_APPS)
   ktc_app_test(app_viscosity_bad_order_text 2 ${V} --order two)
   ktc_app_test(app_viscosity_bad_max_order 2 ${V} --order converged --max-order 0)
   ktc_app_test(app_viscosity_bad_order_tol 2 ${V} --order converged --order-tol -1)
+  set(B $<TARGET_FILE:ktc-bird>)
+  ktc_app_test(app_bird_equilibrium 0 ${B} equilibrium --T 1 --N 2000 --collisions 20000)
+  ktc_app_test(app_bird_equilibrium_csv 0 ${B} equilibrium --T 0.1,1 --N 2000 --collisions 20000 --format csv --threads 2)
+  ktc_app_test(app_bird_equilibrium_3d 0 ${B} equilibrium --potential lucy:dim=3 --T 1 --N 2000 --collisions 20000)
+  ktc_app_test(app_bird_shear 0 ${B} shear --T 1 --rate 0.05 --N 500 --collisions 200000 --format json)
+  ktc_app_test(app_bird_no_subcommand 2 ${B})
+  ktc_app_test(app_bird_bad_T 2 ${B} equilibrium --T -1)
+  ktc_app_test(app_bird_bad_N 2 ${B} equilibrium --N 1)
+  ktc_app_test(app_bird_bad_rate 2 ${B} shear --T 1 --rate 0)
+  ktc_app_test(app_bird_rate_needed 2 ${B} shear --T 2)
+  ktc_app_test(app_bird_infinite_range 2 ${B} equilibrium --potential lennard-jones --T 1)
+  ktc_app_test(app_bird_bad_blocks 2 ${B} equilibrium --blocks 1)
   set(VI $<TARGET_FILE:ktc-virial>)
   ktc_app_test(app_virial_default 0 ${VI})
   ktc_app_test(app_virial_rho 0 ${VI} --rho 1,4,7,10 --format csv)

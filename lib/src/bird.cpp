@@ -212,6 +212,7 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
   detail::Rng rng(opt.seed);
   const auto N = static_cast<std::size_t>(opt.particles);
   Gas gas = make_gas(dim, N, kT, m, rng);
+  const double e_start = gas.kinetic2();
   Collider collide{table, h, m, dim};
   const double beta_m = m / kT, root_beta_m = std::sqrt(beta_m);
   const int ns = dim == 2 ? 2 : 3;
@@ -280,6 +281,14 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
   out.candidates = candidates;
   out.exact_chi = collide.exact;
   out.max_energy_error = collide.max_energy_error;
+  out.energy_drift = gas.kinetic2() / e_start - 1;
+  double px = 0, py = 0, pz = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    px += gas.v[3 * i];
+    py += gas.v[3 * i + 1];
+    pz += gas.v[3 * i + 2];
+  }
+  out.momentum_drift = std::sqrt(px * px + py * py + pz * pz) / (static_cast<double>(N) * std::sqrt(kT / m));
   if (!std::isfinite(out.eta) || !std::isfinite(out.kappa)) out.status = Status::degenerate;
   return out;
 }
@@ -349,9 +358,9 @@ BirdShear bird_shear(const ChiTable& table, double T, double rate, const ShearOp
       const double* c = gas.at(j);
       const double gx = a[0] - c[0], gy = a[1] - c[1], gz = a[2] - c[2];
       const double g2 = gx * gx + gy * gy + gz * gz;
-      if (g2 > gmax * gmax) ++misses;
       const double u = rng.uniform() * gmax;
-      if (u * u >= g2) continue;
+      if (g2 > gmax * gmax) ++misses;  // accepted (probability capped at 1): a tiny bias, counted
+      else if (u * u >= g2) continue;
       collide(gas, i, j, rng);
       if (step >= equil_steps) ++accepted;
     }
@@ -384,7 +393,9 @@ BirdShear bird_shear(const ChiTable& table, double T, double rate, const ShearOp
   // The coarsest blocks the error analysis uses, in relaxation times.
   out.block_relaxation_times =
       static_cast<double>(steps_per_block * nfine / opt.blocks) * per_step / out.relaxation_collisions;
-  if (out.block_relaxation_times < 2 || misses > 0) out.status = Status::max_iterations;
+  out.majorant_misses = misses;
+  if (out.block_relaxation_times < 2 || static_cast<double>(misses) > 1e-6 * static_cast<double>(candidates))
+    out.status = Status::max_iterations;
   if (!std::isfinite(out.eta)) out.status = Status::degenerate;
   return out;
 }

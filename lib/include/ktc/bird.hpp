@@ -64,6 +64,8 @@ struct BirdEquilibrium {
   long collisions = 0, candidates = 0;      ///< accepted collisions counted; pairs examined
   long exact_chi = 0;                       ///< collisions whose χ was computed exactly
   double max_energy_error = 0;              ///< largest |ΔE|/E of a collision (rounding)
+  double energy_drift = 0;                  ///< (E_kin,end − E_kin,start)/E_kin,start of the population
+  double momentum_drift = 0;                ///< |Σ m v|/(N (m kT)^{1/2}) at the end (it starts at 0)
   Status status = Status::ok;
 };
 
@@ -82,9 +84,11 @@ struct BirdShear {
   double pxy_over_p = 0;        ///< ψ̄ = P_xy/P (mean)
   double normal_stress = 0;     ///< (P_xx − P_yy)/P (mean), a second-order effect
   long collisions = 0, candidates = 0, steps = 0, exact_chi = 0;
+  long majorant_misses = 0;          ///< candidate pairs with g above the step's majorant (accepted)
   double relaxation_collisions = 0;  ///< collisions per stress relaxation time N/(2⟨δ²⟩)
   double block_relaxation_times = 0; ///< block length in relaxation times
   Status status = Status::ok;        ///< max_iterations if blocks are shorter than 2 relaxation times
+                                     ///< or more than 1e-6 of the candidates missed the majorant
 };
 
 /// Homogeneous shear at temperature T and rate 2ε̇/Γ₁ = `rate` > 0. Throws InvalidArgument for
