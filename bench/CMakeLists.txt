@@ -13,3 +13,7 @@ ktc_set_warnings(ktc-bench-virial)
 add_executable(ktc-bench-sonine bench_sonine.cpp)
 target_link_libraries(ktc-bench-sonine PRIVATE ktc::ktc benchmark::benchmark)
 ktc_set_warnings(ktc-bench-sonine)
+
+add_executable(ktc-bench-bird bench_bird.cpp)
+target_link_libraries(ktc-bench-bird PRIVATE ktc::ktc benchmark::benchmark)
+ktc_set_warnings(ktc-bench-bird)

@@ -243,6 +243,12 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
       b = moments(gas, j, beta_m, root_beta_m);
     }
     collide(gas, i, j, rng);
+    // The majorant only grows with each collision; recomputing the true maximum every N
+    // collisions keeps it tight (and still a bound at every moment).
+    if ((accepted + 1) % opt.particles == 0) {
+      gas.vmax2 = 0;
+      for (std::size_t k = 0; k < N; ++k) gas.vmax2 = std::max(gas.vmax2, gas.speed2(k));
+    }
     if (counted) {
       const Moments a2 = moments(gas, i, beta_m, root_beta_m), b2 = moments(gas, j, beta_m, root_beta_m);
       double s = 0, q = 0;

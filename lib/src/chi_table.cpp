@@ -1,5 +1,4 @@
 #include <ktc/chi_table.hpp>
-#include <ktc/constants.hpp>
 #include <ktc/parallel.hpp>
 
 #include <algorithm>
@@ -31,12 +30,21 @@ double ChiTable::x_of(int side, double E) const {
   return std::log(E);
 }
 
-double ChiTable::b_of(double s) const {
-  const double c = std::sin(0.5 * pi * s);
-  return b_max_ * c * c;
+// b-variable: s = S(β) = (√β + 1 − √(1 − β))/2, β = b/b_max — two square roots, ∝ √β at b → 0 and
+// 1 − s ∝ √(1 − β) at b → b_max. Nodes come from the inverse, by bisection, once.
+double ChiTable::s_of(double b) const {
+  const double beta = std::min(1.0, b / b_max_);
+  return 0.5 * (std::sqrt(beta) + 1 - std::sqrt(1 - beta));
 }
 
-double ChiTable::s_of(double b) const { return std::asin(std::sqrt(b / b_max_)) * (2 / pi); }
+double ChiTable::b_of(double s) const {
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 80; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (s_of(mid * b_max_) < s ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi) * b_max_;
+}
 
 double ChiTable::e_of(int side, double x) const {
   if (side < 0) return phi0_ / (1 + std::exp(-x));
@@ -83,6 +91,9 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
     gap_lo_ = gap_hi_ = 0;
     setup(hi_, 0, std::log(E_min), std::log(E_max), opt.energy_nodes);
   }
+  std::vector<double> b_node(static_cast<std::size_t>(nb_)), b_mid(static_cast<std::size_t>(nb_ - 1));
+  for (int j = 0; j < nb_; ++j) b_node[static_cast<std::size_t>(j)] = j == 0 ? 0.0 : j == nb_ - 1 ? b_max_ : b_of(db_ * j);
+  for (int j = 0; j + 1 < nb_; ++j) b_mid[static_cast<std::size_t>(j)] = b_of(db_ * (j + 0.5));
   long evals = 0;
   std::vector<long> row_evals;
   for (Grid* g : {&lo_, &hi_}) {
@@ -91,8 +102,7 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
     parallel_for(static_cast<std::size_t>(g->nx), opt.threads, [&](std::size_t i) {
       const double E = e_of(g->side, g->x0 + g->dx * static_cast<double>(i));
       for (int j = 0; j < nb_; ++j) {
-        const double s = db_ * j;
-        g->v[i * static_cast<std::size_t>(nb_) + static_cast<std::size_t>(j)] = exact_chi(E, b_of(s));
+        g->v[i * static_cast<std::size_t>(nb_) + static_cast<std::size_t>(j)] = exact_chi(E, b_node[static_cast<std::size_t>(j)]);
         ++row_evals[i];
       }
     });
@@ -111,7 +121,7 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
       const double E = e_of(g->side, x);
       for (std::size_t j = 0; j < ncb; ++j) {
         const double s = db_ * (static_cast<double>(j) + 0.5);
-        const double err = std::abs(interpolate(*g, x, s) - exact_chi(E, b_of(s)));
+        const double err = std::abs(interpolate(*g, x, s) - exact_chi(E, b_mid[j]));
         if (!(err <= opt.tol)) {
           g->exact[i * ncb + j] = 1;
           ++row_marked[i];

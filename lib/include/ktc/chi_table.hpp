@@ -4,9 +4,10 @@
 /// bound, and the exact χ (ktc/scattering.hpp) as the fallback wherever the table is not good
 /// enough or not defined.
 ///
-/// Representation. b = b_max sin²(πs/2) (b_max the potential's range) with s on a uniform grid
-/// (nodes gather at b → 0, where χ turns fast near E = φ(0), and at b → b_max, where the soft wall
-/// of a cold collision sits: its width (E/A)^{1/3} for φ ≈ A(1 − r)³ maps to ∝ (E/A)^{1/6} in s); E on a uniform grid in ln E, or, for a soft
+/// Representation. s = (√β + 1 − √(1 − β))/2, β = b/b_max (b_max the potential's range), on a
+/// uniform grid: s ∝ √β at b → 0, where χ turns fast near E = φ(0), and 1 − s ∝ √(1 − β) at
+/// b → b_max, where the soft wall of a cold collision sits (its width (E/A)^{1/3} for
+/// φ ≈ A(1 − r)³ becomes ∝ (E/A)^{1/6} in s); two square roots per look-up; E on a uniform grid in ln E, or, for a soft
 /// core with φ(0) inside [E_min, E_max], in x = ln(E/(φ(0) − E)) below φ(0) and ln(E − φ(0))
 /// above (logarithmic toward the barrier top from both sides; the grids stop at φ(0)(1 ∓ 1e-6), so
 /// no stencil straddles the head-on transition). χ is interpolated by a local 4×4-point (bicubic
@@ -31,7 +32,7 @@ namespace ktc {
 
 struct ChiTableOptions {
   int energy_nodes = 1024;  ///< nodes in the energy variable (shared between the two sides of φ(0))
-  int b_nodes = 512;        ///< nodes in s, b = b_max sin²(πs/2)
+  int b_nodes = 512;        ///< nodes in s (see above)
   double tol = 1e-6;       ///< cells whose centre error exceeds this use the exact χ
   ScatteringOptions exact{1e-12, 200};  ///< options of the exact χ (nodes, checks and fallback)
   int threads = 1;         ///< workers for the build (the table does not depend on their number)
