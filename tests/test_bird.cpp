@@ -59,7 +59,7 @@ TEST_CASE("chi table: exact outside its range, closed form for hard disks, bad i
     bool exact = false;
     const double c = t.chi(E, 0.3, &exact);
     CHECK(exact);
-    CHECK(c == deflection(lucy, E, 0.3, {1e-12, 200}).chi);
+    CHECK(c == deflection(lucy, E, 0.3, {1e-10, 200}).chi);
   }
   CHECK(t.chi(1.0, 1.5) == 0);
   CHECK(t.chi(1.0, -0.3) == t.chi(1.0, 0.3));

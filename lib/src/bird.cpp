@@ -225,6 +225,8 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
   std::vector<double> d2(static_cast<std::size_t>(nfine)), dq2(d2.size());
   long accepted = 0, candidates = 0;
   const long total = equil + per_block * nfine;
+  long refresh = opt.particles, in_block = per_block;  // countdowns (no division in the loop)
+  std::size_t blk = 0;
   double sum_s = 0, sum_q = 0;
   while (accepted < total) {
     std::size_t i, j;
@@ -245,7 +247,8 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
     collide(gas, i, j, rng);
     // The majorant only grows with each collision; recomputing the true maximum every N
     // collisions keeps it tight (and still a bound at every moment).
-    if ((accepted + 1) % opt.particles == 0) {
+    if (--refresh == 0) {
+      refresh = opt.particles;
       gas.vmax2 = 0;
       for (std::size_t k = 0; k < N; ++k) gas.vmax2 = std::max(gas.vmax2, gas.speed2(k));
     }
@@ -262,11 +265,11 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
       }
       sum_s += s / ns;
       sum_q += q / dim;
-      const long c = accepted - equil + 1;
-      if (c % per_block == 0) {
-        const auto blk = static_cast<std::size_t>(c / per_block - 1);
+      if (--in_block == 0) {
+        in_block = per_block;
         d2[blk] = sum_s / static_cast<double>(per_block);
         dq2[blk] = sum_q / static_cast<double>(per_block);
+        ++blk;
         sum_s = sum_q = 0;
       }
     }

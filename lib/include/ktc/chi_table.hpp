@@ -34,7 +34,7 @@ struct ChiTableOptions {
   int energy_nodes = 1024;  ///< nodes in the energy variable (shared between the two sides of φ(0))
   int b_nodes = 512;        ///< nodes in s (see above)
   double tol = 1e-6;       ///< cells whose centre error exceeds this use the exact χ
-  ScatteringOptions exact{1e-12, 200};  ///< options of the exact χ (nodes, checks and fallback)
+  ScatteringOptions exact{1e-10, 200};  ///< options of the exact χ (nodes, checks and fallback)
   int threads = 1;         ///< workers for the build (the table does not depend on their number)
 };
 
