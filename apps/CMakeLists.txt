@@ -24,3 +24,8 @@ add_executable(ktc-bird ktc_bird.cpp)
 target_link_libraries(ktc-bird PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-bird)
 install(TARGETS ktc-bird RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(ktc-eos ktc_eos.cpp)
+target_link_libraries(ktc-eos PRIVATE ktc_app_support)
+ktc_set_warnings(ktc-eos)
+install(TARGETS ktc-eos RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,6 +11,7 @@ add_library(ktc
   src/sonine_transport.cpp
   src/chi_table.cpp
   src/bird.cpp
+  src/md.cpp
   src/viscosity_fit.cpp
   src/virial.cpp
   src/scaling.cpp

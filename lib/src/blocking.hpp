@@ -1,0 +1,40 @@
+#pragma once
+// Mean and standard error of a time series of equal blocks by the blocking method (Flyvbjerg &
+// Petersen 1989): the standard error of the block means is computed as neighbouring blocks are
+// merged, down to `min_blocks` blocks, and the largest value is kept (correlations longer than a
+// fine block make the fine-level value too small). Private to the library (Monte Carlo and MD).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ktc::detail {
+
+struct BlockStats {
+  double mean = 0, stderr_ = 0;
+};
+
+inline BlockStats block_stats(std::vector<double> v, int min_blocks) {
+  BlockStats s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  while (static_cast<int>(v.size()) >= min_blocks) {
+    const double n = static_cast<double>(v.size());
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.stderr_ = std::max(s.stderr_, std::sqrt(ss / (n - 1) / n));
+    if (v.size() % 2) break;
+    std::vector<double> w(v.size() / 2);
+    for (std::size_t k = 0; k < w.size(); ++k) w[k] = 0.5 * (v[2 * k] + v[2 * k + 1]);
+    v.swap(w);
+  }
+  return s;
+}
+
+/// Fine blocks: min_blocks · 2^k, at most 64 min_blocks, each of at least one item.
+inline long fine_blocks(long items, int min_blocks) {
+  long f = min_blocks;
+  while (f * 2 <= 64L * min_blocks && f * 2 <= items) f *= 2;
+  return f;
+}
+
+}  // namespace ktc::detail

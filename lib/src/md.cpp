@@ -1,0 +1,308 @@
+#include <ktc/md.hpp>
+
+#include "blocking.hpp"
+#include "random.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ktc {
+
+const char* to_string(Integrator i) noexcept { return i == Integrator::rk4 ? "rk4" : "verlet"; }
+const char* to_string(Ensemble e) noexcept { return e == Ensemble::isokinetic ? "isokinetic" : "isoenergetic"; }
+
+namespace {
+
+inline double wrap(double a, double L) {
+  a -= L * std::floor(a / L);
+  return a >= L ? a - L : a;
+}
+
+/// Calls f(i, j, dx, dy, dz, r²) for every pair within rc (i < j for the all-pairs loop; each
+/// unordered pair once either way), minimum image, positions three per particle.
+template <class F>
+void for_each_pair(const std::vector<double>& x, int dim, double L, double rc, bool use_cells, F&& f) {
+  const std::size_t n = x.size() / 3;
+  const double rc2 = rc * rc, invL = 1 / L;
+  auto image = [L, invL](double d) { return d - L * std::nearbyint(d * invL); };
+  const int nc = static_cast<int>(L / rc);
+  if (!use_cells || nc < 3) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double dx = image(x[3 * i] - x[3 * j]), dy = image(x[3 * i + 1] - x[3 * j + 1]),
+                     dz = dim == 3 ? image(x[3 * i + 2] - x[3 * j + 2]) : 0.0;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 < rc2) f(i, j, dx, dy, dz, r2);
+      }
+    return;
+  }
+  const double cw = L / nc;
+  const int ncz = dim == 3 ? nc : 1;
+  const std::size_t ncell = static_cast<std::size_t>(nc) * static_cast<std::size_t>(nc) * static_cast<std::size_t>(ncz);
+  std::vector<long> head(ncell, -1), next(n, -1);
+  auto cell_of = [&](int cx, int cy, int cz) {
+    cx = (cx % nc + nc) % nc;
+    cy = (cy % nc + nc) % nc;
+    cz = dim == 3 ? (cz % nc + nc) % nc : 0;
+    return static_cast<std::size_t>((cz * nc + cy) * nc + cx);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = std::min(nc - 1, static_cast<int>(wrap(x[3 * i], L) / cw));
+    const int cy = std::min(nc - 1, static_cast<int>(wrap(x[3 * i + 1], L) / cw));
+    const int cz = dim == 3 ? std::min(nc - 1, static_cast<int>(wrap(x[3 * i + 2], L) / cw)) : 0;
+    const std::size_t c = cell_of(cx, cy, cz);
+    next[i] = head[c];
+    head[c] = static_cast<long>(i);
+  }
+  // Half stencil: the neighbour cells "after" this one.
+  int off[13][3];
+  int noff = 0;
+  for (int dz = dim == 3 ? -1 : 0; dz <= (dim == 3 ? 1 : 0); ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0)) {
+          off[noff][0] = dx;
+          off[noff][1] = dy;
+          off[noff][2] = dz;
+          ++noff;
+        }
+  auto visit = [&](std::size_t i, std::size_t j) {
+    const double dx = image(x[3 * i] - x[3 * j]), dy = image(x[3 * i + 1] - x[3 * j + 1]),
+                 dz = dim == 3 ? image(x[3 * i + 2] - x[3 * j + 2]) : 0.0;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 < rc2) f(i, j, dx, dy, dz, r2);
+  };
+  for (int cz = 0; cz < ncz; ++cz)
+    for (int cy = 0; cy < nc; ++cy)
+      for (int cx = 0; cx < nc; ++cx) {
+        const std::size_t c = cell_of(cx, cy, cz);
+        for (long i = head[c]; i >= 0; i = next[static_cast<std::size_t>(i)]) {
+          for (long j = next[static_cast<std::size_t>(i)]; j >= 0; j = next[static_cast<std::size_t>(j)])
+            visit(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+          for (int k = 0; k < noff; ++k)
+            for (long j = head[cell_of(cx + off[k][0], cy + off[k][1], cz + off[k][2])]; j >= 0;
+                 j = next[static_cast<std::size_t>(j)])
+              visit(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+        }
+      }
+}
+
+void check_box(const char* fn, const Potential& p, double L) {
+  if (!std::isfinite(p.range())) throw InvalidArgument(fn, "potential", p.spec(), "needs a finite range");
+  if (p.core() > 0) throw InvalidArgument(fn, "potential", p.spec(), "a hard core has no forces to integrate");
+  if (!(L >= 2 * p.range()))
+    throw InvalidArgument(fn, "box", format_value(L), "must be at least two ranges wide (" + format_value(2 * p.range()) + ")");
+}
+
+}  // namespace
+
+ForceSums pair_forces(const Potential& p, const std::vector<double>& x, double L, std::vector<double>& f, bool cells) {
+  check_box("pair_forces", p, L);
+  f.assign(x.size(), 0.0);
+  ForceSums s;
+  const int dim = p.dim();
+  std::visit(
+      [&](const auto& q) {
+        for_each_pair(x, dim, L, q.range(), cells, [&](std::size_t i, std::size_t j, double dx, double dy, double dz, double r2) {
+          const double r = std::sqrt(r2);
+          const double dp = q.dphi(r);
+          const double fr = r > 0 ? -dp / r : 0.0;
+          f[3 * i] += fr * dx;
+          f[3 * i + 1] += fr * dy;
+          f[3 * i + 2] += fr * dz;
+          f[3 * j] -= fr * dx;
+          f[3 * j + 1] -= fr * dy;
+          f[3 * j + 2] -= fr * dz;
+          s.potential += q.phi(r);
+          s.virial -= r * dp;
+          ++s.pairs;
+        });
+      },
+      p.variant());
+  return s;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> neighbour_pairs(const Potential& p, const std::vector<double>& x,
+                                                                 double L, bool cells) {
+  check_box("neighbour_pairs", p, L);
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for_each_pair(x, p.dim(), L, p.range(), cells, [&](std::size_t i, std::size_t j, double, double, double, double) {
+    out.emplace_back(std::min(i, j), std::max(i, j));
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
+  static const char* fn = "molecular_dynamics";
+  if (opt.particles < 2) throw InvalidArgument(fn, "opt.particles", format_value(static_cast<double>(opt.particles)), "must be ≥ 2");
+  require_positive(fn, "opt.density", opt.density);
+  require_positive(fn, "opt.dt", opt.dt);
+  require_positive(fn, "opt.mass", opt.mass);
+  require_positive(fn, "opt.boltzmann", opt.boltzmann);
+  if (opt.ensemble == Ensemble::isokinetic) require_positive(fn, "opt.temperature", opt.temperature);
+  else require_finite(fn, "opt.energy", opt.energy);
+  if (opt.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(opt.blocks), "must be ≥ 2");
+  if (opt.steps < opt.blocks) throw InvalidArgument(fn, "opt.steps", format_value(static_cast<double>(opt.steps)), "must be ≥ blocks");
+  if (opt.equilibration < 0) throw InvalidArgument(fn, "opt.equilibration", format_value(static_cast<double>(opt.equilibration)), "must be ≥ 0");
+  const int dim = p.dim();
+  const auto N = static_cast<std::size_t>(opt.particles);
+  const double L = std::pow(static_cast<double>(N) / opt.density, 1.0 / dim);
+  check_box(fn, p, L);
+  const double m = opt.mass, kT_set = opt.boltzmann * opt.temperature;
+
+  // Start: a square (cubic) lattice with a small random displacement, Maxwellian velocities.
+  detail::Rng rng(opt.seed);
+  std::vector<double> x(3 * N, 0.0), v(3 * N, 0.0), f;
+  const auto side = static_cast<std::size_t>(std::ceil(std::pow(static_cast<double>(N), 1.0 / dim) - 1e-9));
+  const double a = L / static_cast<double>(side);
+  for (std::size_t i = 0; i < N; ++i) {
+    const std::size_t ix = i % side, iy = (i / side) % side, iz = i / (side * side);
+    x[3 * i] = (static_cast<double>(ix) + 0.5 + 0.1 * (rng.uniform() - 0.5)) * a;
+    x[3 * i + 1] = (static_cast<double>(iy) + 0.5 + 0.1 * (rng.uniform() - 0.5)) * a;
+    if (dim == 3) x[3 * i + 2] = (static_cast<double>(iz) + 0.5 + 0.1 * (rng.uniform() - 0.5)) * a;
+  }
+  double mom[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < N; ++i)
+    for (int k = 0; k < dim; ++k) {
+      v[3 * i + static_cast<std::size_t>(k)] = rng.normal();
+      mom[k] += v[3 * i + static_cast<std::size_t>(k)];
+    }
+  for (std::size_t i = 0; i < N; ++i)
+    for (int k = 0; k < dim; ++k) v[3 * i + static_cast<std::size_t>(k)] -= mom[k] / static_cast<double>(N);
+
+  MdResult out;
+  out.density = opt.density;
+  out.particles = opt.particles;
+  out.ensemble = opt.ensemble;
+  auto kinetic = [&]() {
+    double s = 0;
+    for (double u : v) s += u * u;
+    return 0.5 * m * s;
+  };
+  auto set_kinetic = [&](double K) {
+    const double k0 = kinetic();
+    const double c = std::sqrt(K / k0);
+    for (double& u : v) u *= c;
+  };
+  ForceSums sums = pair_forces(p, x, L, f);
+  long force_evals = 1, pair_evals = sums.pairs;
+  const double Nd = static_cast<double>(N);
+  auto target_kinetic = [&](double phi) {
+    return opt.ensemble == Ensemble::isokinetic ? 0.5 * dim * Nd * kT_set : opt.energy * Nd - phi;
+  };
+  if (!(target_kinetic(sums.potential) > 0))
+    throw InvalidArgument(fn, "opt.energy", format_value(opt.energy),
+                          "is below the potential energy per particle of the starting lattice (" +
+                              format_value(sums.potential / Nd) + ")");
+  set_kinetic(target_kinetic(sums.potential));
+  const double E0 = sums.potential + kinetic();
+
+  const bool gauss = opt.ensemble == Ensemble::isokinetic && opt.integrator == Integrator::rk4;
+  std::vector<double> x0, v0, kx, kv, xs, vs, fs;
+  // dv/dt = f/m − ζ v (ζ = 0 unless Gauss's isokinetic constraint)
+  auto accel = [&](const std::vector<double>& vel, const std::vector<double>& force, std::vector<double>& out_a) {
+    double zeta = 0;
+    if (gauss) {
+      double fv = 0, vv = 0;
+      for (std::size_t k = 0; k < vel.size(); ++k) {
+        fv += force[k] * vel[k];
+        vv += vel[k] * vel[k];
+      }
+      zeta = fv / (m * vv);
+    }
+    out_a.resize(vel.size());
+    for (std::size_t k = 0; k < vel.size(); ++k) out_a[k] = force[k] / m - zeta * vel[k];
+  };
+
+  const long nfine = detail::fine_blocks(opt.steps, opt.blocks);
+  const long per_block = opt.steps / nfine;
+  const long total = opt.equilibration + per_block * nfine;
+  std::vector<double> b_phi(static_cast<std::size_t>(nfine), 0.0), b_kin(b_phi.size(), 0.0), b_vir(b_phi.size(), 0.0);
+  double drift = 0;
+  for (long step = 0; step < total; ++step) {
+    if (opt.integrator == Integrator::verlet) {
+      for (std::size_t k = 0; k < 3 * N; ++k) v[k] += 0.5 * opt.dt * f[k] / m;
+      for (std::size_t k = 0; k < 3 * N; ++k) x[k] = wrap(x[k] + opt.dt * v[k], L);
+      sums = pair_forces(p, x, L, f);
+      for (std::size_t k = 0; k < 3 * N; ++k) v[k] += 0.5 * opt.dt * f[k] / m;
+      ++force_evals;
+      pair_evals += sums.pairs;
+    } else {
+      x0 = x;
+      v0 = v;
+      std::vector<double> sx(3 * N, 0.0), sv(3 * N, 0.0);
+      const double w[4] = {1, 2, 2, 1}, c[4] = {0, 0.5, 0.5, 1};
+      xs = x0;
+      vs = v0;
+      fs = f;
+      for (int st = 0; st < 4; ++st) {
+        if (st > 0) {
+          for (std::size_t k = 0; k < 3 * N; ++k) {
+            xs[k] = x0[k] + c[st] * opt.dt * kx[k];
+            vs[k] = v0[k] + c[st] * opt.dt * kv[k];
+          }
+          const ForceSums s = pair_forces(p, xs, L, fs);
+          ++force_evals;
+          pair_evals += s.pairs;
+        }
+        kx = vs;
+        accel(vs, fs, kv);
+        for (std::size_t k = 0; k < 3 * N; ++k) {
+          sx[k] += w[st] * kx[k];
+          sv[k] += w[st] * kv[k];
+        }
+      }
+      for (std::size_t k = 0; k < 3 * N; ++k) {
+        x[k] = wrap(x0[k] + opt.dt / 6 * sx[k], L);
+        v[k] = v0[k] + opt.dt / 6 * sv[k];
+      }
+      sums = pair_forces(p, x, L, f);
+      ++force_evals;
+      pair_evals += sums.pairs;
+    }
+    const double K = kinetic();
+    drift = std::max(drift, std::abs(sums.potential + K - E0) / std::abs(E0));
+    if (opt.rescale) {
+      const double Kt = target_kinetic(sums.potential);
+      if (!(Kt > 0)) {
+        out.status = Status::degenerate;
+        break;
+      }
+      set_kinetic(Kt);
+    }
+    if (step >= opt.equilibration) {
+      const auto blk = static_cast<std::size_t>((step - opt.equilibration) / per_block);
+      const double inv = 1.0 / (Nd * static_cast<double>(per_block));
+      b_phi[blk] += sums.potential * inv;
+      b_kin[blk] += kinetic() * inv;
+      b_vir[blk] += sums.virial / dim * inv;
+    }
+  }
+  const detail::BlockStats sp = detail::block_stats(b_phi, opt.blocks), sk = detail::block_stats(b_kin, opt.blocks),
+                           sv = detail::block_stats(b_vir, opt.blocks);
+  out.E_pot = sp.mean;
+  out.E_pot_stderr = sp.stderr_;
+  out.E_kin = sk.mean;
+  out.E_kin_stderr = sk.stderr_;
+  out.PV_pot = sv.mean;
+  out.PV_pot_stderr = sv.stderr_;
+  out.PV_kin = 2.0 / dim * sk.mean;
+  out.PV_kin_stderr = 2.0 / dim * sk.stderr_;
+  out.temperature = 2 * sk.mean / (dim * opt.boltzmann);
+  out.energy_drift = drift;
+  double P[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < N; ++i)
+    for (int k = 0; k < 3; ++k) P[k] += v[3 * i + static_cast<std::size_t>(k)];
+  const double kTend = std::max(out.temperature * opt.boltzmann, 1e-300);
+  out.momentum = m * std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / (Nd * std::sqrt(m * kTend));
+  out.steps = total;
+  out.force_evaluations = force_evals;
+  out.pair_evaluations = pair_evals;
+  for (double q : {out.E_pot, out.E_kin, out.PV_pot})
+    if (!std::isfinite(q)) out.status = Status::degenerate;
+  return out;
+}
+
+}  // namespace ktc
