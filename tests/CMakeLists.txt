@@ -16,6 +16,7 @@ add_executable(ktc_tests
   test_scaling.cpp
   test_sonine.cpp
   test_bird.cpp
+  test_md.cpp
 )
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2)
 target_compile_definitions(ktc_tests PRIVATE KTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -24,7 +25,7 @@ catch_discover_tests(ktc_tests)
 
 # Each public header compiles on its own: one translation unit per header.
 set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering cross_section collision
-    chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport chi_table bird)
+    chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport chi_table bird md)
 set(_header_tus)
 foreach(h IN LISTS KTC_PUBLIC_HEADERS)
   set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_${h}.cpp)
@@ -98,6 +99,18 @@ if(KTC_BUILD_APPS)
   ktc_app_test(app_bird_rate_needed 2 ${B} shear --T 2)
   ktc_app_test(app_bird_infinite_range 2 ${B} equilibrium --potential lennard-jones --T 1)
   ktc_app_test(app_bird_bad_blocks 2 ${B} equilibrium --blocks 1)
+  set(M $<TARGET_FILE:ktc-eos>)
+  ktc_app_test(app_eos_isokinetic 0 ${M} --rho 4 --T 1 --N 64 --steps 200)
+  ktc_app_test(app_eos_isoenergetic 0 ${M} --rho 1,4 --E 2 --N 64 --steps 200 --format csv --threads 2)
+  ktc_app_test(app_eos_verlet_virial 0 ${M} --rho 1 --T 1 --N 64 --steps 200 --integrator verlet --dt 0.01 --virial --format json)
+  ktc_app_test(app_eos_3d 0 ${M} --potential lucy:dim=3 --rho 1 --T 1 --N 64 --steps 100)
+  ktc_app_test(app_eos_bad_rho 2 ${M} --rho -1 --T 1)
+  ktc_app_test(app_eos_T_and_E 2 ${M} --rho 1 --T 1 --E 1)
+  ktc_app_test(app_eos_rho_alone 2 ${M} --rho 1)
+  ktc_app_test(app_eos_bad_table 2 ${M} --table 4)
+  ktc_app_test(app_eos_bad_integrator 2 ${M} --rho 1 --T 1 --integrator euler)
+  ktc_app_test(app_eos_small_box 2 ${M} --rho 10 --T 1 --N 16)
+  ktc_app_test(app_eos_low_energy 2 ${M} --rho 4 --E -5 --N 64)
   set(VI $<TARGET_FILE:ktc-virial>)
   ktc_app_test(app_virial_default 0 ${VI})
   ktc_app_test(app_virial_rho 0 ${VI} --rho 1,4,7,10 --format csv)

@@ -1,0 +1,249 @@
+#include <ktc/md.hpp>
+#include <ktc/potential_spec.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace ktc;
+
+namespace {
+
+std::vector<double> random_positions(std::size_t n, int dim, double L, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, L);
+  std::vector<double> x(3 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < dim; ++k) x[3 * i + static_cast<std::size_t>(k)] = u(rng);
+  return x;
+}
+
+double total_potential(const Potential& p, const std::vector<double>& x, double L) {
+  std::vector<double> f;
+  return pair_forces(p, x, L, f).potential;
+}
+
+/// The energy-error order of an integrator: log2 of the drift ratio between Δt and Δt/2 over a
+/// fixed time (free dynamics, no rescaling).
+double energy_order(const char* spec, Integrator integ, double dt) {
+  const Potential p = parse_potential(spec);
+  double drift[2];
+  for (int k = 0; k < 2; ++k) {
+    MdOptions o;
+    o.density = 4;
+    o.particles = 64;
+    o.ensemble = Ensemble::isoenergetic;
+    o.energy = 3.0;
+    o.integrator = integ;
+    o.dt = dt / (1 << k);
+    o.rescale = false;
+    o.equilibration = 0;
+    o.steps = std::lround(8.0 / o.dt);
+    o.blocks = 2;
+    drift[k] = molecular_dynamics(p, o).energy_drift;
+  }
+  return std::log2(drift[0] / drift[1]);
+}
+
+struct PaperRow {
+  double rho, x, E_pot, E_kin, PV_pot;
+};
+
+std::vector<PaperRow> read_table(const std::string& name) {
+  std::ifstream in(std::string(KTC_DATA_DIR) + "/" + name);
+  std::vector<PaperRow> rows;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    PaperRow r{};
+    char c;
+    double pv_kin;
+    // rho,E_total|T,E_pot,E_kin,PV_pot,PV_kin
+    ss >> r.rho >> c >> r.x >> c >> r.E_pot >> c >> r.E_kin >> c >> r.PV_pot >> c >> pv_kin;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("cell list finds exactly the pairs of the all-pairs loop", "[md][cells]") {
+  for (const char* spec : {"lucy", "lucy:dim=3", "wendland-c4:h=1.3"}) {
+    const Potential p = parse_potential(spec);
+    const int dim = p.dim();
+    for (double L : {2.7, 3.0, 4.4, 7.9}) {
+      if (L < 2 * p.range()) continue;
+      const std::size_t n = dim == 2 ? 300 : 400;
+      const auto x = random_positions(n, dim, L, 5);
+      const auto cells = neighbour_pairs(p, x, L, true), all = neighbour_pairs(p, x, L, false);
+      INFO(spec << " L = " << L);
+      CHECK(cells == all);
+      CHECK(!all.empty());
+    }
+  }
+  const Potential lucy = parse_potential("lucy");
+  CHECK_THROWS_AS(neighbour_pairs(lucy, random_positions(10, 2, 1.5, 1), 1.5), InvalidArgument);
+  CHECK_THROWS_AS(neighbour_pairs(parse_potential("lennard-jones"), random_positions(10, 3, 5, 1), 5), InvalidArgument);
+}
+
+TEST_CASE("forces are minus the gradient of the potential energy", "[md][forces]") {
+  for (const char* spec : {"lucy", "lucy:dim=3", "m4"}) {
+    const Potential p = parse_potential(spec);
+    const double L = 3.5;
+    auto x = random_positions(40, p.dim(), L, 9);
+    std::vector<double> f;
+    pair_forces(p, x, L, f);
+    for (std::size_t k : {0ul, 4ul, 10ul, 31ul}) {
+      if (p.dim() == 2 && k % 3 == 2) continue;
+      const double h = 1e-6, x0 = x[k];
+      x[k] = x0 + h;
+      const double up = total_potential(p, x, L);
+      x[k] = x0 - h;
+      const double dn = total_potential(p, x, L);
+      x[k] = x0;
+      INFO(spec << " component " << k);
+      CHECK(f[k] == Approx(-(up - dn) / (2 * h)).epsilon(1e-6).margin(1e-8));
+    }
+  }
+}
+
+TEST_CASE("energy error orders: Verlet dt^2; RK4 dt^4 for a smooth kernel, less for Lucy's", "[md][integrators]") {
+  const double verlet = energy_order("lucy", Integrator::verlet, 0.02);
+  const double rk4_smooth = energy_order("wendland-c6", Integrator::rk4, 0.02);
+  const double rk4_lucy = energy_order("lucy", Integrator::rk4, 0.01);
+  INFO("Verlet " << verlet << ", RK4 Wendland C6 " << rk4_smooth << ", RK4 Lucy " << rk4_lucy);
+  CHECK(verlet == Approx(2).margin(0.15));
+  CHECK(rk4_smooth > 3.8);
+  // Lucy's φ is only C² at r = h (φ ∝ (1 − r)³): each pair crossing the range costs RK4 a local
+  // error of lower order, and the measured order is between 2 and 3 (README).
+  CHECK(rk4_lucy > 1.8);
+  CHECK(rk4_lucy < 3.2);
+}
+
+TEST_CASE("momentum is conserved to rounding; isokinetic holds K exactly", "[md][conservation]") {
+  const Potential lucy = parse_potential("lucy");
+  for (Integrator integ : {Integrator::rk4, Integrator::verlet}) {
+    MdOptions o;
+    o.density = 4;
+    o.particles = 100;
+    o.temperature = 2;
+    o.integrator = integ;
+    o.steps = 400;
+    o.equilibration = 0;
+    const MdResult r = molecular_dynamics(lucy, o);
+    CHECK(r.momentum < 1e-13);
+    CHECK(r.E_kin == Approx(2.0).epsilon(1e-12));  // K/N = kT in 2D
+    CHECK(r.PV_kin == Approx(r.E_kin).epsilon(1e-12));
+  }
+  MdOptions o;
+  o.ensemble = Ensemble::isoenergetic;
+  o.energy = 5;
+  o.density = 4;
+  o.particles = 100;
+  o.steps = 400;
+  const MdResult r = molecular_dynamics(lucy, o);
+  CHECK(r.E_pot + r.E_kin == Approx(5).epsilon(1e-12));
+  CHECK(r.momentum < 1e-13);
+}
+
+TEST_CASE("Tables 2 and 3: within the printed precision (0.01) or 1 %", "[md][paper]") {
+  // One state point per density from each table, N = 256, the paper's RK4 with dt = 0.02; our
+  // statistical error (2000 steps) is added to the tolerance.
+  const Potential lucy = parse_potential("lucy");
+  for (const char* name : {"table3_hoover_hess_1996.csv", "table2_hoover_hess_1996.csv"}) {
+    const bool iso_t = std::string(name).find("table3") != std::string::npos;
+    const auto rows = read_table(name);
+    REQUIRE(rows.size() == 16);
+    for (std::size_t k = 1; k < rows.size(); k += 4) {
+      const PaperRow& pr = rows[k];
+      MdOptions o;
+      o.particles = 256;
+      o.density = pr.rho;
+      o.ensemble = iso_t ? Ensemble::isokinetic : Ensemble::isoenergetic;
+      if (iso_t) o.temperature = pr.x;
+      else o.energy = pr.x;
+      o.steps = 2000;
+      o.equilibration = 300;
+      o.seed = 11 + k;
+      const MdResult r = molecular_dynamics(lucy, o);
+      INFO(name << " rho " << pr.rho << " x " << pr.x << ": E_pot " << r.E_pot << " ± " << r.E_pot_stderr << " (paper "
+                << pr.E_pot << "), PV_pot " << r.PV_pot << " ± " << r.PV_pot_stderr << " (paper " << pr.PV_pot
+                << "), E_kin " << r.E_kin << " (paper " << pr.E_kin << ")");
+      REQUIRE(r.status == Status::ok);
+      auto tol = [](double paper) { return std::max(0.01, 0.01 * std::abs(paper)); };
+      CHECK(std::abs(r.E_pot - pr.E_pot) <= tol(pr.E_pot) + 3 * r.E_pot_stderr);
+      CHECK(std::abs(r.PV_pot - pr.PV_pot) <= tol(pr.PV_pot) + 3 * r.PV_pot_stderr);
+      CHECK(std::abs(r.E_kin - pr.E_kin) <= tol(pr.E_kin) + 3 * r.E_kin_stderr);
+      CHECK(r.E_pot_stderr < 0.005);
+    }
+  }
+}
+
+TEST_CASE("finite size: N = 100 and N = 1024 agree within errors", "[md][paper]") {
+  const Potential lucy = parse_potential("lucy");
+  double e[2], s[2];
+  int k = 0;
+  for (long n : {100L, 1024L}) {
+    MdOptions o;
+    o.particles = n;
+    o.density = 4;
+    o.temperature = 3.5;
+    o.integrator = Integrator::verlet;
+    o.dt = 0.01;
+    o.steps = n == 100 ? 20000 : 2000;
+    o.equilibration = 500;
+    const MdResult r = molecular_dynamics(lucy, o);
+    e[k] = r.PV_pot;
+    s[k] = r.PV_pot_stderr;
+    ++k;
+  }
+  INFO("PV_pot: N = 100 " << e[0] << " ± " << s[0] << ", N = 1024 " << e[1] << " ± " << s[1]);
+  CHECK(std::abs(e[0] - e[1]) < 3 * std::hypot(s[0], s[1]) + 0.005);
+}
+
+TEST_CASE("mean-field limit: PV_pot/N and E_pot/N approach rho/2 at high density and temperature", "[md][limits]") {
+  // ∫φ d²r = 1, so when the pair distribution is flat Φ/N = PV_pot/N = ρ/2 (PV_pot: −(ρ/2D)∫rφ'd^Dr = ρ/2).
+  const Potential lucy = parse_potential("lucy");
+  double prev = 1;
+  for (double rho : {10.0, 40.0}) {
+    MdOptions o;
+    o.particles = 400;
+    o.density = rho;
+    o.temperature = 4 * rho;
+    o.integrator = Integrator::verlet;
+    o.dt = 0.02 / std::sqrt(o.temperature);
+    o.steps = 600;
+    o.equilibration = 100;
+    const MdResult r = molecular_dynamics(lucy, o);
+    const double d = std::abs(r.PV_pot / (rho / 2) - 1);
+    INFO("rho " << rho << ": PV_pot " << r.PV_pot << ", E_pot " << r.E_pot << ", rho/2 " << rho / 2);
+    CHECK(d < prev);
+    CHECK(std::abs(r.E_pot / (rho / 2) - 1) < 0.05);
+    prev = d;
+  }
+  CHECK(prev < 0.01);
+}
+
+TEST_CASE("molecular_dynamics: bad input", "[md][errors]") {
+  const Potential lucy = parse_potential("lucy");
+  MdOptions o;
+  o.particles = 1;
+  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  o.particles = 16;
+  o.density = 10;  // box 1.26 < 2 ranges
+  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  o.density = 1;
+  o.dt = 0;
+  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  o.dt = 0.02;
+  o.ensemble = Ensemble::isoenergetic;
+  o.energy = -1;
+  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  CHECK_THROWS_AS(molecular_dynamics(parse_potential("hard-disk"), MdOptions{}), InvalidArgument);
+}
