@@ -17,3 +17,7 @@ ktc_set_warnings(ktc-bench-sonine)
 add_executable(ktc-bench-bird bench_bird.cpp)
 target_link_libraries(ktc-bench-bird PRIVATE ktc::ktc benchmark::benchmark)
 ktc_set_warnings(ktc-bench-bird)
+
+add_executable(ktc-bench-md bench_md.cpp)
+target_link_libraries(ktc-bench-md PRIVATE ktc::ktc benchmark::benchmark)
+ktc_set_warnings(ktc-bench-md)

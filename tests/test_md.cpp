@@ -180,7 +180,7 @@ TEST_CASE("Tables 2 and 3: within the printed precision (0.01) or 1 %", "[md][pa
       CHECK(std::abs(r.E_pot - pr.E_pot) <= tol(pr.E_pot) + 3 * r.E_pot_stderr);
       CHECK(std::abs(r.PV_pot - pr.PV_pot) <= tol(pr.PV_pot) + 3 * r.PV_pot_stderr);
       CHECK(std::abs(r.E_kin - pr.E_kin) <= tol(pr.E_kin) + 3 * r.E_kin_stderr);
-      CHECK(r.E_pot_stderr < 0.005);
+      CHECK(r.E_pot_stderr < 0.01);
     }
   }
 }

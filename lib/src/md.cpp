@@ -24,8 +24,9 @@ inline double wrap(double a, double L) {
 template <class F>
 void for_each_pair(const std::vector<double>& x, int dim, double L, double rc, bool use_cells, F&& f) {
   const std::size_t n = x.size() / 3;
-  const double rc2 = rc * rc, invL = 1 / L;
-  auto image = [L, invL](double d) { return d - L * std::nearbyint(d * invL); };
+  const double rc2 = rc * rc, half = 0.5 * L;
+  // Minimum image for |d| < 1.5 L (positions in or near the box): one conditional shift.
+  auto image = [L, half](double d) { return d > half ? d - L : (d < -half ? d + L : d); };
   const int nc = static_cast<int>(L / rc);
   if (!use_cells || nc < 3) {
     for (std::size_t i = 0; i < n; ++i)
@@ -94,6 +95,160 @@ void check_box(const char* fn, const Potential& p, double L) {
   if (!(L >= 2 * p.range()))
     throw InvalidArgument(fn, "box", format_value(L), "must be at least two ranges wide (" + format_value(2 * p.range()) + ")");
 }
+
+/// A Verlet neighbour list: the pairs within rc + skin of reference positions, each with the
+/// periodic shift of its minimum image frozen. Positions are not wrapped between rebuilds, so the
+/// shifts stay valid; the list is rebuilt when a particle may have moved more than skin/2.
+class NeighbourList {
+ public:
+  NeighbourList(int dim, double L, double rc, double skin) : dim_(dim), L_(L), rc_(rc), skin_(skin) {}
+
+  /// True when two particles may have closed in by more than the skin since the build: the two
+  /// largest displacements d1 ≥ d2 satisfy d1 + d2 + 2·extra > skin (extra: how far this step's
+  /// force evaluations stray from x).
+  bool stale(const std::vector<double>& x, double extra) const {
+    if (ref_.empty()) return true;
+    double d1 = 0, d2 = 0;
+    for (std::size_t k = 0; k < x.size(); k += 3) {
+      const double dx = x[k] - ref_[k], dy = x[k + 1] - ref_[k + 1], dz = x[k + 2] - ref_[k + 2];
+      const double d = dx * dx + dy * dy + dz * dz;
+      if (d > d2) {
+        if (d > d1) {
+          d2 = d1;
+          d1 = d;
+        } else {
+          d2 = d;
+        }
+      }
+    }
+    return std::sqrt(d1) + std::sqrt(d2) + 2 * extra > skin_;
+  }
+  /// Wraps x into the box, sorts the particles by cell (x and v are permuted alike, so memory
+  /// follows space), and rebuilds.
+  void build(std::vector<double>& x, std::vector<double>& v) {
+    for (double& c : x) c = wrap(c, L_);
+    if (dim_ == 2)
+      for (std::size_t k = 2; k < x.size(); k += 3) x[k] = 0;
+    const std::size_t n = x.size() / 3;
+    const int nc = std::max(1, static_cast<int>(L_ / (rc_ + skin_)));
+    const double cw = L_ / nc;
+    std::vector<std::pair<long, std::uint32_t>> key(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const long cx = std::min<long>(nc - 1, static_cast<long>(x[3 * i] / cw));
+      const long cy = std::min<long>(nc - 1, static_cast<long>(x[3 * i + 1] / cw));
+      const long cz = dim_ == 3 ? std::min<long>(nc - 1, static_cast<long>(x[3 * i + 2] / cw)) : 0;
+      key[i] = {(cz * nc + cy) * nc + cx, static_cast<std::uint32_t>(i)};
+    }
+    std::sort(key.begin(), key.end());
+    std::vector<double> xs(x.size()), vs(v.size());
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t c = 0; c < 3; ++c) {
+        xs[3 * k + c] = x[3 * key[k].second + c];
+        vs[3 * k + c] = v[3 * key[k].second + c];
+      }
+    x.swap(xs);
+    v.swap(vs);
+    ref_ = x;
+    i_.clear();
+    j_.clear();
+    shift_.clear();
+    const double rl = rc_ + skin_, rl2 = rl * rl, half = 0.5 * L_;
+    auto add = [&](std::size_t a, std::size_t b) {
+      double d[3];
+      double r2 = 0;
+      for (std::size_t c = 0; c < 3; ++c) {
+        double q = x[3 * a + c] - x[3 * b + c];
+        q = q > half ? q - L_ : (q < -half ? q + L_ : q);
+        d[c] = q;
+        r2 += q * q;
+      }
+      if (r2 >= rl2) return;
+      i_.push_back(static_cast<std::uint32_t>(a));
+      j_.push_back(static_cast<std::uint32_t>(b));
+      for (std::size_t c = 0; c < 3; ++c) shift_.push_back(x[3 * a + c] - x[3 * b + c] - d[c]);
+    };
+    if (nc < 3) {
+      for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = a + 1; b < n; ++b) add(a, b);
+    } else {
+      // Particles are sorted by cell: each cell is a contiguous range [start[c], start[c + 1]).
+      const int ncz = dim_ == 3 ? nc : 1;
+      const std::size_t ncell = static_cast<std::size_t>(nc) * static_cast<std::size_t>(nc) * static_cast<std::size_t>(ncz);
+      std::vector<std::size_t> start(ncell + 1, 0);
+      for (const auto& k : key) ++start[static_cast<std::size_t>(k.first) + 1];
+      for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+      auto cell = [&](int cx, int cy, int cz) {
+        cx = (cx + nc) % nc;
+        cy = (cy + nc) % nc;
+        cz = dim_ == 3 ? (cz + nc) % nc : 0;
+        return static_cast<std::size_t>((cz * nc + cy) * nc + cx);
+      };
+      for (int cz = 0; cz < ncz; ++cz)
+        for (int cy = 0; cy < nc; ++cy)
+          for (int cx = 0; cx < nc; ++cx) {
+            const std::size_t c = cell(cx, cy, cz);
+            for (std::size_t a = start[c]; a < start[c + 1]; ++a) {
+              for (std::size_t b = a + 1; b < start[c + 1]; ++b) add(a, b);
+              for (int dz = dim_ == 3 ? -1 : 0; dz <= (dim_ == 3 ? 1 : 0); ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                  for (int dx = -1; dx <= 1; ++dx) {
+                    if (!(dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0))) continue;
+                    const std::size_t o = cell(cx + dx, cy + dy, cz + dz);
+                    for (std::size_t b = start[o]; b < start[o + 1]; ++b) add(a, b);
+                  }
+            }
+          }
+    }
+    ++builds_;
+  }
+  template <class Q>
+  ForceSums forces(const Q& q, const std::vector<double>& x, std::vector<double>& f) const {
+    return dim_ == 2 ? forces_d<2>(q, x, f) : forces_d<3>(q, x, f);
+  }
+  template <int D, class Q>
+  ForceSums forces_d(const Q& q, const std::vector<double>& x, std::vector<double>& f) const {
+    f.assign(x.size(), 0.0);
+    ForceSums s;
+    const double rc2 = rc_ * rc_;
+    const std::size_t n = i_.size();
+    const double* X = x.data();
+    const double* S = shift_.data();
+    double* F = f.data();
+    double pot = 0, vir = 0;
+    long pairs = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t a = 3 * static_cast<std::size_t>(i_[k]), b = 3 * static_cast<std::size_t>(j_[k]);
+      double d[3], r2 = 0;
+      for (int c = 0; c < D; ++c) {
+        d[c] = X[a + c] - X[b + c] - S[3 * k + c];
+        r2 += d[c] * d[c];
+      }
+      if (r2 >= rc2) continue;
+      const double r = std::sqrt(r2);
+      const double dp = q.dphi(r);
+      const double fr = r > 0 ? -dp / r : 0.0;
+      for (int c = 0; c < D; ++c) {
+        F[a + c] += fr * d[c];
+        F[b + c] -= fr * d[c];
+      }
+      pot += q.phi(r);
+      vir -= r * dp;
+      ++pairs;
+    }
+    s.potential = pot;
+    s.virial = vir;
+    s.pairs = pairs;
+    return s;
+  }
+  long builds() const { return builds_; }
+
+ private:
+  int dim_;
+  double L_, rc_, skin_;
+  std::vector<double> ref_, shift_;
+  std::vector<std::uint32_t> i_, j_;
+  long builds_ = 0;
+};
 
 }  // namespace
 
@@ -186,7 +341,15 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
     const double c = std::sqrt(K / k0);
     for (double& u : v) u *= c;
   };
-  ForceSums sums = pair_forces(p, x, L, f);
+  // Forces: through the neighbour list (skin > 0 and the box wide enough), else the cell list.
+  const bool use_list = opt.skin > 0 && L >= 2 * (p.range() + opt.skin);
+  NeighbourList list(dim, L, p.range(), opt.skin);
+  auto forces = [&](std::vector<double>& pos, std::vector<double>& force) -> ForceSums {
+    if (!use_list) return pair_forces(p, pos, L, force);
+    return std::visit([&](const auto& q) { return list.forces(q, pos, force); }, p.variant());
+  };
+  if (use_list) list.build(x, v);
+  ForceSums sums = forces(x, f);
   long force_evals = 1, pair_evals = sums.pairs;
   const double Nd = static_cast<double>(N);
   auto target_kinetic = [&](double phi) {
@@ -221,11 +384,23 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
   const long total = opt.equilibration + per_block * nfine;
   std::vector<double> b_phi(static_cast<std::size_t>(nfine), 0.0), b_kin(b_phi.size(), 0.0), b_vir(b_phi.size(), 0.0);
   double drift = 0;
+  auto vmax = [&]() {
+    double w = 0;
+    for (std::size_t k = 0; k < 3 * N; k += 3) w = std::max(w, v[k] * v[k] + v[k + 1] * v[k + 1] + v[k + 2] * v[k + 2]);
+    return std::sqrt(w);
+  };
   for (long step = 0; step < total; ++step) {
+    // The list must hold for every position this step evaluates forces at (Verlet: x itself;
+    // RK4's stages lie within ~dt·|v| of x); rebuilding also wraps x into the box.
+    if (use_list && list.stale(x, opt.integrator == Integrator::rk4 ? 1.5 * opt.dt * vmax() : 0.0)) {
+      list.build(x, v);
+      sums = forces(x, f);
+      ++force_evals;
+    }
     if (opt.integrator == Integrator::verlet) {
       for (std::size_t k = 0; k < 3 * N; ++k) v[k] += 0.5 * opt.dt * f[k] / m;
-      for (std::size_t k = 0; k < 3 * N; ++k) x[k] = wrap(x[k] + opt.dt * v[k], L);
-      sums = pair_forces(p, x, L, f);
+      for (std::size_t k = 0; k < 3 * N; ++k) x[k] = use_list ? x[k] + opt.dt * v[k] : wrap(x[k] + opt.dt * v[k], L);
+      sums = forces(x, f);
       for (std::size_t k = 0; k < 3 * N; ++k) v[k] += 0.5 * opt.dt * f[k] / m;
       ++force_evals;
       pair_evals += sums.pairs;
@@ -243,7 +418,7 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
             xs[k] = x0[k] + c[st] * opt.dt * kx[k];
             vs[k] = v0[k] + c[st] * opt.dt * kv[k];
           }
-          const ForceSums s = pair_forces(p, xs, L, fs);
+          const ForceSums s = forces(xs, fs);
           ++force_evals;
           pair_evals += s.pairs;
         }
@@ -255,10 +430,10 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
         }
       }
       for (std::size_t k = 0; k < 3 * N; ++k) {
-        x[k] = wrap(x0[k] + opt.dt / 6 * sx[k], L);
+        x[k] = use_list ? x0[k] + opt.dt / 6 * sx[k] : wrap(x0[k] + opt.dt / 6 * sx[k], L);
         v[k] = v0[k] + opt.dt / 6 * sv[k];
       }
-      sums = pair_forces(p, x, L, f);
+      sums = forces(x, f);
       ++force_evals;
       pair_evals += sums.pairs;
     }
@@ -298,6 +473,7 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
   const double kTend = std::max(out.temperature * opt.boltzmann, 1e-300);
   out.momentum = m * std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / (Nd * std::sqrt(m * kTend));
   out.steps = total;
+  out.list_builds = list.builds();
   out.force_evaluations = force_evals;
   out.pair_evaluations = pair_evals;
   for (double q : {out.E_pot, out.E_kin, out.PV_pot})

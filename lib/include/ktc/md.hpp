@@ -3,9 +3,11 @@
 /// A small molecular-dynamics engine for the equation of state of a fluid of particles
 /// interacting through a finite-range pair potential, in D = 2 and 3, periodic cubic box.
 ///
-/// Pairs within the range come from a cell list (cells at least one range wide; a box under three
-/// cells per side falls back to the all-pairs loop), with minimum-image separations (the box must
-/// be at least two ranges wide). Forces F_i = −Σ_j φ'(r_ij) r̂_ij; the potential part of the
+/// Pairs within the range come from a Verlet neighbour list (pairs within range + skin, found by a
+/// cell list with cells at least that wide — a box under three cells per side uses all pairs —
+/// each with its periodic image shift frozen; rebuilt when any particle may have moved more than
+/// skin/2 since), or with skin = 0 from the cell list at every force evaluation. Separations are
+/// minimum images (the box must be at least two ranges wide). Forces F_i = −Σ_j φ'(r_ij) r̂_ij; the potential part of the
 /// pressure from the virial, PV_pot = −(1/D) Σ_pairs r φ'(r); the kinetic part PV_kin = (2/D) K
 /// (in 2D the kinetic parts of E/N and PV/N are equal, as the paper notes).
 ///
@@ -45,6 +47,7 @@ struct MdOptions {
   std::uint64_t seed = 1;
   double mass = 1, boltzmann = 1;
   bool rescale = true;  ///< the per-step rescaling above (off: free dynamics, to measure the integrator)
+  double skin = 0.3;    ///< Verlet-list skin (in units of length); 0: the cell list at every force evaluation
 };
 
 struct MdResult {
@@ -58,7 +61,7 @@ struct MdResult {
   double temperature = 0;                ///< mean 2K/(D N k)
   double energy_drift = 0;   ///< max |E(t) − E(0)|/|E(0)| over the run before any rescaling
   double momentum = 0;       ///< |Σ m v| / (N (m kT)^{1/2}) at the end
-  long steps = 0, force_evaluations = 0, pair_evaluations = 0;
+  long steps = 0, force_evaluations = 0, pair_evaluations = 0, list_builds = 0;
   Status status = Status::ok;
 };
 
