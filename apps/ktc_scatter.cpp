@@ -13,9 +13,13 @@ int main(int argc, char** argv) {
   CLI::App cli{"ktc-scatter: classical deflection angle chi(E,b) for a pair potential.\n"
                "E is the centre-of-mass energy, b the impact parameter (reduced units, range h = 1)."};
   std::string spec = "lucy", e_list = "0.5,1,1.5,2.5,5", b_list = "0:0.9:10", format = "table";
-  double tol = 1e-13;
+  double tol = 1e-13, h = 0, mass = 1;
+  int dim = 0;
   bool fig2 = false, small_angle = false;
   cli.add_option("--potential", spec, "potential SPEC name[:key=value,...] (default lucy)");
+  cli.add_option("--dim", dim, "space dimension 2 or 3 (default: the potential's, 2 for lucy)");
+  cli.add_option("--h", h, "range of the kernel (same as the spec's h=; E and b are then in the units of that system)");
+  cli.add_option("--m", mass, "particle mass (accepted for uniformity: chi(E, b) does not depend on it)");
   cli.add_option("--E", e_list, "energies: a,b,c | start:stop:n | log:start:stop:n");
   cli.add_option("--b", b_list, "impact parameters, same forms as --E");
   cli.add_option("--format", format, "table | csv | json");
@@ -26,7 +30,10 @@ int main(int argc, char** argv) {
   cli.footer(ktc::potential_help() +
              "\nExit status: 0 ok, 2 bad input, 3 some chi did not reach the tolerance (see status).");
   return ktc::app::run("ktc-scatter", cli, argc, argv, [&]() {
-    const ktc::Potential pot = ktc::parse_potential(spec);
+    if (cli.count("--dim") && dim != 2 && dim != 3) throw ktc::app::BadInput("--dim must be 2 or 3");
+    if (!(mass > 0) || !std::isfinite(mass)) throw ktc::app::BadInput("--m must be finite and > 0");
+    const ktc::Potential pot = ktc::parse_potential(cli.count("--h") ? ktc::app::with_range(spec, h) : spec, dim == 0 ? 2 : dim);
+    if (cli.count("--dim") && pot.dim() != dim) throw ktc::app::BadInput("--dim conflicts with the potential's dim");
     const auto fmt = ktc::app::parse_format(format);
     if (fig2) {
       if (cli.count("--E") || cli.count("--b")) throw ktc::app::BadInput("--fig2 sets --E and --b itself");

@@ -111,6 +111,18 @@ if(KTC_BUILD_APPS)
   ktc_app_test(app_eos_bad_integrator 2 ${M} --rho 1 --T 1 --integrator euler)
   ktc_app_test(app_eos_small_box 2 ${M} --rho 10 --T 1 --N 16)
   ktc_app_test(app_eos_low_energy 2 ${M} --rho 4 --E -5 --N 64)
+  ktc_app_test(app_scatter_h 0 ${S} --h 2 --E 0.25 --b 1 --m 3)
+  ktc_app_test(app_scatter_bad_m 2 ${S} --m 0)
+
+  # The paper reproduction in reduced form (scripts/paper.py --quick), then its checks.
+  add_test(NAME paper_quick
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/paper.py --quick --threads 2
+                   --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/paper_quick)
+  set_tests_properties(paper_quick PROPERTIES FIXTURES_SETUP paper)
+  add_test(NAME paper_check
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paper.py ${CMAKE_BINARY_DIR}/paper_quick
+                   ${CMAKE_BINARY_DIR})
+  set_tests_properties(paper_check PROPERTIES FIXTURES_REQUIRED paper)
   set(VI $<TARGET_FILE:ktc-virial>)
   ktc_app_test(app_virial_default 0 ${VI})
   ktc_app_test(app_virial_rho 0 ${VI} --rho 1,4,7,10 --format csv)

@@ -1,4 +1,6 @@
+#include <ktc/bird.hpp>
 #include <ktc/chapman_enskog.hpp>
+#include <ktc/md.hpp>
 #include <ktc/scaling.hpp>
 #include <ktc/virial.hpp>
 
@@ -35,6 +37,47 @@ TEST_CASE("corresponding states: a range-h system equals the mapped h = 1 system
         CHECK(std::abs(b2h.value * rho / (b21.value * rho1) - 1) <= 1e-10);
         CHECK(std::abs((m * a.kappa / a.eta) / (m1 * b.kappa / b.eta) - 1) <= 1e-12);
       }
+    }
+}
+
+TEST_CASE("corresponding states for the equation of state (MD) and Bird's chain", "[scaling][paper]") {
+  // The range-h system with the same seed runs the mapped trajectory: E/N, PV/N scale as energy,
+  // η as viscosity, κ as conductivity, and PV/NkT, E/NkT are identical (to rounding and a short
+  // chaotic run).
+  for (int dim : {2, 3})
+    for (double h : {0.5, 2.0}) {
+      const double T = 1.3, m = 0.7, rho1 = dim == 2 ? 3.0 : 1.5;
+      const double T1 = to_unit_range(Quantity::temperature, dim, h, T), m1 = to_unit_range(Quantity::mass, dim, h, m);
+      const double rho = from_unit_range(Quantity::number_density, dim, h, rho1);
+      INFO("D = " << dim << ", h = " << h);
+      MdOptions a, b;
+      a.particles = b.particles = 128;
+      a.integrator = b.integrator = Integrator::verlet;
+      a.dt = b.dt = 0.01;  // time h⁰
+      a.steps = b.steps = 64;
+      a.equilibration = b.equilibration = 16;
+      a.density = rho;
+      b.density = rho1;
+      a.temperature = T;
+      b.temperature = T1;
+      a.mass = m;
+      b.mass = m1;
+      const MdResult rh = molecular_dynamics(Lucy(dim, h), a), r1 = molecular_dynamics(Lucy(dim, 1.0), b);
+      CHECK(rh.E_pot == Approx(from_unit_range(Quantity::energy, dim, h, r1.E_pot)).epsilon(1e-8));
+      CHECK(rh.PV_pot == Approx(from_unit_range(Quantity::energy, dim, h, r1.PV_pot)).epsilon(1e-8));
+      CHECK(rh.PV_pot / T == Approx(r1.PV_pot / T1).epsilon(1e-8));
+      CHECK(rh.E_kin / T == Approx(r1.E_kin / T1).epsilon(1e-12));
+
+      const ChiTable th(Lucy(dim, h), 1e-4 * T, 40 * T), t1(Lucy(dim, 1.0), 1e-4 * T1, 40 * T1);
+      BirdOptions o;
+      o.particles = 1000;
+      o.collisions = 20000;
+      o.mass = m;
+      const BirdEquilibrium bh = bird_equilibrium(th, T, o);
+      o.mass = m1;
+      const BirdEquilibrium b1 = bird_equilibrium(t1, T1, o);
+      CHECK(bh.eta == Approx(from_unit_range(Quantity::viscosity, dim, h, b1.eta)).epsilon(1e-8));
+      CHECK(bh.kappa == Approx(from_unit_range(Quantity::conductivity, dim, h, b1.kappa)).epsilon(1e-8));
     }
 }
 

@@ -342,8 +342,9 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
     for (double& u : v) u *= c;
   };
   // Forces: through the neighbour list (skin > 0 and the box wide enough), else the cell list.
-  const bool use_list = opt.skin > 0 && L >= 2 * (p.range() + opt.skin);
-  NeighbourList list(dim, L, p.range(), opt.skin);
+  const double skin = opt.skin * p.range();
+  const bool use_list = skin > 0 && L >= 2 * (p.range() + skin);
+  NeighbourList list(dim, L, p.range(), skin);
   auto forces = [&](std::vector<double>& pos, std::vector<double>& force) -> ForceSums {
     if (!use_list) return pair_forces(p, pos, L, force);
     return std::visit([&](const auto& q) { return list.forces(q, pos, force); }, p.variant());

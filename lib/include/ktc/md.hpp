@@ -47,7 +47,7 @@ struct MdOptions {
   std::uint64_t seed = 1;
   double mass = 1, boltzmann = 1;
   bool rescale = true;  ///< the per-step rescaling above (off: free dynamics, to measure the integrator)
-  double skin = 0.3;    ///< Verlet-list skin (in units of length); 0: the cell list at every force evaluation
+  double skin = 0.3;    ///< Verlet-list skin in units of the range; 0: the cell list at every force evaluation
 };
 
 struct MdResult {

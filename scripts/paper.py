@@ -1,0 +1,242 @@
+#!/usr/bin/python3
+"""Reproduce Hoover & Hess, Physica A 231 (1996) 425 with the ktc apps: Tables 2, 3 and 4 with our
+numbers, differences and error bars beside the paper's; the cold/hot limits and the refitted
+interpolation formula; the kinetic-model ratio table; Figs. 1-3 as PNG; one index.md to open.
+
+    scripts/paper.py [--build build] [--out paper] [--quick] [--threads N]
+
+--quick runs every step with far fewer collisions/steps (the CI form: the layout and the wiring are
+checked, not the paper's accuracy). Needs Debian's python3-matplotlib (scripts/install-deps.sh).
+"""
+import argparse
+import csv
+import io
+import math
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run(args, app, *opts):
+    """Runs an app with --format csv and returns its rows as dicts (the CSV is also saved)."""
+    cmd = [os.path.join(args.build, "apps", app)] + [str(o) for o in opts] + ["--format", "csv"]
+    t0 = time.time()
+    out = subprocess.run(cmd, check=False, capture_output=True, text=True)
+    if out.returncode not in (0, 3):
+        sys.exit(f"paper.py: {' '.join(cmd)} failed ({out.returncode}): {out.stderr.strip()}")
+    args.log.append((" ".join([app] + [str(o) for o in opts]), time.time() - t0, out.returncode))
+    return list(csv.DictReader(io.StringIO(out.stdout)))
+
+
+def save(args, name, rows):
+    with open(os.path.join(args.out, name), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def paper_table(name):
+    with open(os.path.join(ROOT, "data", name)) as f:
+        return list(csv.DictReader(f))
+
+
+def fmt(x, digits=5):
+    x = float(x)
+    return f"{x:.{digits}g}"
+
+
+def md_table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "paper"))
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--threads", type=int, default=os.cpu_count() or 1)
+    args = ap.parse_args()
+    args.log = []
+    os.makedirs(args.out, exist_ok=True)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t_start = time.time()
+    th = ["--threads", args.threads]
+    q = args.quick
+    md = []  # the index, section by section
+
+    # ---- Table 4: viscosity -------------------------------------------------------------------
+    first = run(args, "ktc-viscosity", *th)
+    conv = run(args, "ktc-viscosity", "--order", "converged", *th)
+    chain = run(args, "ktc-bird", "equilibrium", "--collisions", 20000 if q else 2000000, "--N", 2000 if q else 100000, *th)
+    shear = run(args, "ktc-bird", "shear", "--collisions", 200000 if q else 20000000, "--N", 500 if q else 2000, *th)
+    t4 = paper_table("table4_hoover_hess_1996.csv")
+    rows4 = []
+    for p, f1, c, e, s in zip(t4, first, conv, chain, shear):
+        rows4.append({"T": p["T"], "rate": p["rate_2epsdot_over_Gamma1"], "paper_eta_eq": p["eta_eq"],
+                      "eta_chain": e["eta"], "eta_chain_stderr": e["eta_stderr"], "eta_first": f1["eta"],
+                      "paper_eta_noneq": p["eta_noneq"], "eta_shear": s["eta"], "eta_shear_stderr": s["eta_stderr"],
+                      "eta_converged": c["eta"], "eta_converged_err": c["eta_err"]})
+    save(args, "table4.csv", rows4)
+    md.append("## Table 4: the dilute-gas viscosity of Lucy's 2D fluid\n")
+    md.append("EQ: the paper's equilibrium estimator and our chain (its expectation is the first Chapman–Enskog "
+              "approximation η₁, by quadrature). NONEQ: the paper's shear runs and ours at the same rate 2ε̇/Γ₁ "
+              "(they solve the Boltzmann equation; the converged Sonine value is its zero-rate limit). "
+              "Differences in standard errors σ of our estimate.\n")
+    tab = []
+    for r in rows4:
+        se = float(r["eta_chain_stderr"])
+        ss = float(r["eta_shear_stderr"])
+        tab.append([r["T"], r["rate"], r["paper_eta_eq"],
+                    f"{fmt(r['eta_chain'])} ± {fmt(se, 2)} ({(float(r['paper_eta_eq']) - float(r['eta_chain'])) / se:+.1f}σ)",
+                    fmt(r["eta_first"], 6), r["paper_eta_noneq"],
+                    f"{fmt(r['eta_shear'])} ± {fmt(ss, 2)} ({(float(r['paper_eta_noneq']) - float(r['eta_shear'])) / ss:+.1f}σ)",
+                    fmt(r["eta_converged"], 7)])
+    md.append(md_table(["T", "2ε̇/Γ₁", "paper η_EQ", "our chain (paper − ours)", "η₁ (quadrature)", "paper η_NONEQ",
+                        "our shear (paper − ours)", "η converged"], tab))
+
+    # ---- limits, refit, kinetic models ----------------------------------------------------------
+    limits = run(args, "ktc-viscosity", "--limits")
+    refit = run(args, "ktc-viscosity", "--refit", "--T", "log:0.01:10:31", *th)[0]
+    save(args, "limits.csv", limits)
+    md.append("\n## The cold and hot limits, and the interpolation formula\n")
+    md.append(md_table(["limit", "ours", "paper"], [[l["limit"], fmt(l["coefficient"], 6), fmt(l["paper"], 3)] for l in limits]))
+    md.append(f"\nRefit of η = a(mkT)^½/h + c(mkT)^½(kTh²)²/h over T = {refit['T_min']} … {refit['T_max']}: "
+              f"a = {fmt(refit['a'], 4)}, c = {fmt(refit['c'], 4)} (paper 0.24, 0.94); largest relative residual "
+              f"{fmt(float(refit['max_rel_residual']) * 100, 2)} %.\n")
+    seq = run(args, "ktc-viscosity", "--sequence", "--T", "0.01,0.3,1,10", "--max-order", 11, *th)
+    save(args, "kinetic_models.csv", seq)
+    md.append("\n## Kinetic-model ratios (m/k)κ/η in 2D\n")
+    md.append("The Boltzmann value from our η and κ at Sonine order 1 (the paper's 4) and converged (order 11), "
+              "next to the Krook–Boltzmann (BGK) and Fokker–Planck closed forms.\n")
+    kt = []
+    for T in ("0.01", "0.3", "1", "10"):
+        rs = [r for r in seq if float(r["T"]) == float(T)]
+        kt.append([T, fmt(rs[0]["mk_kappa_over_eta"], 5), fmt(rs[-1]["mk_kappa_over_eta"], 5), rs[0]["bgk"],
+                   fmt(rs[0]["fokker_planck"], 4)])
+    md.append(md_table(["T", "Boltzmann, order 1", "Boltzmann, converged", "BGK", "Fokker–Planck"], kt))
+
+    # ---- Tables 2 and 3 -------------------------------------------------------------------------
+    eos_opts = ["--N", 64, "--steps", 200] if q else []
+    for number in (3, 2):
+        ours = run(args, "ktc-eos", "--table", number, "--virial", *eos_opts, *th)
+        save(args, f"table{number}.csv", ours)
+        key = "T" if number == 3 else "E_total"
+        md.append(f"\n## Table {number}: equation of state, {'isokinetic' if number == 3 else 'isoenergetic'} MD\n")
+        rows = []
+        for r in ours:
+            x = r["T"] if number == 3 else f"{float(r['E_total']):.2f}"
+            d_pot = float(r["E_pot"]) - float(r["paper_E_pot"])
+            d_pv = float(r["PV_pot"]) - float(r["paper_PV_pot"])
+            rows.append([fmt(r["rho"], 3), fmt(x, 3), r["paper_E_pot"], f"{float(r['E_pot']):.4f} ± {float(r['E_pot_stderr']):.4f}",
+                         f"{d_pot:+.4f}", r["paper_PV_pot"], f"{float(r['PV_pot']):.4f} ± {float(r['PV_pot_stderr']):.4f}",
+                         f"{d_pv:+.4f}", f"{float(r['PV_pot_2']):.4f}", f"{float(r['PV_pot_3']):.4f}"])
+        md.append(md_table(["ρ", key, "paper Φ/N", "ours", "ours − paper", "paper PV_pot/N", "ours", "ours − paper",
+                            "virial, 2 terms", "virial, 3 terms"], rows))
+
+    # ---- Figures --------------------------------------------------------------------------------
+    t3 = [r for r in csv.DictReader(open(os.path.join(args.out, "table3.csv")))]
+    t2 = [r for r in csv.DictReader(open(os.path.join(args.out, "table2.csv")))]
+    fig, axes = plt.subplots(2, 2, figsize=(9, 7))
+    for ax, rho in zip(axes.flat, (1, 4, 7, 10)):
+        vir = run(args, "ktc-virial", "--T", "log:0.3:12:30", "--rho", rho)
+        Tv = [float(r["T"]) for r in vir]
+        ax.plot(Tv, [float(r["PV_pot_2"]) for r in vir], "--", label="virial, 2 terms")
+        ax.plot(Tv, [float(r["PV_pot_3"]) for r in vir], "-", label="virial, 3 terms")
+        for rows, mk, lab in ((t3, "o", "MD, Table 3 (isokinetic)"), (t2, "s", "MD, Table 2 (isoenergetic)")):
+            pts = [r for r in rows if float(r["rho"]) == rho]
+            ax.errorbar([float(r["T"]) for r in pts], [float(r["PV_pot"]) for r in pts],
+                        yerr=[float(r["PV_pot_stderr"]) for r in pts], fmt=mk, ms=5, capsize=2, label=lab)
+        ax.set_xscale("log")
+        ax.set_title(f"ρ = {rho} (N/V, h = 1)")
+        ax.set_xlabel("kT (reduced units)")
+        ax.set_ylabel("potential part of PV/N")
+        ax.set_ylim(0, 1.6 * rho / 2 + 0.2)
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle("Fig. 1: Lucy 2D, potential pressure — simulation against the virial series")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "fig1_pressure.png"), dpi=110)
+    plt.close(fig)
+
+    f2 = run(args, "ktc-scatter", "--fig2")
+    hot = run(args, "ktc-scatter", "--E", 1e4, "--b", "0:1:51", "--small-angle")
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for E in (2.5, 5, 10, 20):
+        pts = [r for r in f2 if float(r["E"]) == E]
+        ax.plot([float(r["b"]) for r in pts], [float(r["E2_sin2_chi"]) for r in pts], label=f"E = {E:g}")
+    ax.plot([float(r["b"]) for r in hot], [(1e4 * float(r["chi_small_angle"])) ** 2 for r in hot], "k--",
+            label="high-energy limit (E χ)²")
+    ax.set_xlabel("impact parameter b / h")
+    ax.set_ylabel("E² sin²χ (E in units of ε = 5/πh² ·h², reduced)")
+    ax.set_title("Fig. 2: Lucy 2D scattering")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "fig2_scattering.png"), dpi=110)
+    plt.close(fig)
+
+    grid = run(args, "ktc-viscosity", "--T", "log:0.003:30:40", *th)
+    grid_c = run(args, "ktc-viscosity", "--T", "log:0.003:30:40", "--order", "converged", *th)
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(7, 8), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+    Tg = [float(r["T"]) for r in grid]
+    e1 = [float(r["eta"]) for r in grid]
+    ax.plot(Tg, e1, "-", label="first Chapman–Enskog approximation")
+    ax.plot(Tg, [float(r["eta"]) for r in grid_c], "-", label="converged (Sonine order ≤ 11)")
+    ax.plot(Tg, [float(r["eta_fit"]) for r in grid], ":", label="paper's formula 0.24√T + 0.94√T·T²")
+    a, c = float(refit["a"]), float(refit["c"])
+    ax.plot(Tg, [a * math.sqrt(T) + c * math.sqrt(T) * T * T for T in Tg], "--", label=f"refit {a:.3f}√T + {c:.3f}√T·T²")
+    T4 = [float(r["T"]) for r in rows4]
+    ax.errorbar(T4, [float(r["eta_chain"]) for r in rows4], yerr=[float(r["eta_chain_stderr"]) for r in rows4],
+                fmt="o", capsize=2, label="our Bird chain (EQ)")
+    ax.errorbar(T4, [float(r["eta_shear"]) for r in rows4], yerr=[float(r["eta_shear_stderr"]) for r in rows4],
+                fmt="s", capsize=2, label="our Bird shear (NONEQ, paper's rates)")
+    ax.plot(T4, [float(r["eta_noneq"]) for r in t4], "x", color="k", label="paper NONEQ")
+    ax.plot(T4, [float(r["eta_eq"]) for r in t4], "+", color="k", ms=9, label="paper EQ")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_ylabel("shear viscosity η (reduced units)")
+    ax.set_title("Fig. 3: dilute-gas viscosity of Lucy's 2D fluid (h = m = k = 1)")
+    ax.legend(fontsize=7)
+    # Lower panel: everything relative to the first approximation, where the differences show.
+    f1 = {float(r["T"]): float(r["eta_first"]) for r in rows4}
+    bx.plot(Tg, [float(r["eta"]) / e for r, e in zip(grid_c, e1)], "-", color="C1", label="converged / first")
+    bx.plot(Tg, [float(r["eta_fit"]) / e for r, e in zip(grid, e1)], ":", color="C2", label="paper's formula / first")
+    bx.errorbar(T4, [float(r["eta_chain"]) / f1[T] for r, T in zip(rows4, T4)],
+                yerr=[float(r["eta_chain_stderr"]) / f1[T] for r, T in zip(rows4, T4)], fmt="o", color="C4", capsize=2,
+                label="our chain / first")
+    bx.errorbar(T4, [float(r["eta_shear"]) / f1[T] for r, T in zip(rows4, T4)],
+                yerr=[float(r["eta_shear_stderr"]) / f1[T] for r, T in zip(rows4, T4)], fmt="s", color="C5", capsize=2,
+                label="our shear / first")
+    bx.plot(T4, [float(r["eta_noneq"]) / f1[T] for r, T in zip(t4, T4)], "x", color="k", label="paper NONEQ / first")
+    bx.plot(T4, [float(r["eta_eq"]) / f1[T] for r, T in zip(t4, T4)], "+", color="k", ms=9, label="paper EQ / first")
+    bx.axhline(1, color="C0", lw=0.8)
+    bx.set_ylim(0.6, 1.45)
+    bx.set_xlabel("kT (reduced units)")
+    bx.set_ylabel("η / η₁")
+    bx.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "fig3_viscosity.png"), dpi=110)
+    plt.close(fig)
+
+    total = time.time() - t_start
+    with open(os.path.join(args.out, "index.md"), "w") as f:
+        f.write("# Hoover & Hess (1996) reproduced with ktc\n\n")
+        f.write(f"Made by `scripts/paper.py{' --quick' if q else ''}` in {total:.0f} s "
+                f"({'reduced form: few collisions/steps, numbers not at the paper’s accuracy' if q else 'full form'}).\n\n")
+        f.write("![Fig. 1](fig1_pressure.png)\n\n![Fig. 2](fig2_scattering.png)\n\n![Fig. 3](fig3_viscosity.png)\n\n")
+        f.write("\n".join(md))
+        f.write("\n\n## Commands run\n\n")
+        f.write(md_table(["command", "seconds", "exit"], [[f"`{c}`", f"{t:.1f}", rc] for c, t, rc in args.log]))
+        f.write("\n")
+    print(f"paper.py: wrote {args.out}/index.md in {total:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
