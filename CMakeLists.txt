@@ -72,3 +72,14 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ktcConfigVersion.cm
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ktcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ktcConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ktc)
+
+# `cmake --build build --target paper`: the whole paper reproduced into paper/ (scripts/paper.py).
+if(KTC_BUILD_APPS)
+  add_custom_target(paper
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/paper.py --build ${CMAKE_BINARY_DIR}
+            --out ${PROJECT_SOURCE_DIR}/paper
+    DEPENDS ktc-viscosity ktc-virial ktc-bird ktc-eos ktc-scatter
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "Reproducing Hoover & Hess (1996) into paper/"
+    USES_TERMINAL)
+endif()

@@ -31,6 +31,23 @@ def run(args, app, *opts):
     return list(csv.DictReader(io.StringIO(out.stdout)))
 
 
+def run_parallel(args, commands):
+    """Runs several apps at once (each with --format csv); returns their rows in order."""
+    procs = []
+    t0 = time.time()
+    for c in commands:
+        cmd = [os.path.join(args.build, "apps", c[0])] + [str(o) for o in c[1:]] + ["--format", "csv"]
+        procs.append((c, subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)))
+    out = []
+    for c, p in procs:
+        stdout, stderr = p.communicate()
+        if p.returncode not in (0, 3):
+            sys.exit(f"paper.py: {' '.join(str(x) for x in c)} failed ({p.returncode}): {stderr.strip()}")
+        args.log.append((" ".join(str(x) for x in c), time.time() - t0, p.returncode))
+        out.append(list(csv.DictReader(io.StringIO(stdout))))
+    return out
+
+
 def save(args, name, rows):
     with open(os.path.join(args.out, name), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
@@ -78,6 +95,12 @@ def main():
     conv = run(args, "ktc-viscosity", "--order", "converged", *th)
     chain = run(args, "ktc-bird", "equilibrium", "--collisions", 20000 if q else 2000000, "--N", 2000 if q else 100000, *th)
     shear = run(args, "ktc-bird", "shear", "--collisions", 200000 if q else 20000000, "--N", 500 if q else 2000, *th)
+    if not q:
+        # T = 3 and 10 relax slowly (3e4 and 3e5 collisions per stress relaxation time): 2e8
+        # collisions each, the two rows side by side.
+        long_rows = run_parallel(args, [["ktc-bird", "shear", "--T", T, "--rate", r, "--collisions", 200000000,
+                                         "--seed", seed, "--threads", 1] for T, r, seed in ((3, 0.001, 6), (10, 0.0001, 7))])
+        shear[5], shear[6] = long_rows[0][0], long_rows[1][0]
     t4 = paper_table("table4_hoover_hess_1996.csv")
     rows4 = []
     for p, f1, c, e, s in zip(t4, first, conv, chain, shear):
@@ -87,18 +110,21 @@ def main():
                       "eta_converged": c["eta"], "eta_converged_err": c["eta_err"]})
     save(args, "table4.csv", rows4)
     md.append("## Table 4: the dilute-gas viscosity of Lucy's 2D fluid\n")
+    md.append(f"Our chain: {'2e4' if q else '2e6'} collisions per row; our shear: {'2e5' if q else '2e7'} collisions per row"
+              f"{'' if q else ', 2e8 at T = 3 and 10'}.\n")
     md.append("EQ: the paper's equilibrium estimator and our chain (its expectation is the first Chapman–Enskog "
               "approximation η₁, by quadrature). NONEQ: the paper's shear runs and ours at the same rate 2ε̇/Γ₁ "
               "(they solve the Boltzmann equation; the converged Sonine value is its zero-rate limit). "
-              "Differences in standard errors σ of our estimate.\n")
+              "In brackets: paper relative to ours, and in standard errors σ of our estimate (the paper prints two or three digits).\n")
     tab = []
     for r in rows4:
         se = float(r["eta_chain_stderr"])
         ss = float(r["eta_shear_stderr"])
+        pe, pn, ec, es = float(r["paper_eta_eq"]), float(r["paper_eta_noneq"]), float(r["eta_chain"]), float(r["eta_shear"])
         tab.append([r["T"], r["rate"], r["paper_eta_eq"],
-                    f"{fmt(r['eta_chain'])} ± {fmt(se, 2)} ({(float(r['paper_eta_eq']) - float(r['eta_chain'])) / se:+.1f}σ)",
+                    f"{fmt(ec)} ± {fmt(se, 2)} ({(pe / ec - 1) * 100:+.1f} %, {(pe - ec) / se:+.1f}σ)",
                     fmt(r["eta_first"], 6), r["paper_eta_noneq"],
-                    f"{fmt(r['eta_shear'])} ± {fmt(ss, 2)} ({(float(r['paper_eta_noneq']) - float(r['eta_shear'])) / ss:+.1f}σ)",
+                    f"{fmt(es)} ± {fmt(ss, 2)} ({(pn / es - 1) * 100:+.1f} %, {(pn - es) / ss:+.1f}σ)",
                     fmt(r["eta_converged"], 7)])
     md.append(md_table(["T", "2ε̇/Γ₁", "paper η_EQ", "our chain (paper − ours)", "η₁ (quadrature)", "paper η_NONEQ",
                         "our shear (paper − ours)", "η converged"], tab))
@@ -175,7 +201,7 @@ def main():
     ax.plot([float(r["b"]) for r in hot], [(1e4 * float(r["chi_small_angle"])) ** 2 for r in hot], "k--",
             label="high-energy limit (E χ)²")
     ax.set_xlabel("impact parameter b / h")
-    ax.set_ylabel("E² sin²χ (E in units of ε = 5/πh² ·h², reduced)")
+    ax.set_ylabel("E² sin²χ  (E: centre-of-mass energy, m = k = h = 1)")
     ax.set_title("Fig. 2: Lucy 2D scattering")
     ax.legend()
     fig.tight_layout()
