@@ -120,31 +120,32 @@ struct Collider {
   }
 };
 
-/// Viscosity and heat-flux trial functions of one particle (dimensionless: m v v/kT and
-/// (m v²/2kT − (D+2)/2) v/(kT/m)^{1/2}); components averaged in the estimator.
-struct Moments {
-  double s[3];  ///< shear components
-  double q[3];  ///< heat-flux components
-};
-
-inline Moments moments(const Gas& g, std::size_t i, double beta_m, double root_beta_m) {
-  // beta_m = m/kT
-  const double* a = g.at(i);
-  const double x = a[0], y = a[1], z = a[2];
-  const double w = 0.5 * beta_m * (x * x + y * y + z * z) - 0.5 * (g.dim + 2);
-  Moments mo{};
-  if (g.dim == 2) {
-    mo.s[0] = beta_m * x * y;
-    mo.s[1] = 0.5 * beta_m * (x * x - y * y);
+/// The squared collisional changes of the trial functions, averaged over their equivalent
+/// components, from the pair's centre-of-mass velocity V and relative velocities g (before) and
+/// g' (after). With v₁,₂ = V ± g/2 (V and |g| conserved):
+///   Σ m v_a v_b/kT = (m/kT)(2V_aV_b + g_a g_b/2)          ⇒ δ_ab = (m/kT)(g_a g_b − g'_a g'_b)/4,
+///   Σ m (v_x² − v_y²)/2kT                                 ⇒ δ_d = (m/kT)[(g_x² − g_y²) − (g'_x² − g'_y²)]/8,
+///   Σ (mv²/2kT − (D+2)/2) v_k = (…)·2V_k + (m/2kT)(V·g) g_k ⇒ δ_q,k = (m/4kT)[(V·g)g_k − (V·g')g'_k](m/kT)^{1/2}.
+inline void pair_deltas(int dim, const double V[3], const double g[3], const double h[3], double beta_m,
+                        double root_beta_m, double& s2, double& q2) {
+  if (dim == 2) {
+    const double dxy = 0.25 * beta_m * (g[0] * g[1] - h[0] * h[1]);
+    const double dd = 0.125 * beta_m * ((g[0] * g[0] - g[1] * g[1]) - (h[0] * h[0] - h[1] * h[1]));
+    s2 = 0.5 * (dxy * dxy + dd * dd);
   } else {
-    mo.s[0] = beta_m * x * y;
-    mo.s[1] = beta_m * x * z;
-    mo.s[2] = beta_m * y * z;
+    const double a = 0.25 * beta_m * (g[0] * g[1] - h[0] * h[1]);
+    const double b = 0.25 * beta_m * (g[0] * g[2] - h[0] * h[2]);
+    const double c = 0.25 * beta_m * (g[1] * g[2] - h[1] * h[2]);
+    s2 = (a * a + b * b + c * c) / 3;
   }
-  mo.q[0] = w * x * root_beta_m;
-  mo.q[1] = w * y * root_beta_m;
-  mo.q[2] = w * z * root_beta_m;
-  return mo;
+  const double vg = V[0] * g[0] + V[1] * g[1] + V[2] * g[2], vh = V[0] * h[0] + V[1] * h[1] + V[2] * h[2];
+  const double f = 0.25 * beta_m * root_beta_m;
+  double q = 0;
+  for (int k = 0; k < dim; ++k) {
+    const double d = f * (vg * g[k] - vh * h[k]);
+    q += d * d;
+  }
+  q2 = q / dim;
 }
 
 using detail::block_stats;
@@ -188,7 +189,6 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
   const double e_start = gas.kinetic2();
   Collider collide{table, h, m, dim};
   const double beta_m = m / kT, root_beta_m = std::sqrt(beta_m);
-  const int ns = dim == 2 ? 2 : 3;
 
   BirdEquilibrium out;
   out.T = T;
@@ -212,11 +212,8 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
     const double u = rng.uniform();
     if (u * u * 4 * gas.vmax2 >= g2) continue;  // accept with probability g / (2 max|v|)
     const bool counted = accepted >= equil;
-    Moments a{}, b{};
-    if (counted) {
-      a = moments(gas, i, beta_m, root_beta_m);
-      b = moments(gas, j, beta_m, root_beta_m);
-    }
+    const double V[3] = {0.5 * (vi[0] + vj[0]), 0.5 * (vi[1] + vj[1]), 0.5 * (vi[2] + vj[2])};
+    const double g_pre[3] = {gx, gy, gz};
     collide(gas, i, j, rng);
     // The majorant only grows with each collision; recomputing the true maximum every N
     // collisions keeps it tight (and still a bound at every moment).
@@ -226,18 +223,13 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
       for (std::size_t k = 0; k < N; ++k) gas.vmax2 = std::max(gas.vmax2, gas.speed2(k));
     }
     if (counted) {
-      const Moments a2 = moments(gas, i, beta_m, root_beta_m), b2 = moments(gas, j, beta_m, root_beta_m);
+      const double* wi = gas.at(i);
+      const double* wj = gas.at(j);
+      const double g_post[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
       double s = 0, q = 0;
-      for (int k = 0; k < ns; ++k) {
-        const double d = 0.5 * (a.s[k] + b.s[k] - a2.s[k] - b2.s[k]);
-        s += d * d;
-      }
-      for (int k = 0; k < dim; ++k) {
-        const double d = 0.5 * (a.q[k] + b.q[k] - a2.q[k] - b2.q[k]);
-        q += d * d;
-      }
-      sum_s += s / ns;
-      sum_q += q / dim;
+      pair_deltas(dim, V, g_pre, g_post, beta_m, root_beta_m, s, q);
+      sum_s += s;
+      sum_q += q;
       if (--in_block == 0) {
         in_block = per_block;
         d2[blk] = sum_s / static_cast<double>(per_block);
