@@ -19,72 +19,71 @@ inline double wrap(double a, double L) {
   return a >= L ? a - L : a;
 }
 
-/// Calls f(i, j, dx, dy, dz, r²) for every pair within rc (i < j for the all-pairs loop; each
-/// unordered pair once either way), minimum image, positions three per particle.
+/// Cell of each particle (cells of width L/nc, nc = ⌊L/rc⌋ per side), as one index.
+inline std::vector<long> cell_keys(const std::vector<double>& x, int dim, double L, int nc) {
+  const std::size_t n = x.size() / 3;
+  const double cw = L / nc;
+  std::vector<long> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const long cx = std::min<long>(nc - 1, static_cast<long>(wrap(x[3 * i], L) / cw));
+    const long cy = std::min<long>(nc - 1, static_cast<long>(wrap(x[3 * i + 1], L) / cw));
+    const long cz = dim == 3 ? std::min<long>(nc - 1, static_cast<long>(wrap(x[3 * i + 2], L) / cw)) : 0;
+    key[i] = (cz * nc + cy) * nc + cx;
+  }
+  return key;
+}
+
+/// Calls f(i, j, dx, dy, dz, r²) once for every unordered pair within rc, minimum image,
+/// positions three per particle. With cells (at least three per side) the particles are visited
+/// cell by cell (a stable counting sort of their indices), each against the rest of its own cell
+/// and the half stencil of neighbour cells after it; otherwise all pairs i < j.
 template <class F>
 void for_each_pair(const std::vector<double>& x, int dim, double L, double rc, bool use_cells, F&& f) {
   const std::size_t n = x.size() / 3;
   const double rc2 = rc * rc, half = 0.5 * L;
   // Minimum image for |d| < 1.5 L (positions in or near the box): one conditional shift.
   auto image = [L, half](double d) { return d > half ? d - L : (d < -half ? d + L : d); };
-  const int nc = static_cast<int>(L / rc);
-  if (!use_cells || nc < 3) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const double dx = image(x[3 * i] - x[3 * j]), dy = image(x[3 * i + 1] - x[3 * j + 1]),
-                     dz = dim == 3 ? image(x[3 * i + 2] - x[3 * j + 2]) : 0.0;
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 < rc2) f(i, j, dx, dy, dz, r2);
-      }
-    return;
-  }
-  const double cw = L / nc;
-  const int ncz = dim == 3 ? nc : 1;
-  const std::size_t ncell = static_cast<std::size_t>(nc) * static_cast<std::size_t>(nc) * static_cast<std::size_t>(ncz);
-  std::vector<long> head(ncell, -1), next(n, -1);
-  auto cell_of = [&](int cx, int cy, int cz) {
-    cx = (cx % nc + nc) % nc;
-    cy = (cy % nc + nc) % nc;
-    cz = dim == 3 ? (cz % nc + nc) % nc : 0;
-    return static_cast<std::size_t>((cz * nc + cy) * nc + cx);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const int cx = std::min(nc - 1, static_cast<int>(wrap(x[3 * i], L) / cw));
-    const int cy = std::min(nc - 1, static_cast<int>(wrap(x[3 * i + 1], L) / cw));
-    const int cz = dim == 3 ? std::min(nc - 1, static_cast<int>(wrap(x[3 * i + 2], L) / cw)) : 0;
-    const std::size_t c = cell_of(cx, cy, cz);
-    next[i] = head[c];
-    head[c] = static_cast<long>(i);
-  }
-  // Half stencil: the neighbour cells "after" this one.
-  int off[13][3];
-  int noff = 0;
-  for (int dz = dim == 3 ? -1 : 0; dz <= (dim == 3 ? 1 : 0); ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0)) {
-          off[noff][0] = dx;
-          off[noff][1] = dy;
-          off[noff][2] = dz;
-          ++noff;
-        }
   auto visit = [&](std::size_t i, std::size_t j) {
     const double dx = image(x[3 * i] - x[3 * j]), dy = image(x[3 * i + 1] - x[3 * j + 1]),
                  dz = dim == 3 ? image(x[3 * i + 2] - x[3 * j + 2]) : 0.0;
     const double r2 = dx * dx + dy * dy + dz * dz;
     if (r2 < rc2) f(i, j, dx, dy, dz, r2);
   };
+  const int nc = static_cast<int>(L / rc);
+  if (!use_cells || nc < 3) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) visit(i, j);
+    return;
+  }
+  const int ncz = dim == 3 ? nc : 1;
+  const std::size_t ncell = static_cast<std::size_t>(nc) * static_cast<std::size_t>(nc) * static_cast<std::size_t>(ncz);
+  const std::vector<long> key = cell_keys(x, dim, L, nc);
+  std::vector<std::size_t> start(ncell + 1, 0), order(n);
+  for (long k : key) ++start[static_cast<std::size_t>(k) + 1];
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[static_cast<std::size_t>(key[i])]++] = i;
+  }
+  auto cell = [&](int cx, int cy, int cz) {
+    cx = (cx + nc) % nc;
+    cy = (cy + nc) % nc;
+    cz = dim == 3 ? (cz + nc) % nc : 0;
+    return static_cast<std::size_t>((cz * nc + cy) * nc + cx);
+  };
   for (int cz = 0; cz < ncz; ++cz)
     for (int cy = 0; cy < nc; ++cy)
       for (int cx = 0; cx < nc; ++cx) {
-        const std::size_t c = cell_of(cx, cy, cz);
-        for (long i = head[c]; i >= 0; i = next[static_cast<std::size_t>(i)]) {
-          for (long j = next[static_cast<std::size_t>(i)]; j >= 0; j = next[static_cast<std::size_t>(j)])
-            visit(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
-          for (int k = 0; k < noff; ++k)
-            for (long j = head[cell_of(cx + off[k][0], cy + off[k][1], cz + off[k][2])]; j >= 0;
-                 j = next[static_cast<std::size_t>(j)])
-              visit(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+        const std::size_t c = cell(cx, cy, cz);
+        for (std::size_t a = start[c]; a < start[c + 1]; ++a) {
+          for (std::size_t b = a + 1; b < start[c + 1]; ++b) visit(order[a], order[b]);
+          for (int dz = dim == 3 ? -1 : 0; dz <= (dim == 3 ? 1 : 0); ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                if (!(dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0))) continue;
+                const std::size_t o = cell(cx + dx, cy + dy, cz + dz);
+                for (std::size_t b = start[o]; b < start[o + 1]; ++b) visit(order[a], order[b]);
+              }
         }
       }
 }
@@ -130,21 +129,15 @@ class NeighbourList {
     if (dim_ == 2)
       for (std::size_t k = 2; k < x.size(); k += 3) x[k] = 0;
     const std::size_t n = x.size() / 3;
-    const int nc = std::max(1, static_cast<int>(L_ / (rc_ + skin_)));
-    const double cw = L_ / nc;
-    std::vector<std::pair<long, std::uint32_t>> key(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const long cx = std::min<long>(nc - 1, static_cast<long>(x[3 * i] / cw));
-      const long cy = std::min<long>(nc - 1, static_cast<long>(x[3 * i + 1] / cw));
-      const long cz = dim_ == 3 ? std::min<long>(nc - 1, static_cast<long>(x[3 * i + 2] / cw)) : 0;
-      key[i] = {(cz * nc + cy) * nc + cx, static_cast<std::uint32_t>(i)};
-    }
-    std::sort(key.begin(), key.end());
+    const std::vector<long> key = cell_keys(x, dim_, L_, std::max(1, static_cast<int>(L_ / (rc_ + skin_))));
+    std::vector<std::size_t> perm(n);
+    for (std::size_t k = 0; k < n; ++k) perm[k] = k;
+    std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     std::vector<double> xs(x.size()), vs(v.size());
     for (std::size_t k = 0; k < n; ++k)
       for (std::size_t c = 0; c < 3; ++c) {
-        xs[3 * k + c] = x[3 * key[k].second + c];
-        vs[3 * k + c] = v[3 * key[k].second + c];
+        xs[3 * k + c] = x[3 * perm[k] + c];
+        vs[3 * k + c] = v[3 * perm[k] + c];
       }
     x.swap(xs);
     v.swap(vs);
@@ -152,53 +145,13 @@ class NeighbourList {
     i_.clear();
     j_.clear();
     shift_.clear();
-    const double rl = rc_ + skin_, rl2 = rl * rl, half = 0.5 * L_;
-    auto add = [&](std::size_t a, std::size_t b) {
-      double d[3];
-      double r2 = 0;
-      for (std::size_t c = 0; c < 3; ++c) {
-        double q = x[3 * a + c] - x[3 * b + c];
-        q = q > half ? q - L_ : (q < -half ? q + L_ : q);
-        d[c] = q;
-        r2 += q * q;
-      }
-      if (r2 >= rl2) return;
+    for_each_pair(x, dim_, L_, rc_ + skin_, true, [&](std::size_t a, std::size_t b, double dx, double dy, double dz, double) {
       i_.push_back(static_cast<std::uint32_t>(a));
       j_.push_back(static_cast<std::uint32_t>(b));
-      for (std::size_t c = 0; c < 3; ++c) shift_.push_back(x[3 * a + c] - x[3 * b + c] - d[c]);
-    };
-    if (nc < 3) {
-      for (std::size_t a = 0; a < n; ++a)
-        for (std::size_t b = a + 1; b < n; ++b) add(a, b);
-    } else {
-      // Particles are sorted by cell: each cell is a contiguous range [start[c], start[c + 1]).
-      const int ncz = dim_ == 3 ? nc : 1;
-      const std::size_t ncell = static_cast<std::size_t>(nc) * static_cast<std::size_t>(nc) * static_cast<std::size_t>(ncz);
-      std::vector<std::size_t> start(ncell + 1, 0);
-      for (const auto& k : key) ++start[static_cast<std::size_t>(k.first) + 1];
-      for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
-      auto cell = [&](int cx, int cy, int cz) {
-        cx = (cx + nc) % nc;
-        cy = (cy + nc) % nc;
-        cz = dim_ == 3 ? (cz + nc) % nc : 0;
-        return static_cast<std::size_t>((cz * nc + cy) * nc + cx);
-      };
-      for (int cz = 0; cz < ncz; ++cz)
-        for (int cy = 0; cy < nc; ++cy)
-          for (int cx = 0; cx < nc; ++cx) {
-            const std::size_t c = cell(cx, cy, cz);
-            for (std::size_t a = start[c]; a < start[c + 1]; ++a) {
-              for (std::size_t b = a + 1; b < start[c + 1]; ++b) add(a, b);
-              for (int dz = dim_ == 3 ? -1 : 0; dz <= (dim_ == 3 ? 1 : 0); ++dz)
-                for (int dy = -1; dy <= 1; ++dy)
-                  for (int dx = -1; dx <= 1; ++dx) {
-                    if (!(dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0))) continue;
-                    const std::size_t o = cell(cx + dx, cy + dy, cz + dz);
-                    for (std::size_t b = start[o]; b < start[o + 1]; ++b) add(a, b);
-                  }
-            }
-          }
-    }
+      shift_.push_back(x[3 * a] - x[3 * b] - dx);
+      shift_.push_back(x[3 * a + 1] - x[3 * b + 1] - dy);
+      shift_.push_back(x[3 * a + 2] - x[3 * b + 2] - dz);
+    });
     ++builds_;
   }
   template <class Q>
