@@ -140,10 +140,7 @@ int main(int argc, char** argv) {
     else
       t.columns = {"T", "eta", "eta_stderr", "collisions", "kappa", "kappa_stderr", "exact_chi", "status"};
     t.rows = out;
-    ktc::app::print(t, fmt);
-    const bool all_ok = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
-    if (!all_ok)
-      std::fprintf(stderr, "ktc-bird: warning: some rows are unreliable (see the status column)\n");
-    return all_ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+    return ktc::app::finish("ktc-bird", t, fmt, std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; }),
+                            "some rows are unreliable (see the status column)");
   });
 }

@@ -150,9 +150,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ktc-eos: state point %d of %zu done (rho = %g)\n", d, points.size(), sp.rho);
     });
     t.rows = rows;
-    ktc::app::print(t, fmt);
-    const bool all_ok = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
-    if (!all_ok) std::fprintf(stderr, "ktc-eos: warning: some runs failed (see the status column)\n");
-    return all_ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+    return ktc::app::finish("ktc-eos", t, fmt, std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; }),
+                            "some runs failed (see the status column)");
   });
 }

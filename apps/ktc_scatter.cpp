@@ -60,8 +60,6 @@ int main(int argc, char** argv) {
         if (small_angle) row.emplace_back(ktc::small_angle_deflection(pot, E, b, opt).chi);
         t.rows.push_back(std::move(row));
       }
-    ktc::app::print(t, fmt);
-    if (!all_ok) std::fprintf(stderr, "%s: warning: some rows did not reach the tolerance (see the status column)\n", "ktc-scatter");
-    return all_ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+    return ktc::app::finish("ktc-scatter", t, fmt, all_ok);
   });
 }

@@ -70,8 +70,6 @@ int main(int argc, char** argv) {
         t.rows.push_back(std::move(row));
       }
     }
-    ktc::app::print(t, fmt);
-    if (!ok) std::fprintf(stderr, "ktc-virial: warning: some rows did not reach the tolerance (see the status column)\n");
-    return ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+    return ktc::app::finish("ktc-virial", t, fmt, ok);
   });
 }

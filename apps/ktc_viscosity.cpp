@@ -150,9 +150,7 @@ int main(int argc, char** argv) {
         t.rows.push_back({T, c.omega(1, 1), c.omega_error(1, 1), c.omega(2, 2), c.omega_error(2, 2), c.omega(1, 1) / h11,
                           c.omega(2, 2) / h22, std::string(ktc::to_string(c.status))});
       }
-      ktc::app::print(t, fmt);
-      if (!ok) std::fprintf(stderr, "ktc-viscosity: warning: some rows did not reach the tolerance (see the status column)\n");
-      return ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+      return ktc::app::finish("ktc-viscosity", t, fmt, ok);
     }
     if (sequence || order != 1) {
       const int n_max = sequence || order == 0 ? max_order : order;
@@ -186,11 +184,8 @@ int main(int argc, char** argv) {
                             r.chi_evaluations, r.evaluations, e.order, k.order});
         }
       }
-      ktc::app::print(t, fmt);
-      if (!ok)
-        std::fprintf(stderr, "ktc-viscosity: warning: some rows did not reach the tolerance or did not converge in "
-                             "order (see the status column)\n");
-      return ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+      return ktc::app::finish("ktc-viscosity", t, fmt, ok,
+                              "some rows did not reach the tolerance or did not converge in order (see the status column)");
     }
     const auto res = compute(pot, Ts, opt, co.threads);
     bool all_ok = true;
@@ -202,10 +197,8 @@ int main(int argc, char** argv) {
       t.columns = {"a", "c", "T_min", "T_max", "points", "rms_log_residual", "max_rel_residual", "paper_a", "paper_c"};
       t.rows.push_back({f.a, f.c, f.T_min, f.T_max, static_cast<long>(f.points), f.rms_log_residual,
                         f.max_rel_residual, 0.24, 0.94});
-      ktc::app::print(t, fmt);
-      if (!(all_ok && f.status == ktc::Status::ok))
-        std::fprintf(stderr, "ktc-viscosity: warning: the fit or some eta did not reach the tolerance\n");
-      return all_ok && f.status == ktc::Status::ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+      return ktc::app::finish("ktc-viscosity", t, fmt, all_ok && f.status == ktc::Status::ok,
+                              "the fit or some eta did not reach the tolerance");
     }
     t.columns = {"T", "eta", "eta_err", "kappa", "kappa_err", "eta_fit", "eta_over_fit", "nD", "nD_err",
                  "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order"};
@@ -216,8 +209,6 @@ int main(int argc, char** argv) {
                         r.diffusion_error, std::string(ktc::to_string(r.status)), r.cross_sections,
                         r.chi_evaluations, r.evaluations, 1L, 1L});
     }
-    ktc::app::print(t, fmt);
-    if (!all_ok) std::fprintf(stderr, "%s: warning: some rows did not reach the tolerance (see the status column)\n", "ktc-viscosity");
-    return all_ok ? ktc::app::exit_ok : ktc::app::exit_not_converged;
+    return ktc::app::finish("ktc-viscosity", t, fmt, all_ok);
   });
 }

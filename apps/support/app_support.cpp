@@ -197,4 +197,10 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
   return pot;
 }
 
+int finish(const std::string& prog, const Table& t, Format f, bool ok, const std::string& warning) {
+  print(t, f);
+  if (!ok) std::fprintf(stderr, "%s: warning: %s\n", prog.c_str(), warning.c_str());
+  return ok ? exit_ok : exit_not_converged;
+}
+
 }  // namespace ktc::app

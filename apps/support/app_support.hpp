@@ -54,6 +54,11 @@ void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol
 /// Validates them (BadInput) and returns the potential, with --h and --dim applied.
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o);
 
+/// Prints the table, and when `ok` is false a one-line "prog: warning: <warning>" on stderr;
+/// returns exit_ok or exit_not_converged. The common ending of every app.
+int finish(const std::string& prog, const Table& t, Format f, bool ok,
+           const std::string& warning = "some rows did not reach the tolerance (see the status column)");
+
 /// `spec` with its range set to h (appends `h=...`, so the potential's parser validates it: a
 /// potential without a range parameter rejects it as an unknown key).
 std::string with_range(const std::string& spec, double h);
