@@ -4,7 +4,6 @@
 #include <ktc/parallel.hpp>
 #include <ktc/quadrature.hpp>
 
-#include "golden.hpp"
 
 #include <boost/math/special_functions/gamma.hpp>
 
@@ -42,25 +41,9 @@ double reference_diameter(const Potential& p) {
 std::vector<double> cross_section_breaks(const Potential& p) {
   std::vector<double> out;
   if (std::isfinite(p.phi0()) && p.core() == 0) out.push_back(p.phi0());
-  if (!p.monotone()) {
-    // Local maxima of F(r) = φ + rφ'/2 with F > 0: above F_max no orbiting occurs.
-    const double L = reference_diameter(p);
-    const double lo = 1e-2 * L, hi = std::isfinite(p.range()) ? p.range() : 1e3 * L;
-    constexpr int n = 4000;
-    const double q = std::pow(hi / lo, 1.0 / n);
-    auto F = [&p](double r) { return p.phi(r) + 0.5 * r * p.dphi(r); };
-    double r_prev = lo, f_prev = F(lo), r_cur = lo * q, f_cur = F(r_cur);
-    for (int i = 2; i <= n; ++i) {
-      const double r_next = lo * std::pow(q, i), f_next = F(r_next);
-      if (f_cur >= f_prev && f_cur > f_next && std::isfinite(f_cur) && f_cur > 0) {
-        out.push_back(detail::golden_maximum(F, r_prev, r_next).f);
-      }
-      r_prev = r_cur;
-      f_prev = f_cur;
-      r_cur = r_next;
-      f_cur = f_next;
-    }
-  }
+  const OrbitMaxima m = p.orbit_maxima();  // above F_max no orbiting occurs
+  for (int i = 0; i < m.size; ++i)
+    if (m.branch[static_cast<std::size_t>(i)].F_max > 0) out.push_back(m.branch[static_cast<std::size_t>(i)].F_max);
   std::sort(out.begin(), out.end());
   return out;
 }

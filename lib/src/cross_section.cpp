@@ -2,7 +2,7 @@
 #include <ktc/cross_section.hpp>
 #include <ktc/quadrature.hpp>
 
-#include "golden.hpp"
+#include "orbit_roots.hpp"
 
 #include <boost/math/quadrature/gauss.hpp>
 
@@ -16,10 +16,6 @@ namespace {
 
 constexpr int L = max_cross_section_order;
 using Vec = std::array<double, 2 * L>;  // [0, lmax): 1 − cos^l χ (l = 1 … lmax) weighted; [lmax, 2 lmax): χ-error bound
-
-/// F(r) = φ + rφ'/2: orbiting at energy E where F = E on a descending branch (barrier top of the
-/// effective potential φ + Eb²/r²).
-double orbit_function(const Potential& p, double r) { return p.phi(r) + 0.5 * r * p.dphi(r); }
 
 /// The radius inside which φ > E (a wall for every b), found by bisection in log r.
 double wall_radius(const Potential& p, double E, long& evals) {
@@ -48,28 +44,6 @@ double outer_radius(const Potential& p, double r_start, double E, long& evals) {
   return r;
 }
 
-double brent_root(const Potential& p, double E, double a, double b, long& evals) {
-  double fa = orbit_function(p, a) - E, fb = orbit_function(p, b) - E;
-  evals += 4;
-  for (int i = 0; i < 200 && b - a > 4 * epsilon * b; ++i) {
-    // Regula falsi (Illinois) safeguarded by bisection.
-    double m = b - fb * (b - a) / (fb - fa);
-    if (!(m > a && m < b)) m = 0.5 * (a + b);
-    const double fm = orbit_function(p, m) - E;
-    evals += 2;
-    if ((fm > 0) == (fa > 0)) {
-      a = m;
-      fa = fm;
-      fb *= 0.5;
-    } else {
-      b = m;
-      fb = fm;
-      fa *= 0.5;
-    }
-  }
-  return 0.5 * (a + b);
-}
-
 /// 1 − cos^l χ for l = 1 … L, without cancellation, and |d/dχ| of each.
 void deflection_weights(double chi, double* f, double* df, int n = L) {
   const double s = std::sin(0.5 * chi);
@@ -83,7 +57,7 @@ void deflection_weights(double chi, double* f, double* df, int n = L) {
   }
 }
 
-void add_sorted_unique(std::vector<double>& v) {
+void sort_unique(std::vector<double>& v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
@@ -93,49 +67,24 @@ void add_sorted_unique(std::vector<double>& v) {
 Orbits orbits(const Potential& p, double E) {
   require_positive("orbits", "E", E);
   Orbits out;
-  if (p.monotone()) return out;
+  const OrbitMaxima m = p.orbit_maxima();
   long ev = 0;
-  const double rw = wall_radius(p, E, ev);
-  const double lo = rw > 0 ? rw : 1e-3 * (std::isfinite(p.range()) ? p.range() : 1.0);
-  const double hi = outer_radius(p, lo, E, ev);
-  constexpr int n = 400;
-  const double q = std::pow(hi / lo, 1.0 / n);
-  std::vector<double> r(n + 1), F(n + 1);
-  for (int i = 0; i <= n; ++i) {
-    r[i] = lo * std::pow(q, i);
-    F[i] = orbit_function(p, r[i]);
+  // Orbiting: b_c = r_c (1 − φ(r_c)/E)^{1/2} at each orbiting radius (where the attraction holds
+  // the pair on the barrier top of φ + E b²/r²).
+  for (double rc : detail::orbiting_radii(p, m, E, ev)) {
+    const double x = 1 - p.phi(rc) / E;
+    ev += 2;
+    if (x > 0 && p.dphi(rc) > 0) out.b_orbit.push_back(rc * std::sqrt(x));
   }
-  ev += 2 * (n + 1);
-  for (int i = 0; i < n; ++i) {
-    // Descending crossing of F = E: an orbiting barrier top.
-    if (F[i] > E && F[i + 1] <= E) {
-      const double rc = brent_root(p, E, r[i], r[i + 1], ev);
-      const double x = 1 - p.phi(rc) / E;
-      ++ev;
-      if (x > 0 && p.dphi(rc) > 0) out.b_orbit.push_back(rc * std::sqrt(x));
-    }
-    // A local maximum of F on the grid: refine it. If the true maximum exceeds E while the grid
-    // values do not (E just below the orbiting onset), the descending crossing lies between the
-    // maximum and the next grid point; if it stays below E, it is the glory ridge where χ peaks
-    // without diverging.
-    if (i > 0 && F[i] >= F[i - 1] && F[i] >= F[i + 1]) {
-      const detail::Maximum mx = detail::golden_maximum([&](double x) { return orbit_function(p, x); }, r[i - 1], r[i + 1], 4 * epsilon, 80);
-      ev += 2 * mx.evaluations;
-      const double rm = mx.x, Fm = mx.f;
-      if (Fm > E && F[i] <= E && F[i + 1] <= E) {
-        const double rc = brent_root(p, E, rm, r[i + 1], ev);
-        const double x = 1 - p.phi(rc) / E;
-        ++ev;
-        if (x > 0 && p.dphi(rc) > 0) out.b_orbit.push_back(rc * std::sqrt(x));
-      } else if (Fm < E) {
-        const double x = 1 - p.phi(rm) / E;
-        ++ev;
-        if (x > 0) out.b_ridge.push_back(rm * std::sqrt(x));
-      }
-    }
+  // Glory ridges: a barrier top just below E, where χ peaks without diverging.
+  for (int i = 0; i < m.size; ++i) {
+    const OrbitMaxima::Branch& br = m.branch[static_cast<std::size_t>(i)];
+    const double x = 1 - p.phi(br.r_max) / E;
+    ++ev;
+    if (br.F_max < E && x > 0) out.b_ridge.push_back(br.r_max * std::sqrt(x));
   }
-  add_sorted_unique(out.b_orbit);
-  add_sorted_unique(out.b_ridge);
+  sort_unique(out.b_orbit);
+  sort_unique(out.b_ridge);
   out.evaluations = ev;
   return out;
 }
@@ -206,7 +155,7 @@ CrossSections cross_sections(const Potential& p, double E, int lmax, const Cross
   }
   br.erase(std::remove_if(br.begin(), br.end(), [&](double b) { return !(b >= 0 && b < b_s); }), br.end());
   br.push_back(b_s);
-  add_sorted_unique(br);
+  sort_unique(br);
 
   // χ tolerance relative to the typical deflection at this energy.
   ScatteringOptions chi_opt;

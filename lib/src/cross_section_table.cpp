@@ -168,16 +168,19 @@ CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_
         const double tail = 2 * std::max({std::abs(c[static_cast<std::size_t>(n - 1)]) * 2,
                                           std::abs(c[static_cast<std::size_t>(n - 2)]),
                                           std::abs(c[static_cast<std::size_t>(n - 3)])});
+        // Next to a break the expansion in x = |E − E_b|^{1/2} may still carry x² ln x terms (the
+        // glory ridge just above an orbiting onset), whose coefficients fall off algebraically:
+        // there the truncation error is bounded by the whole upper half of the series.
+        double upper = 0;
+        for (int k = n / 2; k < n; ++k) upper += std::abs(c[static_cast<std::size_t>(k)]);
         if (ctrl[l]) {
-          err[l] = tail;
+          err[l] = pn.kind != 0 ? std::max(tail, upper) : tail;
           // Refining cannot resolve below the noise of the data themselves: accept a tail at the
           // level of the Q errors (which are part of err[l] anyway).
-          if (tail > std::max(opt.rel_tol, 2 * qerr)) ok = false;
+          if (err[l] > std::max(opt.rel_tol, 2 * qerr)) ok = false;
         } else {
           // An order that does not drive refinement may converge only algebraically (Q^(1) at a
           // soft core): bound its truncation error by the whole upper half of the series.
-          double upper = 0;
-          for (int k = n / 2; k < n; ++k) upper += std::abs(c[static_cast<std::size_t>(k)]);
           err[l] = std::max(tail, upper);
         }
       }

@@ -42,6 +42,7 @@ const char* to_string(Status s) noexcept {
     case Status::ok: return "ok";
     case Status::max_intervals: return "max_intervals";
     case Status::max_iterations: return "max_iterations";
+    case Status::budget_exhausted: return "budget_exhausted";
     case Status::orbiting: return "orbiting";
     case Status::degenerate: return "degenerate";
     case Status::missed_root: return "missed_root";

@@ -1,5 +1,7 @@
 #include "ktc/potential.hpp"
 
+#include "golden.hpp"
+
 #include <algorithm>
 
 namespace ktc {
@@ -10,6 +12,28 @@ void require_dim(const char* function, int dim) {
 }
 
 }  // namespace
+
+OrbitMaxima scan_orbit_maxima(const std::function<double(double)>& F, double lo, double hi, int n) {
+  OrbitMaxima m;
+  const double q = std::pow(hi / lo, 1.0 / n);
+  auto minus_F = [&F](double r) { return -F(r); };
+  double r_prev = lo, f_prev = F(lo), r_cur = lo * q, f_cur = F(r_cur);
+  for (int i = 2; i <= n; ++i) {
+    const double r_next = lo * std::pow(q, i), f_next = F(r_next);
+    const bool is_max = f_cur >= f_prev && f_cur > f_next, is_min = f_cur <= f_prev && f_cur < f_next;
+    OrbitMaxima::Branch* last = m.size > 0 ? &m.branch[static_cast<std::size_t>(m.size - 1)] : nullptr;
+    if (std::isfinite(f_cur) && is_max && m.size < static_cast<int>(m.branch.size())) {
+      const detail::Maximum mx = detail::golden_maximum(F, r_prev, r_next);
+      m.branch[static_cast<std::size_t>(m.size++)] = {mx.x, mx.f, infinity, F(hi)};
+    } else if (std::isfinite(f_cur) && is_min && last != nullptr && std::isinf(last->r_end)) {
+      const detail::Maximum mn = detail::golden_maximum(minus_F, r_prev, r_next);
+      last->r_end = mn.x;
+      last->F_end = -mn.f;
+    }
+    r_prev = r_cur, f_prev = f_cur, r_cur = r_next, f_cur = f_next;
+  }
+  return m;
+}
 
 template <class Shape>
 std::vector<Parameter> Kernel<Shape>::parameters() const {
@@ -69,6 +93,11 @@ UserPotential::UserPotential(UserPotentialSpec spec) : spec_(std::move(spec)) {
   }
   const double v0 = spec_.phi(0.0);
   phi0_ = std::isfinite(v0) ? v0 : infinity;
+  if (!spec_.monotone) {
+    const double L = std::isfinite(range_) ? range_ : 1.0;
+    orbit_maxima_ = scan_orbit_maxima([this](double r) { return phi(r) + 0.5 * r * dphi(r); }, 1e-2 * L,
+                                      std::isfinite(range_) ? range_ : 1e3);
+  }
 }
 std::vector<Parameter> UserPotential::parameters() const {
   return {{"dim", spec_.dim}, {"range", range_}};

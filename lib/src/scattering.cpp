@@ -3,6 +3,8 @@
 #include "ktc/constants.hpp"
 #include "ktc/quadrature.hpp"
 
+#include "orbit_roots.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,6 +41,12 @@ struct Counted {
   }
   double H(double E, double b, double r) { return H(E, b, r, r - b, phi(r)); }
 };
+
+/// Rounding noise of the χ integrand f ∝ D/(√A √g (√A + √g)), g = A + D: the radicand is known to
+/// ~4ε of its terms, δg ≈ 4ε(A + |D|), and |∂ ln f/∂ ln g| ≤ 1. Near a near-double turning point
+/// (b close to an orbiting b_c) g ≪ A + |D| and this noise, not the quadrature, limits χ: the
+/// quadrature stops at it instead of spending its interval budget on rounding.
+double radicand_noise(double f, double A, double D, double g) { return std::abs(f) * 4 * epsilon * (A + std::abs(D)) / g; }
 
 /// Insertion sort for the handful of quadrature break points (std::sort trips a GCC 12
 /// -Warray-bounds false positive on tiny arrays).
@@ -175,59 +183,61 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
     out.r0_minus_b_err = 4 * epsilon * (std::abs(lo - b) + d * (1 + cond));
     return out;
   }
-  // Non-monotone (attractive) potential: descending geometric scan from above all structure. The
-  // outermost root is either where H first turns ≤ 0 on the grid, or inside a dip of H between
-  // grid points (b just above an orbiting impact parameter): every local minimum of G = H/r² on
-  // the grid is refined by golden section, and one that reaches G ≤ 0 brackets the root. The
-  // smallest positive minimum is handed to the quadrature as a break point (near-double root).
-  double hi = std::isfinite(p.range()) ? p.range() : 4 * std::max(b, scan_scale(p));
-  while (H(hi) <= 0) hi *= 2;
-  const double ratio = 0.98;
-  auto G = [&](double x) { return H(x) / (x * x); };
-  auto golden_min = [&](double a, double d, double& gmin_out) {
-    const double gr = 0.5 * (std::sqrt(5.0) - 1);
-    double x1 = d - gr * (d - a), x2 = a + gr * (d - a), g1 = G(x1), g2 = G(x2);
-    for (int it = 0; it < 100 && (d - a) > 4 * epsilon * d; ++it) {
-      if (g1 < g2) {
-        d = x2, x2 = x1, g2 = g1, x1 = d - gr * (d - a), g1 = G(x1);
-      } else {
-        a = x1, x1 = x2, g1 = g2, x2 = a + gr * (d - a), g2 = G(x2);
-      }
-      if (std::min(g1, g2) <= 0) break;  // a root pair: no need to locate the minimum exactly
-    }
-    const double xm = g1 < g2 ? x1 : x2;
-    gmin_out = std::min(g1, g2);
-    return xm;
+  // Non-monotone (attractive) potential. H' = 2r(E − F)/E with F = φ + rφ'/2, so H's only local
+  // minima are the orbiting radii r_d (orbit_roots.hpp), and between consecutive critical points
+  // H is monotone: no root can hide between the points of a scan. Going inward from above all
+  // structure: the outermost r_d with H(r_d) ≤ 0 brackets the root with the point above it; an
+  // r_d with H(r_d) > 0 is a near-double root (a break point for the quadrature) and the search
+  // continues below the barrier top r_max of its branch (H(r_max) > H(r_d) > 0). Below the last
+  // one, H increases with r, and a geometric scan finds the sign change.
+  const OrbitMaxima m = p.orbit_maxima();
+  const std::vector<double> rd = detail::orbiting_radii(p, m, E, c.n);
+  double top = std::isfinite(p.range()) ? p.range() : 4 * std::max(b, scan_scale(p));
+  if (!rd.empty()) top = std::max(top, 2 * rd.back());
+  while (H(top) <= 0) top *= 2;
+  double h_top = H(top);
+  auto bracketed = [&](double lo, double h_lo) {
+    return lo + newton_bracketed(c, E, b, lo, top, h_lo, h_top, out.status, 2 * epsilon * lo);
   };
-  double r_up = hi, g_up = G(hi);   // grid point above the current one
-  double r_c = hi * ratio, g_c = G(r_c);
   double best_gmin = infinity;
-  for (int it = 0; it < 20000; ++it) {
-    if (g_c <= 0) {  // plain sign change on the grid
-      out.r0 = r_c + newton_bracketed(c, E, b, r_c, r_up, g_c * r_c * r_c, g_up * r_up * r_up, out.status,
-                                      2 * epsilon * r_c);
+  for (std::size_t k = rd.size(); k-- > 0;) {
+    const double h_d = H(rd[k]);
+    if (h_d <= 0) {
+      out.r0 = bracketed(rd[k], h_d);
       break;
     }
-    const double r_dn = r_c * ratio, g_dn = G(r_dn);
-    if (g_c < g_up && g_c <= g_dn) {  // local minimum of G on the grid: look between the neighbours
-      double gm;
-      const double rm = golden_min(r_dn, r_up, gm);
-      if (gm <= 0) {
-        out.r0 = rm + newton_bracketed(c, E, b, rm, r_up, gm * rm * rm, g_up * r_up * r_up, out.status,
-                                       2 * epsilon * rm);
+    const double g_d = h_d / (rd[k] * rd[k]);
+    if (g_d < best_gmin) best_gmin = g_d, out.r_near_double = rd[k];
+    // The barrier top of this branch: the first maximum of F below r_d.
+    double r_max = 0;
+    for (int i = 0; i < m.size; ++i)
+      if (m.branch[static_cast<std::size_t>(i)].r_max <= rd[k]) r_max = std::max(r_max, m.branch[static_cast<std::size_t>(i)].r_max);
+    top = r_max, h_top = H(top);
+  }
+  if (!(out.r0 > 0)) {
+    double r_up = top, h_up = h_top;
+    for (int it = 0; it < 4000; ++it) {
+      const double r_dn = 0.9 * r_up, h_dn = H(r_dn);
+      if (h_dn <= 0) {
+        top = r_up, h_top = h_up;
+        out.r0 = bracketed(r_dn, h_dn);
         break;
       }
-      if (gm < best_gmin) {
-        best_gmin = gm;
-        out.r_near_double = rm;
-      }
+      r_up = r_dn, h_up = h_dn;
     }
-    r_up = r_c, g_up = g_c, r_c = r_dn, g_c = g_dn;
-    if (it == 19999) {
+    if (!(out.r0 > 0)) {
       out.status = Status::max_iterations;
-      out.r0 = r_c;
+      out.r0 = r_up;
       return out;
     }
+  }
+  // Just above an orbiting onset (F_max < E) H has no minimum but is nearly flat at the barrier top
+  // r_max: a near-double root too, when H is small there.
+  for (int i = 0; i < m.size; ++i) {
+    const OrbitMaxima::Branch& br = m.branch[static_cast<std::size_t>(i)];
+    if (!(br.F_max <= E && br.r_max > out.r0)) continue;
+    const double g_m = H(br.r_max) / (br.r_max * br.r_max);
+    if (g_m < best_gmin) best_gmin = g_m, out.r_near_double = br.r_max;
   }
   if (!(best_gmin < 0.25) || !(out.r_near_double > out.r0)) out.r_near_double = 0;
   out.r0_minus_b = out.r0 - b;
@@ -327,6 +337,7 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
   qo.abs_tol = 0.5 * opt.abs_tol;
   qo.rel_tol = 0;
   qo.max_intervals = opt.max_intervals;
+  qo.budget = opt.budget;
   QuadratureResult q;
   double chi_free;  // deflection of free motion with the same closest approach, closed form
   bool missed = false;  // the radicand went negative beyond rounding: a turning point was missed
@@ -358,9 +369,10 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
       const double D = -c.increment(r0, dr) / E;                 // (φ(r0) − φ(r))/E
       const double g = A + D;
       if (g < -1e-12 * (A + std::abs(D))) missed = true;
-      if (!(g > 0) || !(A > 0)) return 0.0;
+      if (!(g > 0) || !(A > 0)) return Sample{};
       const double sa = std::sqrt(A), sg = std::sqrt(g);
-      return 2 * b * jac * s / (r * r) * D / (sa * sg * (sa + sg));
+      const double f = 2 * b * jac * s / (r * r) * D / (sa * sg * (sa + sg));
+      return Sample{f, radicand_noise(f, A, D, g)};
     };
     double br[8];
     std::size_t nb = 0;
@@ -388,9 +400,10 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
       const double D = u > 0 ? -c.increment(r0, r0 * t2 / u) / E : phi_r0 / E;
       const double g = A + D;
       if (g < -1e-12 * (A + std::abs(D))) missed = true;
-      if (!(g > 0) || !(A > 0)) return 0.0;
+      if (!(g > 0) || !(A > 0)) return Sample{};
       const double sa = std::sqrt(A), sg = std::sqrt(g);
-      return 4 * beta * t * D / (sa * sg * (sa + sg));
+      const double f = 4 * beta * t * D / (sa * sg * (sa + sg));
+      return Sample{f, radicand_noise(f, A, D, g)};
     };
     double br[3];
     std::size_t nb = 0;
@@ -405,7 +418,7 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
   // of a problem with b and E perturbed by a few ε, hence a relative term); and the uncertainty of
   // r0 − b in the closed-form part (∂/∂r0 of 2 arccos(r0/R) is −2/√(R² − r0²)).
   const double r0_term = std::isfinite(R) ? 2 * ri.r0_minus_b_err / std::sqrt((R - r0) * (R + r0)) : 0.0;
-  d.error = q.error + 8 * epsilon * (chi_free + std::abs(q.value)) + r0_term + ri.chi_conditioning_err;
+  d.error = q.error + q.noise + 8 * epsilon * (chi_free + std::abs(q.value)) + r0_term + ri.chi_conditioning_err;
   d.status = worst(d.status, q.status);
   if (missed) d.status = Status::missed_root;
   d.evaluations = c.n;
@@ -468,7 +481,9 @@ Deflection deflection(const Potential& p, double E, double b, const ScatteringOp
   require_positive("deflection", "opt.abs_tol", opt.abs_tol);
   if (opt.max_intervals < 1)
     throw InvalidArgument("deflection", "opt.max_intervals", std::to_string(opt.max_intervals), "must be >= 1");
-  return std::visit([&](const auto& q) { return deflection_impl(q, E, b, opt); }, p.variant());
+  Deflection d = std::visit([&](const auto& q) { return deflection_impl(q, E, b, opt); }, p.variant());
+  if (opt.budget) opt.budget->charge(d.evaluations);
+  return d;
 }
 
 Deflection small_angle_deflection(const Potential& p, double E, double b, const ScatteringOptions& opt) {

@@ -2,7 +2,7 @@
 /// \file error.hpp
 /// Errors and numerical status codes.
 ///
-/// Convention (DESIGN.md): bad input throws `ktc::InvalidArgument`, whose message names the
+/// Convention (docs/design.md, "Errors and status"): bad input throws `ktc::InvalidArgument`, whose message names the
 /// function, the argument and the offending value. A numerical result that failed to converge is
 /// *not* an exception: it carries a `Status` the caller must read.
 #include <stdexcept>
@@ -44,6 +44,7 @@ enum class Status {
   ok,              ///< converged to the requested tolerance
   max_intervals,   ///< adaptive quadrature ran out of subintervals; error estimate exceeds tolerance
   max_iterations,  ///< an iteration (root finder) hit its limit
+  budget_exhausted,  ///< the work budget (ktc/budget.hpp) ran out: best value, honest error, not converged
   orbiting,        ///< attractive potential: the trajectory orbits (double turning point); χ diverges
   degenerate,      ///< the quantity is ill defined at this point (e.g. b = 0 with E = φ(0))
   missed_root,     ///< a consistency check found a turning point the root search had missed

@@ -39,6 +39,25 @@ struct Knots {
   int size = 0;
 };
 
+/// The barrier tops of the effective potential φ + E b²/r²: the local maxima of the orbit function
+/// F(r) = φ(r) + rφ'(r)/2, each with the descending branch that follows it up to the next local
+/// minimum of F (or r = ∞). A collision at energy E orbits where F = E on a descending branch, and
+/// there the radicand of χ has its near-double roots; E = F_max is an orbiting onset. Empty for a
+/// monotone (repulsive) potential, whose F < φ never reaches E where φ < E.
+struct OrbitMaxima {
+  struct Branch {
+    double r_max = 0, F_max = 0;  ///< the local maximum of F
+    double r_end = 0, F_end = 0;  ///< end of its descending branch (r_end = ∞: F → F_end there)
+  };
+  std::array<Branch, 4> branch{};
+  int size = 0;
+};
+
+/// The local maxima of an orbit function F (and the local minima that end their descending
+/// branches) found by a geometric scan of n points over [lo, hi], refined by golden section: for
+/// potentials without closed-form maxima. At most four are kept.
+OrbitMaxima scan_orbit_maxima(const std::function<double(double)>& F, double lo, double hi, int n = 4000);
+
 /// A named parameter value, for printing a potential's specification.
 using Parameter = std::pair<std::string, double>;
 
@@ -304,6 +323,7 @@ class Kernel {
   double phi0() const { return a_ * shape_.f(0); }
   int dim() const { return dim_; }
   bool monotone() const { return true; }
+  OrbitMaxima orbit_maxima() const { return {}; }
   Knots knots() const {
     Knots k = shape_.knots();
     for (int i = 0; i < k.size; ++i) k.r[i] *= h_;
@@ -340,6 +360,7 @@ class HardSphere {
   double phi0() const { return infinity; }
   int dim() const { return dim_; }
   bool monotone() const { return true; }
+  OrbitMaxima orbit_maxima() const { return {}; }
   Knots knots() const { return {}; }
   double sigma() const { return sigma_; }
   std::string name() const { return dim_ == 2 ? "hard-disk" : "hard-sphere"; }
@@ -361,6 +382,7 @@ class InversePower {
   double phi0() const { return infinity; }
   int dim() const { return dim_; }
   bool monotone() const { return true; }
+  OrbitMaxima orbit_maxima() const { return {}; }
   Knots knots() const { return {}; }
   double exponent() const { return n_; }
   double sigma() const { return sigma_; }
@@ -389,6 +411,13 @@ class LennardJones {
   double phi0() const { return infinity; }
   int dim() const { return dim_; }
   bool monotone() const { return false; }
+  /// F = 4ε[2(σ/r)⁶ − 5(σ/r)¹²] has one maximum, F = 0.8ε at r = 5^{1/6}σ, and falls to 0⁺ beyond.
+  OrbitMaxima orbit_maxima() const {
+    OrbitMaxima m;
+    m.branch[0] = {std::pow(5.0, 1.0 / 6) * sigma_, 0.8 * eps_, infinity, 0.0};
+    m.size = 1;
+    return m;
+  }
   Knots knots() const { return {}; }
   double sigma() const { return sigma_; }
   std::string name() const { return "lennard-jones"; }
@@ -422,6 +451,9 @@ class UserPotential {
   double phi0() const { return phi0_; }
   int dim() const { return spec_.dim; }
   bool monotone() const { return spec_.monotone; }
+  /// Found once, at construction, by a scan over [10⁻² L, range] (L the range, or 1 and 10³ for an
+  /// infinite range); empty for a monotone potential.
+  OrbitMaxima orbit_maxima() const { return orbit_maxima_; }
   Knots knots() const { return knots_; }
   std::string name() const { return spec_.name; }
   std::vector<Parameter> parameters() const;
@@ -430,6 +462,7 @@ class UserPotential {
   UserPotentialSpec spec_;
   double range_, phi0_;
   Knots knots_;
+  OrbitMaxima orbit_maxima_;
 };
 
 template <class P, class = void>
@@ -481,6 +514,9 @@ class Potential {
   }
   bool monotone() const {
     return std::visit([](const auto& p) { return p.monotone(); }, v_);
+  }
+  OrbitMaxima orbit_maxima() const {
+    return std::visit([](const auto& p) { return p.orbit_maxima(); }, v_);
   }
   Knots knots() const {
     return std::visit([](const auto& p) { return p.knots(); }, v_);

@@ -9,9 +9,18 @@
 /// bounded below by 50 ε ∫|f|. The interval with the largest error is bisected until
 /// Σ err ≤ max(abs_tol, rel_tol · |Q|, 100 ε ∫|f|) or the interval budget is spent.
 ///
+/// An integrand may return `Sample{value, noise}` instead of a double: `noise` is its own rounding
+/// uncertainty at that node (e.g. |f| ε·cond of a cancelling radicand). Its integral is a floor
+/// under the target — past it, bisection would only chase rounding — and is reported in
+/// `QuadratureResult::noise` for the caller to add to the error.
+///
+/// With `QuadratureOptions::budget` set, refinement also stops (status budget_exhausted) when the
+/// shared work budget is spent (ktc/budget.hpp).
+///
 /// Use it for smooth integrands on finite intervals after endpoint singularities have been
 /// removed by substitution, with `breaks` at the integrand's known kinks. Do not use it for
 /// integrable endpoint singularities left in place (tanh–sinh is the tool for those).
+#include <ktc/budget.hpp>
 #include <ktc/constants.hpp>
 #include <ktc/error.hpp>
 
@@ -22,6 +31,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 namespace ktc {
@@ -31,6 +41,13 @@ struct QuadratureOptions {
   double abs_tol = 1e-13;   ///< absolute error target
   double rel_tol = 1e-13;   ///< relative error target (relative to |Q|)
   int max_intervals = 200;  ///< subinterval budget
+  const WorkBudget* budget = nullptr;  ///< shared work budget checked before each bisection (may be null)
+};
+
+/// An integrand value with its rounding uncertainty (see the file comment).
+struct Sample {
+  double value = 0;
+  double noise = 0;
 };
 
 /// A quadrature result: value, error estimate, ∫|f| (so that L1/|Q| is the condition number),
@@ -39,6 +56,7 @@ struct QuadratureResult {
   double value = 0;
   double error = 0;
   double l1 = 0;
+  double noise = 0;  ///< ∫ of the integrand's stated rounding noise (0 for a plain integrand)
   long evaluations = 0;
   Status status = Status::ok;
 };
@@ -73,34 +91,51 @@ struct GKRule {
   }
 };
 
+/// The QUADPACK error estimate of one rule application on [-1, 1] (file comment): `kronrod` and
+/// `gauss` the two sums, `asc` = Σ w_K |f − K/2|, `l1` = Σ w_K |f|.
+inline double quadpack_error(double kronrod, double gauss, double asc, double l1) {
+  double err = std::abs(kronrod - gauss);
+  if (asc != 0 && err != 0) err = asc * std::min(1.0, std::pow(200 * err / asc, 1.5));
+  return std::max(err, 50 * epsilon * l1);
+}
+
 struct Segment {
-  double a, b, value, error, l1;
+  double a, b, value, error, l1, noise;
 };
+
+/// f(x) as a Sample, whether f returns a double or a Sample.
+template <class F>
+Sample sample(F& f, double x) {
+  if constexpr (std::is_same_v<std::decay_t<decltype(f(x))>, Sample>) {
+    return f(x);
+  } else {
+    return {f(x), 0.0};
+  }
+}
 
 template <unsigned N, class F>
 Segment gk_segment(F& f, double a, double b) {
   const auto& r = GKRule<N>::get();
   const double c = 0.5 * (a + b), h = 0.5 * (b - a);
   double fv[2 * GKRule<N>::half];
-  const double f0 = f(c);
-  double k = f0 * r.wk[0], g = f0 * r.wg[0], l1 = std::abs(f0) * r.wk[0];
-  fv[0] = f0;
+  const Sample s0 = sample(f, c);
+  double k = s0.value * r.wk[0], g = s0.value * r.wg[0], l1 = std::abs(s0.value) * r.wk[0], noise = s0.noise * r.wk[0];
+  fv[0] = s0.value;
   for (unsigned i = 1; i < GKRule<N>::half; ++i) {
-    const double fp = f(c + h * r.x[i]), fm = f(c - h * r.x[i]);
-    fv[2 * i - 1] = fp;
-    fv[2 * i] = fm;
-    k += (fp + fm) * r.wk[i];
-    g += (fp + fm) * r.wg[i];
-    l1 += (std::abs(fp) + std::abs(fm)) * r.wk[i];
+    const Sample sp = sample(f, c + h * r.x[i]), sm = sample(f, c - h * r.x[i]);
+    fv[2 * i - 1] = sp.value;
+    fv[2 * i] = sm.value;
+    k += (sp.value + sm.value) * r.wk[i];
+    g += (sp.value + sm.value) * r.wg[i];
+    l1 += (std::abs(sp.value) + std::abs(sm.value)) * r.wk[i];
+    noise += (sp.noise + sm.noise) * r.wk[i];
   }
   const double mean = 0.5 * k;  // K / (b − a) in the [-1,1] normalisation (weights sum to 2)
   double asc = std::abs(fv[0] - mean) * r.wk[0];
   for (unsigned i = 1; i < GKRule<N>::half; ++i)
     asc += (std::abs(fv[2 * i - 1] - mean) + std::abs(fv[2 * i] - mean)) * r.wk[i];
-  double err = std::abs(k - g);
-  if (asc != 0 && err != 0) err = asc * std::min(1.0, std::pow(200 * err / asc, 1.5));
-  err = std::max(err, 50 * epsilon * l1);
-  return {a, b, k * h, err * std::abs(h), l1 * std::abs(h)};
+  const double ah = std::abs(h);
+  return {a, b, k * h, quadpack_error(k, g, asc, l1) * ah, l1 * ah, noise * ah};
 }
 
 }  // namespace detail
@@ -114,7 +149,7 @@ QuadratureResult integrate(F&& f, const double* breaks, std::size_t n, const Qua
   long count = 0;
   auto counted = [&](double x) {
     ++count;
-    return f(x);
+    return detail::sample(f, x);
   };
   // Small-buffer storage: no heap allocation for the common case.
   constexpr std::size_t kStack = 32;
@@ -133,21 +168,27 @@ QuadratureResult integrate(F&& f, const double* breaks, std::size_t n, const Qua
   };
   for (std::size_t i = 0; i + 1 < n; ++i)
     if (breaks[i + 1] > breaks[i]) push(detail::gk_segment<N>(counted, breaks[i], breaks[i + 1]));
-  auto totals = [&](double& q, double& e, double& l1) {
-    q = e = l1 = 0;
+  auto totals = [&](double& q, double& e, double& l1, double& nz) {
+    q = e = l1 = nz = 0;
     for (std::size_t i = 0; i < used; ++i) {
       q += seg[i].value;
       e += seg[i].error;
       l1 += seg[i].l1;
+      nz += seg[i].noise;
     }
   };
-  double q, e, l1;
-  totals(q, e, l1);
+  double q, e, l1, nz;
+  totals(q, e, l1, nz);
   // The target never goes below the rounding floor 100 ε ∫|f| (each segment's estimate is at least
-  // 50 ε of its own ∫|f|): past it bisection only adds rounding.
-  while (e > std::max({opt.abs_tol, opt.rel_tol * std::abs(q), 100 * epsilon * l1})) {
+  // 50 ε of its own ∫|f|) nor below the integrand's stated noise: past them bisection only adds
+  // rounding.
+  while (e > std::max({opt.abs_tol, opt.rel_tol * std::abs(q), 100 * epsilon * l1, nz})) {
     if (static_cast<int>(used) >= opt.max_intervals) {
       res.status = Status::max_intervals;
+      break;
+    }
+    if (exhausted(opt.budget)) {
+      res.status = Status::budget_exhausted;
       break;
     }
     std::size_t worst_i = 0;
@@ -161,11 +202,12 @@ QuadratureResult integrate(F&& f, const double* breaks, std::size_t n, const Qua
     }
     seg[worst_i] = detail::gk_segment<N>(counted, s.a, mid);
     push(detail::gk_segment<N>(counted, mid, s.b));
-    totals(q, e, l1);
+    totals(q, e, l1, nz);
   }
   res.value = q;
   res.error = e;
   res.l1 = l1;
+  res.noise = nz;
   res.evaluations = count;
   return res;
 }
@@ -223,11 +265,8 @@ std::vector<QuadratureResult> integrate_vector(F&& f, std::size_t K, const doubl
       double asc = std::abs(at(0) - mean) * r.wk[0];
       for (unsigned i = 1; i < half; ++i)
         asc += (std::abs(at(2 * i - 1) - mean) + std::abs(at(2 * i) - mean)) * r.wk[i];
-      double err = std::abs(kr - g);
-      if (asc != 0 && err != 0) err = asc * std::min(1.0, std::pow(200 * err / asc, 1.5));
-      err = std::max(err, 50 * epsilon * l1);
       out[3 * k] = kr * h;
-      out[3 * k + 1] = err * std::abs(h);
+      out[3 * k + 1] = detail::quadpack_error(kr, g, asc, l1) * std::abs(h);
       out[3 * k + 2] = l1 * std::abs(h);
     }
     return Seg{a, b, slot};
@@ -260,6 +299,10 @@ std::vector<QuadratureResult> integrate_vector(F&& f, std::size_t K, const doubl
       status = Status::max_intervals;
       break;
     }
+    if (exhausted(opt.budget)) {
+      status = Status::budget_exhausted;
+      break;
+    }
     std::size_t worst_i = 0;
     double worst_ratio = -1;
     for (std::size_t i = 0; i < seg.size(); ++i) {
@@ -282,7 +325,7 @@ std::vector<QuadratureResult> integrate_vector(F&& f, std::size_t K, const doubl
     seg[worst_i] = segment(s.a, mid);
     seg.push_back(segment(mid, s.b));
   }
-  for (std::size_t k = 0; k < K; ++k) res[k] = {q[k], e[k], l1[k], count, status};
+  for (std::size_t k = 0; k < K; ++k) res[k] = {q[k], e[k], l1[k], 0.0, count, status};
   return res;
 }
 

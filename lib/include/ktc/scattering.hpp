@@ -16,12 +16,15 @@
 /// alike) makes the integrand regular; adaptive Gauss–Kronrod G15/K31 (ktc/quadrature.hpp) is split
 /// at the potential's knots and at a near-double turning point. D is computed without
 /// cancellation from offsets r − r0, so an r0 that is off by an ulp perturbs χ by O(ulp).
+/// Close to orbiting the radicand A + D is a small difference of O(1) terms; its rounding noise,
+/// ∫|f|·4ε(A + |D|)/(A + D), is a floor under the quadrature's target and is part of the error.
 ///
 /// Limits: b = 0 gives χ = π for E < φ(0) (head-on bounce) and χ = 0 for E > φ(0) (the pair
 /// passes through); at E = φ(0) exactly with b = 0 the angle is undefined (status degenerate,
 /// χ = π/2 ± π/2). b ≥ range gives χ = 0. For attractive potentials an exact double turning
 /// point is reported as Status::orbiting; close to it the quadrature refines around the
 /// near-double root.
+#include <ktc/budget.hpp>
 #include <ktc/error.hpp>
 #include <ktc/potential.hpp>
 
@@ -31,6 +34,7 @@ namespace ktc {
 struct ScatteringOptions {
   double abs_tol = 1e-13;   ///< absolute error target on χ (radians)
   int max_intervals = 200;  ///< quadrature subinterval budget
+  WorkBudget* budget = nullptr;  ///< charged with the evaluations spent (ktc/budget.hpp); may be null
 };
 
 /// The distance of closest approach.

@@ -1,0 +1,47 @@
+#pragma once
+/// \file budget.hpp
+/// A work budget shared by every stage of one computation (docs/design.md, "Bounded work").
+///
+/// Work is counted in potential evaluations (φ and φ′ each count one), the unit every result
+/// reports in its `evaluations` counter. A stage charges what it spent after each unit of work
+/// (one deflection angle, one cross section) and checks `exhausted()` before refining further;
+/// once the budget is spent every adaptive loop stops, returns its best value with its error
+/// estimate, and reports `Status::budget_exhausted`. A stage may overshoot by the cost of the
+/// unit of work in flight in each thread (a deflection angle is itself bounded by its
+/// subinterval budget, ~3·10⁴ evaluations).
+///
+/// Thread-safe: the table builders charge one budget from several workers. When the budget is
+/// exhausted in a multithreaded run, which nodes were computed depends on timing, so such a
+/// result (status budget_exhausted) is not reproducible bit for bit; a run that stays within its
+/// budget is.
+#include <atomic>
+
+namespace ktc {
+
+/// The default budget of one top-level call (a collision-integral table, a transport or virial
+/// computation): 2·10⁹ potential evaluations, about 20–40 s on one core of a 2020s machine for
+/// the costliest potentials (Lennard-Jones), far above what any catalogue potential needs at the
+/// default tolerances (docs/design.md lists the measured counts).
+inline constexpr long default_max_evaluations = 2'000'000'000L;
+
+class WorkBudget {
+ public:
+  /// limit ≤ 0 means unlimited.
+  explicit WorkBudget(long limit = default_max_evaluations) noexcept : limit_(limit) {}
+  WorkBudget(const WorkBudget&) = delete;
+  WorkBudget& operator=(const WorkBudget&) = delete;
+
+  void charge(long evaluations) noexcept { used_.fetch_add(evaluations, std::memory_order_relaxed); }
+  bool exhausted() const noexcept { return limit_ > 0 && used_.load(std::memory_order_relaxed) >= limit_; }
+  long used() const noexcept { return used_.load(std::memory_order_relaxed); }
+  long limit() const noexcept { return limit_; }
+
+ private:
+  long limit_;
+  std::atomic<long> used_{0};
+};
+
+/// True when `b` is set and spent (a null budget never is).
+inline bool exhausted(const WorkBudget* b) noexcept { return b != nullptr && b->exhausted(); }
+
+}  // namespace ktc
