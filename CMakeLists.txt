@@ -29,7 +29,6 @@ endif()
 # Dependencies (all from Debian packages; see scripts/install-deps.sh).
 find_package(Boost 1.71 REQUIRED)          # Boost.Math is header-only
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(lib)
@@ -43,6 +42,7 @@ endif()
 if(KTC_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
+  find_package(GSL REQUIRED)  # the tests' independent second method (docs/design.md, "Dependencies")
   add_subdirectory(tests)
 endif()
 
@@ -64,6 +64,7 @@ install(TARGETS ktc EXPORT ktcTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY lib/include/ktc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_BINARY_DIR}/lib/include/ktc/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ktc)
 install(EXPORT ktcTargets NAMESPACE ktc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ktc)
 configure_package_config_file(cmake/ktcConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/ktcConfig.cmake

@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   int max_order = ktc::max_sonine_order;
   double order_tol = 1e-6;
   ktc::app::add_common_options(cli, co, "relative error target on eta and kappa (default 1e-10)", "particle mass (default 1; k = 1)");
+  ktc::app::add_budget_option(cli, co);
   cli.add_option("--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n");
   cli.add_option("--format", format, "table | csv | json");
   cli.add_option("--order", order_text,
@@ -136,6 +137,7 @@ int main(int argc, char** argv) {
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol;
     opt.mass = co.mass;
+    opt.max_evaluations = co.max_evaluations;
     t.meta.emplace_back("mass", ktc::format_value(co.mass));
     if (omega) {
       const double sigma = ktc::reference_diameter(pot);

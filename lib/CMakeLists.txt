@@ -19,10 +19,13 @@ add_library(ktc
 add_library(ktc::ktc ALIAS ktc)
 target_compile_features(ktc PUBLIC cxx_std_17)
 set_target_properties(ktc PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/ktc/version.hpp @ONLY)
 target_include_directories(ktc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# Boost.Math and Eigen appear in public headers; GSL is an implementation detail.
-target_link_libraries(ktc PUBLIC Boost::boost Eigen3::Eigen Threads::Threads PRIVATE GSL::gsl)
+# Boost.Math appears in public headers (quadrature.hpp); Eigen only in sources. GSL is not linked
+# by the library (docs/design.md, "Dependencies"): the tests use it as an independent second method.
+target_link_libraries(ktc PUBLIC Boost::boost Threads::Threads PRIVATE Eigen3::Eigen)
 ktc_set_warnings(ktc)

@@ -1,6 +1,7 @@
 include(Catch)
 
 add_executable(ktc_tests
+  test_gsl_crosscheck.cpp
   main.cpp
   test_error.cpp
   test_quadrature.cpp
@@ -18,7 +19,7 @@ add_executable(ktc_tests
   test_bird.cpp
   test_md.cpp
 )
-target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2)
+target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2 GSL::gsl Eigen3::Eigen)
 target_compile_definitions(ktc_tests PRIVATE KTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 ktc_set_warnings(ktc_tests)
 catch_discover_tests(ktc_tests)

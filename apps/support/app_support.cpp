@@ -7,6 +7,7 @@
 #include <ktc/potential_spec.hpp>
 
 #include <ktc/error.hpp>
+#include <ktc/version.hpp>
 
 #include <fmt/core.h>
 
@@ -48,15 +49,6 @@ std::string format_cell(const Cell& c, bool full) {
   return std::get<std::string>(c);
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    o += ch;
-  }
-  return o + "\"";
-}
-
 std::string json_cell(const Cell& c) {
   if (const auto* d = std::get_if<double>(&c)) {
     if (!std::isfinite(*d)) return "null";  // JSON has no NaN/Inf
@@ -66,7 +58,32 @@ std::string json_cell(const Cell& c) {
   return json_string(std::get<std::string>(c));
 }
 
+std::string& command_line() {
+  static std::string c;
+  return c;
+}
+
 }  // namespace
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (const char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    switch (ch) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\b': o += "\\b"; break;
+      case '\f': o += "\\f"; break;
+      case '\n': o += "\\n"; break;
+      case '\r': o += "\\r"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (u < 0x20) o += fmt::format("\\u{:04x}", u);
+        else o += ch;
+    }
+  }
+  return o + "\"";
+}
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
   if (text.empty()) throw BadInput(option + ": empty list");
@@ -114,9 +131,16 @@ void print(const Table& t, Format f) {
       out += "\n";
     }
   } else if (f == Format::json) {
+    auto meta = t.meta;
+    auto has = [&meta](const char* k) {
+      return std::any_of(meta.begin(), meta.end(), [k](const auto& kv) { return kv.first == k; });
+    };
+    if (!has("units")) meta.emplace_back("units", "reduced: m = k_B = 1, lengths in the range h (or sigma) of the potential");
+    meta.emplace_back("ktc_version", ktc::version_string);
+    meta.emplace_back("command", command_line());
     out += "{\"meta\": {";
-    for (std::size_t i = 0; i < t.meta.size(); ++i)
-      out += (i ? ", " : "") + json_string(t.meta[i].first) + ": " + json_string(t.meta[i].second);
+    for (std::size_t i = 0; i < meta.size(); ++i)
+      out += (i ? ", " : "") + json_string(meta[i].first) + ": " + json_string(meta[i].second);
     out += "},\n \"rows\": [\n";
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
       out += "  {";
@@ -148,11 +172,17 @@ void print(const Table& t, Format f) {
 }
 
 int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std::function<int()>& body) {
+  command_line().clear();
+  for (int i = 0; i < argc; ++i) command_line() += (i ? " " : "") + std::string(argv[i]);
+  cli.set_version_flag("--version", std::string(prog) + " (ktc) " + ktc::version_string);
   try {
     try {
       cli.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
       std::cout << cli.help();
+      return exit_ok;
+    } catch (const CLI::CallForVersion& v) {
+      std::cout << v.what() << "\n";
       return exit_ok;
     } catch (const CLI::ParseError& e) {
       std::string m = e.what();
@@ -185,6 +215,12 @@ void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol
   cli.add_option("--m", o.mass, mass_help);
   cli.add_option("--rtol", o.rtol, rtol_help);
   cli.add_option("--threads", o.threads, "worker threads (default: all cores)");
+}
+
+void add_budget_option(CLI::App& cli, CommonOptions& o) {
+  cli.add_option("--max-evaluations", o.max_evaluations,
+                 "work budget of each computation in potential evaluations (default 2e9; <= 0: unlimited). "
+                 "When it is spent the best values are printed with their errors, status budget_exhausted, exit 3");
 }
 
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {

@@ -1,6 +1,8 @@
 #pragma once
-// Plumbing shared by the ktc apps: number lists, output formats (DESIGN.md "App conventions"),
-// and the exit-status convention (0 ok, 2 bad input, 3 not converged).
+// Plumbing shared by the ktc apps: number lists, output formats (docs/design.md, "App
+// conventions"), and the exit-status convention (0 ok, 2 bad input, 3 not converged or budget
+// exhausted).
+#include <ktc/budget.hpp>
 #include <ktc/potential.hpp>
 
 #include <CLI/CLI.hpp>
@@ -38,7 +40,8 @@ enum class Format { table, csv, json };
 Format parse_format(const std::string& text);
 
 /// Writes the table to stdout: `table` aligned for people, `csv` with one header line and 17
-/// significant digits, `json` as {"meta":..., "rows": [{column: value, ...}, ...]}.
+/// significant digits, `json` as {"meta":..., "rows": [{column: value, ...}, ...]}. The JSON meta
+/// always carries ktc_version, units and command (the command line), besides the app's own.
 void print(const Table& t, Format f);
 
 /// The options every state-point app shares: --potential, --dim, --h, --m, --rtol, --threads.
@@ -47,10 +50,13 @@ struct CommonOptions {
   int dim = 0;
   double h = 0, mass = 1, rtol = 1e-10;
   int threads = 1;
+  long max_evaluations = default_max_evaluations;  ///< work budget of each computation (--max-evaluations)
 };
 /// Registers them on `cli` (threads defaults to all cores); `rtol_help` and `mass_help` describe
 /// what the tolerance and the mass mean for this app.
 void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol_help, const std::string& mass_help);
+/// Registers --max-evaluations (the work budget of the Chapman–Enskog chain, ktc/budget.hpp).
+void add_budget_option(CLI::App& cli, CommonOptions& o);
 /// Validates them (BadInput) and returns the potential, with --h and --dim applied.
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o);
 
@@ -62,6 +68,9 @@ int finish(const std::string& prog, const Table& t, Format f, bool ok,
 /// `spec` with its range set to h (appends `h=...`, so the potential's parser validates it: a
 /// potential without a range parameter rejects it as an unknown key).
 std::string with_range(const std::string& spec, double h);
+
+/// A JSON string literal for s: quotes, backslashes and every control character escaped (RFC 8259).
+std::string json_string(const std::string& s);
 
 /// Runs `body` with the ktc exit conventions: CLI11 parse errors and ktc::InvalidArgument and
 /// BadInput become a one-line "prog: error: ..." on stderr and exit status 2.

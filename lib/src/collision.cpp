@@ -157,6 +157,7 @@ CollisionIntegrals gamma_integrals(const char* fn, int dim, const std::vector<do
   qo.abs_tol = 0;
   qo.rel_tol = 0.5 * opt.rel_tol;  // headroom for the propagated cross-section errors
   qo.max_intervals = opt.max_intervals;
+  qo.budget = opt.budget;
   const auto r = integrate_vector<21>(integrand, 2 * K, br.data(), br.size(), qo, n_controlled);
   status = worst(status, r[0].status);
 
@@ -227,9 +228,13 @@ CollisionIntegrals collision_integrals(const Potential& p, double T, int lmax, i
                                        const std::vector<OmegaIndex>& controlled) {
   static const char* fn = "collision_integrals";
   validate(fn, T, lmax, smax, opt);
-  CrossSectionOptions cso = opt.cross_section;
-  if (!(cso.rel_tol > 0)) cso.rel_tol = 0.1 * opt.rel_tol;
-  return gamma_integrals(fn, p.dim(), cross_section_breaks(p), T, lmax, smax, opt, controlled,
+  WorkBudget own(opt.max_evaluations);
+  CollisionOptions o = opt;
+  if (!o.budget) o.budget = &own;
+  CrossSectionOptions cso = o.cross_section;
+  if (!(cso.rel_tol > 0)) cso.rel_tol = 0.1 * o.rel_tol;
+  cso.budget = o.budget;
+  return gamma_integrals(fn, p.dim(), cross_section_breaks(p), T, lmax, smax, o, controlled,
                          [&](double E) { return cross_sections(p, E, lmax, cso); });
 }
 
@@ -274,6 +279,8 @@ std::vector<CollisionIntegrals> collision_integrals(const Potential& p, const st
   for (const OmegaIndex& c : controlled)
     if (std::find(to.controlled.begin(), to.controlled.end(), c.l) == to.controlled.end()) to.controlled.push_back(c.l);
   if (opt.cross_section.rel_tol > 0) to.cross_section = opt.cross_section;
+  WorkBudget own(opt.max_evaluations);
+  to.cross_section.budget = opt.budget ? opt.budget : &own;
   const double e_lo = collision_energy_min(*t_lo, opt.rel_tol, opt.boltzmann, p.dim());
   const double e_hi = collision_energy_max(*t_hi, smax, p.dim(), opt.rel_tol, opt.boltzmann);
   const CrossSectionTable table(p, e_lo, e_hi, lmax, to);

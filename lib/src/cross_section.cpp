@@ -160,6 +160,7 @@ CrossSections cross_sections(const Potential& p, double E, int lmax, const Cross
   // χ tolerance relative to the typical deflection at this energy.
   ScatteringOptions chi_opt;
   chi_opt.max_intervals = opt.max_chi_intervals;
+  chi_opt.budget = opt.budget;
   {
     double b_probe = 0.5 * b_s;
     if (!std::isfinite(R)) b_probe = rw > 0 ? 0.5 * rw : 0.25 * b_s;
@@ -264,6 +265,7 @@ CrossSections cross_sections(const Potential& p, double E, int lmax, const Cross
   qo.abs_tol = 0;
   qo.rel_tol = opt.rel_tol;
   qo.max_intervals = opt.max_intervals;
+  qo.budget = opt.budget;
   const auto res = integrate_vector<21>(
       [&](double x, double* out_v) {
         const std::size_t i = std::min(pieces.size() - 1, static_cast<std::size_t>(x));

@@ -103,6 +103,9 @@ CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_
     lo = hi;
   }
 
+  // A √-panel at an orbiting onset (not at the soft core's φ(0)).
+  const double phi0 = p.phi0();
+  auto orbiting_onset = [phi0](const Panel& pn) { return pn.kind != 0 && pn.e_break != phi0; };
   auto energy = [](const Panel& pn, double x) {
     if (pn.kind == 0) return std::exp(x);
     if (pn.kind > 0) return pn.e_break + x * x;
@@ -129,7 +132,7 @@ CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_
       ++cross_sections_;
       chi_evaluations_ += c.chi_evaluations;
       evaluations_ += c.evaluations;
-      if (c.status == Status::max_iterations) status_ = worst(status_, c.status);
+      if (c.status == Status::max_iterations || c.status == Status::budget_exhausted) status_ = worst(status_, c.status);
     }
   };
   constexpr int max_points = 65;
@@ -168,16 +171,18 @@ CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_
         const double tail = 2 * std::max({std::abs(c[static_cast<std::size_t>(n - 1)]) * 2,
                                           std::abs(c[static_cast<std::size_t>(n - 2)]),
                                           std::abs(c[static_cast<std::size_t>(n - 3)])});
-        // Next to a break the expansion in x = |E − E_b|^{1/2} may still carry x² ln x terms (the
-        // glory ridge just above an orbiting onset), whose coefficients fall off algebraically:
-        // there the truncation error is bounded by the whole upper half of the series.
+        // Next to an orbiting onset the expansion in x = |E − E_b|^{1/2} still carries x² ln x
+        // terms (the glory ridge just above it), whose coefficients fall off algebraically: there
+        // the truncation error is bounded by the whole upper half of the series.
         double upper = 0;
         for (int k = n / 2; k < n; ++k) upper += std::abs(c[static_cast<std::size_t>(k)]);
         if (ctrl[l]) {
-          err[l] = pn.kind != 0 ? std::max(tail, upper) : tail;
+          err[l] = orbiting_onset(pn) ? std::max(tail, upper) : tail;
           // Refining cannot resolve below the noise of the data themselves: accept a tail at the
           // level of the Q errors (which are part of err[l] anyway).
-          if (err[l] > std::max(opt.rel_tol, 2 * qerr)) ok = false;
+          // (The decision uses the last coefficients: the upper-half bound next to a break stays an
+          // honest error estimate but would bisect toward the break without end.)
+          if (tail > std::max(opt.rel_tol, 2 * qerr)) ok = false;
         } else {
           // An order that does not drive refinement may converge only algebraically (Q^(1) at a
           // soft core): bound its truncation error by the whole upper half of the series.
@@ -190,7 +195,7 @@ CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_
     fit(v17, 17, coef, err, ok);
     int n = 17;
     std::vector<CrossSections> vals = std::move(v17);
-    while (!ok && n < max_points) {
+    while (!ok && n < max_points && !exhausted(cso.budget)) {
       const int n2 = 2 * n - 1;
       const std::vector<CrossSections> extra = evaluate_all(p, node_energies(pn, n2, 2), lmax, cso, opt.threads);
       account(extra);
@@ -202,7 +207,9 @@ CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_
       fit(vals, n, coef, err, ok);
     }
     const double width = pn.x_hi - pn.x_lo;
-    if (!ok && static_cast<int>(done.size() + todo.size()) + 2 <= opt.max_panels &&
+    if (!ok && exhausted(cso.budget)) {
+      status_ = worst(status_, Status::budget_exhausted);
+    } else if (!ok && static_cast<int>(done.size() + todo.size()) + 2 <= opt.max_panels &&
         width > 1e-6 * std::max(std::abs(pn.x_lo), std::abs(pn.x_hi)) && width > 1e-12) {
       const double xm = 0.5 * (pn.x_lo + pn.x_hi), em = energy(pn, xm);
       Panel left = pn, right = pn;

@@ -31,6 +31,12 @@ struct CollisionOptions {
   int max_intervals = 200;  ///< γ-quadrature subinterval budget
   double mass = 1;          ///< particle mass m (the reduced mass is m/2)
   double boltzmann = 1;     ///< k_B
+  /// Work budget of one top-level call, in potential evaluations (ktc/budget.hpp; ≤ 0: unlimited).
+  /// When it is spent, every adaptive stage stops and the result carries Status::budget_exhausted
+  /// with its best values and their (then larger) error estimates.
+  long max_evaluations = default_max_evaluations;
+  /// A budget shared with other calls; when set it is used instead of max_evaluations.
+  WorkBudget* budget = nullptr;
   /// Cross-section options; rel_tol ≤ 0 means "rel_tol / 10 of the collision integral".
   CrossSectionOptions cross_section{-1.0};
 };

@@ -21,6 +21,7 @@
 ///   - an infinite range is mapped by b = b_s/u beyond b_s.
 /// The χ tolerance is set relative to the typical deflection at this E, so Q keeps its relative
 /// accuracy at high energy where χ ∝ 1/E; χ's own error is propagated into the error of Q.
+#include <ktc/budget.hpp>
 #include <ktc/error.hpp>
 #include <ktc/potential.hpp>
 #include <ktc/scattering.hpp>
@@ -38,6 +39,7 @@ struct CrossSectionOptions {
   double rel_tol = 1e-12;   ///< relative error target on each Q^(l)
   int max_intervals = 600;  ///< b-quadrature subinterval budget
   int max_chi_intervals = 200;  ///< per-χ quadrature budget (see ScatteringOptions)
+  WorkBudget* budget = nullptr;  ///< shared work budget (ktc/budget.hpp), charged by every χ; may be null
 };
 
 /// Q^(l)(E) for l = 1 … lmax (index l; index 0 unused) with error estimates.
