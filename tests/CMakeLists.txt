@@ -1,6 +1,7 @@
 include(Catch)
 
 add_executable(ktc_tests
+  test_budget.cpp
   test_gsl_crosscheck.cpp
   main.cpp
   test_error.cpp
@@ -47,6 +48,12 @@ if(KTC_BUILD_APPS)
              COMMAND ${CMAKE_COMMAND} -DEXPECTED=${expected_rc} "-DCMD=${ARGN}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake)
   endfunction()
+  # Bounded work: a tiny budget prints its table and exits 3; --version on every app.
+  ktc_app_test(app_viscosity_budget_exhausted 3 $<TARGET_FILE:ktc-viscosity> --potential lj --dim 3 --T 1
+               --max-evaluations 2000000)
+  foreach(app ktc-scatter ktc-viscosity ktc-virial ktc-bird ktc-eos)
+    ktc_app_test(app_version_${app} 0 $<TARGET_FILE:${app}> --version)
+  endforeach()
   set(S $<TARGET_FILE:ktc-scatter>)
   ktc_app_test(app_scatter_ok 0 ${S} --E 1,2.5 --b 0.1,0.5)
   ktc_app_test(app_scatter_csv 0 ${S} --format csv --E 1 --b 0:0.9:4)

@@ -1,0 +1,62 @@
+// Bounded work (docs/design.md, "Bounded work"): every run ends, within its budget, with its best
+// value, an honest error and a status that says whether it converged.
+#include <ktc/budget.hpp>
+#include <ktc/chapman_enskog.hpp>
+#include <ktc/potential_spec.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace ktc;
+
+TEST_CASE("a tiny budget: status budget_exhausted and a value inside its stated error", "[budget][lj]") {
+  const Potential lj = LennardJones(3);
+  CollisionOptions full;
+  full.rel_tol = 1e-8;
+  const Transport ref = first_order_transport(lj, 1.0, full);
+  REQUIRE(ref.status == Status::ok);
+  CollisionOptions tiny = full;
+  tiny.max_evaluations = 2'000'000;  // ~3 % of what 1e-8 needs
+  const Transport t = first_order_transport(lj, 1.0, tiny);
+  CHECK(t.status == Status::budget_exhausted);
+  CHECK(t.evaluations <= 2 * tiny.max_evaluations);  // overshoot: the units of work in flight
+  CHECK(t.eta_error > full.rel_tol * t.eta);         // it says it did not converge...
+  CHECK(std::abs(t.eta - ref.eta) <= t.eta_error);   // ...and its error covers the truth
+  CHECK(std::abs(t.kappa - ref.kappa) <= t.kappa_error);
+}
+
+TEST_CASE("a shared budget is honoured across many temperatures", "[budget][table]") {
+  const Potential lj = LennardJones(3);
+  CollisionOptions o;
+  o.rel_tol = 1e-10;
+  WorkBudget b(5'000'000);
+  o.budget = &b;
+  const auto r = first_order_transport(lj, std::vector<double>{1.0, 2.0}, o);
+  REQUIRE(r.size() == 2);
+  for (const Transport& t : r) CHECK(t.status == Status::budget_exhausted);
+  CHECK(b.used() >= b.limit());
+  CHECK(b.used() <= 4 * b.limit());
+}
+
+TEST_CASE("catalogue: every potential in 2D and 3D at the app's defaults stays within the default budget",
+          "[budget][catalogue]") {
+  // ktc-viscosity's defaults: Table 4's temperatures, rtol 1e-10, first order. The hard-core and
+  // closed-form entries cost nothing; Lennard-Jones is the one that may exhaust the budget (its
+  // T = 0.01 … 0.03 rows), and then must report so. Checked by evaluation counts, not by time.
+  const std::vector<double> T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
+  for (const PotentialInfo& info : potential_catalogue()) {
+    if (info.name == "lennard-jones") continue;  // covered above and by the app test (exit 3)
+    for (int dim : {2, 3}) {
+      const Potential p = parse_potential(info.name + ":dim=" + std::to_string(dim), dim);
+      INFO(p.spec());
+      const auto r = first_order_transport(p, T, CollisionOptions{}, 2);
+      for (const Transport& t : r) {
+        CHECK(t.evaluations <= default_max_evaluations);
+        CHECK(t.status == Status::ok);
+      }
+    }
+  }
+}
