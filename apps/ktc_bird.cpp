@@ -2,7 +2,7 @@
 // and 3). `ktc-bird equilibrium`: the equilibrium collision chain, η = P/(Γ₁⟨δ²⟩) and the
 // analogous κ (expectation: the first Chapman–Enskog values). `ktc-bird shear`: homogeneous shear
 // at the rate 2ε̇/Γ₁, η(ε̇) = −P_xy/ε̇ (tends to the converged Boltzmann value as ε̇ → 0).
-// Columns (DESIGN.md): equilibrium T,eta,eta_stderr,collisions (then kappa,kappa_stderr,exact_chi,
+// Columns (docs/design.md): equilibrium T,eta,eta_stderr,collisions (then kappa,kappa_stderr,exact_chi,
 // status); shear T,rate,eta,eta_stderr,collisions (then pxy_over_p,normal_stress,
 // relaxation_collisions,block_relaxation_times,exact_chi,status). Rows run in parallel; row k
 // uses the seed --seed + k, so the output does not depend on --threads.

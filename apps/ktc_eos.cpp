@@ -1,6 +1,6 @@
 // ktc-eos: the equation of state of the fluid by molecular dynamics (periodic box, cell lists,
 // RK4 or velocity Verlet), isokinetic at --T or isoenergetic at --E (total energy per particle).
-// Columns (DESIGN.md): rho,N,ensemble,E_pot,E_pot_stderr,E_kin,PV_pot,PV_pot_stderr,PV_kin, then
+// Columns (docs/design.md): rho,N,ensemble,E_pot,E_pot_stderr,E_kin,PV_pot,PV_pot_stderr,PV_kin, then
 // T,E_total,E_kin_stderr,energy_drift,steps,status, and with --table the paper's E_pot, E_kin,
 // PV_pot; with --virial the two- and three-term virial series PV_pot_2, PV_pot_3 (Fig. 1).
 // Defaults: the 16 state points of Hoover & Hess (1996) Table 3; --table 2 gives Table 2's.

@@ -1,5 +1,5 @@
 // ktc-scatter: the deflection angle χ(E, b) with its error estimate, one row per (E, b).
-// Columns (DESIGN.md): E,b,r0,chi,chi_err, then status,evaluations, and with --fig2 or
+// Columns (docs/design.md): E,b,r0,chi,chi_err, then status,evaluations, and with --fig2 or
 // --small-angle the extra columns E2_sin2_chi and chi_small_angle.
 #include "app_support.hpp"
 

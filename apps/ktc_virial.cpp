@@ -1,6 +1,6 @@
 // ktc-virial: second and third virial coefficients B2(T), B3(T) with error estimates, and with
 // --rho the potential parts of PV/N and E/N from the two- and three-term virial series.
-// Columns (DESIGN.md): T,B2,B2_err,B3,B3_err, then dB2_dT,dB3_dT,status,evaluations; with --rho one
+// Columns (docs/design.md): T,B2,B2_err,B3,B3_err, then dB2_dT,dB3_dT,status,evaluations; with --rho one
 // row per (T, rho) and the extra columns rho,PV_pot_2,PV_pot_3,PV_pot_3_err,E_pot_2,E_pot_3,E_pot_3_err.
 #include "app_support.hpp"
 

@@ -1,6 +1,6 @@
 // ktc-viscosity: Chapman–Enskog viscosity η(T) and heat conductivity κ(T) of a dilute gas at Sonine
 // order N (default 1, the paper's), with error estimates, by quadrature over the collision cross
-// sections; one row per temperature. Columns (DESIGN.md): T,eta,eta_err,kappa,kappa_err,eta_fit,
+// sections; one row per temperature. Columns (docs/design.md): T,eta,eta_err,kappa,kappa_err,eta_fit,
 // eta_over_fit, then nD,nD_err,status,cross_sections,chi_evaluations,evaluations,eta_order,
 // kappa_order. Several temperatures share one cross-section table (its work is reported in every
 // row); one temperature uses the direct path. --order converged picks, per coefficient, the order
@@ -86,7 +86,9 @@ int main(int argc, char** argv) {
   double order_tol = 1e-6;
   ktc::app::add_common_options(cli, co, "relative error target on eta and kappa (default 1e-10)", "particle mass (default 1; k = 1)");
   ktc::app::add_budget_option(cli, co);
-  cli.add_option("--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n");
+  cli.add_option("--T", t_list,
+                 "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's 0.01,0.03,0.1,0.3,1,3,10; "
+                 "for lennard-jones the usual kT/eps = 0.5,1,2,5,10)");
   cli.add_option("--format", format, "table | csv | json");
   cli.add_option("--order", order_text,
                  "Sonine order N of eta and kappa: 1 (default, the paper's first approximation) … " +
@@ -133,6 +135,9 @@ int main(int argc, char** argv) {
     t.meta[1].second = order == 0 ? "converged (tolerance " + ktc::format_value(order_tol) + ", up to " +
                                         std::to_string(max_order) + ")"
                                   : std::to_string(order);
+    // Table 4's temperatures belong to the kernels; kT/ε ≤ 0.1 is far below where Lennard-Jones
+    // is used and costs more than the default budget (collisions orbit down to E ~ 1e-7 ε).
+    if (!cli.count("--T") && pot.name() == "lennard-jones") t_list = "0.5,1,2,5,10";
     const auto Ts = ktc::app::parse_list(t_list, "--T");
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol;

@@ -1,7 +1,7 @@
 #pragma once
 /// \file cross_section_table.hpp
 /// An error-controlled interpolant of the cross sections Q^(l)(E) over an energy range, built once
-/// and shared by every temperature, every Ω^(l,s) and every Sonine order (DESIGN.md, "Know what
+/// and shared by every temperature, every Ω^(l,s) and every Sonine order (docs/design.md, "Know what
 /// depends on what").
 ///
 /// Representation. [E_min, E_max] is cut at the break energies of ktc/collision.hpp

@@ -3,7 +3,7 @@
 /// Radial pair potentials φ(r), shared by every stage of ktc.
 ///
 /// Every concrete potential is a small value type with the same members:
-///   - `phi(r)`, `dphi(r)`   φ(r) and dφ/dr, energy and energy/length (reduced units, DESIGN.md);
+///   - `phi(r)`, `dphi(r)`   φ(r) and dφ/dr, energy and energy/length (reduced units, docs/design.md);
 ///   - `range()`             r beyond which φ ≡ 0 (`ktc::infinity` for an infinite-range potential);
 ///   - `core()`              hard-core radius (φ = +∞ for r < core), 0 for soft potentials;
 ///   - `phi0()`              φ(0) where finite, +∞ otherwise;
