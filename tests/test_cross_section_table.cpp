@@ -98,5 +98,5 @@ TEST_CASE("cross-section table: bad input", "[table][errors]") {
   CHECK_THROWS_AS(CrossSectionTable(lucy, 0.1, 1.0, 2, bad), InvalidArgument);
   // A table that does not cover the energies a temperature needs is refused.
   const CrossSectionTable tab(lucy, 0.1, 10.0, 2);
-  CHECK_THROWS_AS(collision_integrals(tab, cross_section_breaks(lucy), 1.0, 2, 2), InvalidArgument);
+  CHECK_THROWS_AS(collision_integrals(tab, 1.0, 2, 2), InvalidArgument);
 }

@@ -65,7 +65,7 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
   require_positive(fn, "opt.tol", opt.tol);
   b_max_ = p.range();
   phi0_ = p.phi0();
-  if (std::holds_alternative<HardSphere>(p.variant())) {
+  if (p.core() >= p.range()) {  // a pure hard core: χ in closed form
     closed_form_ = true;
     return;
   }

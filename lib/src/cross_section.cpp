@@ -1,5 +1,6 @@
 #include <ktc/constants.hpp>
 #include <ktc/cross_section.hpp>
+#include <ktc/cross_section_source.hpp>
 #include <ktc/quadrature.hpp>
 
 #include "orbit_roots.hpp"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace ktc {
 namespace {
@@ -87,6 +89,23 @@ Orbits orbits(const Potential& p, double E) {
   sort_unique(out.b_ridge);
   out.evaluations = ev;
   return out;
+}
+
+std::vector<double> cross_section_breaks(const Potential& p) {
+  std::vector<double> out;
+  if (std::isfinite(p.phi0()) && p.core() == 0) out.push_back(p.phi0());
+  const OrbitMaxima m = p.orbit_maxima();  // above F_max no orbiting occurs
+  for (int i = 0; i < m.size; ++i)
+    if (m.branch[static_cast<std::size_t>(i)].F_max > 0) out.push_back(m.branch[static_cast<std::size_t>(i)].F_max);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+DirectCrossSections::DirectCrossSections(Potential p, int lmax, const CrossSectionOptions& opt)
+    : p_(std::move(p)), lmax_(lmax), opt_(opt), breaks_(cross_section_breaks(p_)) {
+  if (lmax < 1 || lmax > L)
+    throw InvalidArgument("DirectCrossSections", "lmax", format_value(lmax), "must be in [1, " + std::to_string(L) + "]");
+  require_positive("DirectCrossSections", "opt.rel_tol", opt.rel_tol);
 }
 
 double hard_sphere_cross_section(int dim, int l, double sigma) {

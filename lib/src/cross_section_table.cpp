@@ -1,4 +1,3 @@
-#include <ktc/collision.hpp>
 #include <ktc/constants.hpp>
 #include <ktc/cross_section_table.hpp>
 #include <ktc/parallel.hpp>
@@ -6,10 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <string>
 
 namespace ktc {
 namespace {
+
+using Panel = detail::TablePanel;
+constexpr int first_points = 17, max_points = 65;
 
 /// Q at each energy, with `threads` workers; each evaluation is independent and deterministic.
 std::vector<CrossSections> evaluate_all(const Potential& p, const std::vector<double>& E, int lmax,
@@ -47,11 +50,226 @@ double clenshaw(const double* c, int n, double t) {
   return t * b1 - b2 + c[0];
 }
 
+double energy_of(const Panel& pn, double x) {
+  switch (pn.variable) {
+    case PanelVariable::log_energy: return std::exp(x);
+    case PanelVariable::above_break: return pn.e_break + x * x;
+    case PanelVariable::below_break: return pn.e_break - x * x;
+  }
+  return x;
+}
+
+double variable_of(const Panel& pn, double E) {
+  switch (pn.variable) {
+    case PanelVariable::log_energy: return std::log(E);
+    case PanelVariable::above_break: return std::sqrt(std::max(0.0, E - pn.e_break));
+    case PanelVariable::below_break: return -std::sqrt(std::max(0.0, pn.e_break - E));
+  }
+  return E;
+}
+
+Panel make_panel(double e_lo, double e_hi, double x_lo, double x_hi, PanelVariable v, double e_break) {
+  Panel pn;
+  pn.e_lo = e_lo, pn.e_hi = e_hi, pn.x_lo = x_lo, pn.x_hi = x_hi, pn.variable = v, pn.e_break = e_break;
+  return pn;
+}
+
+/// Initial panels: √-panels next to each break (out to a factor 1/2 or 3/2 of E_b), log panels of
+/// width ≤ 8 in ln E elsewhere (bisected as needed).
+std::deque<Panel> initial_panels(double E_min, double E_max, const std::vector<double>& breaks) {
+  std::deque<Panel> todo;
+  auto add_log = [&](double lo, double hi) {
+    if (!(hi > lo)) return;
+    const double xl = std::log(lo), xh = std::log(hi);
+    const int m = std::max(1, static_cast<int>(std::ceil((xh - xl) / 8.0)));
+    for (int i = 0; i < m; ++i) {
+      const double a = xl + (xh - xl) * i / m, b = (i + 1 == m) ? xh : xl + (xh - xl) * (i + 1) / m;
+      todo.push_back(make_panel(i == 0 ? lo : std::exp(a), i + 1 == m ? hi : std::exp(b), a, b,
+                                PanelVariable::log_energy, 0.0));
+    }
+  };
+  std::vector<double> inside;
+  for (double b : breaks)
+    if (b > E_min && b < E_max) inside.push_back(b);
+  double lo = E_min;
+  for (std::size_t i = 0; i <= inside.size(); ++i) {
+    const double hi = i < inside.size() ? inside[i] : E_max;
+    const bool lo_break = i > 0, hi_break = i < inside.size();
+    double a = lo, b = hi;
+    if (lo_break) {
+      const double top = std::min(hi_break ? 0.5 * (lo + hi) : hi, 1.5 * lo);
+      todo.push_back(make_panel(lo, top, 0.0, std::sqrt(top - lo), PanelVariable::above_break, lo));
+      a = top;
+    }
+    if (hi_break) {
+      const double bottom = std::max(lo_break ? std::max(a, 0.5 * (lo + hi)) : lo, 0.5 * hi);
+      todo.push_back(make_panel(bottom, hi, -std::sqrt(hi - bottom), 0.0, PanelVariable::below_break, hi));
+      b = bottom;
+    }
+    add_log(a, b);
+    lo = hi;
+  }
+  return todo;
+}
+
+/// Lobatto points j = 0 … n−1 of a panel as energies; with `only_new` only the odd j (the points a
+/// doubling adds).
+std::vector<double> node_energies(const Panel& pn, int n, bool only_new) {
+  std::vector<double> e;
+  for (int j = 0; j < n; ++j) {
+    if (only_new && j % 2 == 0) continue;
+    const double t = std::cos(pi * j / (n - 1));
+    double E = energy_of(pn, 0.5 * (pn.x_lo + pn.x_hi) + 0.5 * (pn.x_hi - pn.x_lo) * t);
+    if (j == 0) E = pn.e_hi;
+    if (j == n - 1) E = pn.e_lo;
+    e.push_back(E);
+  }
+  return e;
+}
+
+/// The interpolation of one panel from its node values, and whether it meets the target.
+struct PanelFit {
+  std::vector<double> coef, err, node_err;
+  bool ok = true;
+};
+
+/// The truncation-error estimate of order l's series c (relative, in ln Q): twice the largest of
+/// the last three coefficients; next to an orbiting onset, where the expansion in |E − E_b|^{1/2}
+/// still carries x² ln x terms (the glory ridge) whose coefficients fall off algebraically, or for
+/// an order that does not drive refinement (Q^(1) at a soft core converges only algebraically),
+/// at least the whole upper half of the series. `decides` is the estimate the refinement uses:
+/// the last coefficients, since the upper-half bound would bisect toward a break without end.
+struct TruncationError {
+  double value, decides;
+};
+TruncationError truncation_error(const std::vector<double>& c, bool controlled, bool at_orbiting_onset) {
+  const std::size_t n = c.size();
+  const double tail = 2 * std::max({std::abs(c[n - 1]) * 2, std::abs(c[n - 2]), std::abs(c[n - 3])});
+  double upper = 0;
+  for (std::size_t k = n / 2; k < n; ++k) upper += std::abs(c[k]);
+  if (!controlled) return {std::max(tail, upper), 0.0};
+  return {at_orbiting_onset ? std::max(tail, upper) : tail, tail};
+}
+
+PanelFit fit_panel(const std::vector<CrossSections>& vals, const std::vector<char>& ctrl, bool at_orbiting_onset,
+                   double rel_tol) {
+  const std::size_t L = ctrl.size(), n = vals.size();
+  PanelFit fit;
+  fit.coef.assign(L * n, 0.0);
+  fit.err.assign(L, 0.0);
+  fit.node_err.assign(L * n, 0.0);
+  for (std::size_t l = 0; l < L; ++l) {
+    std::vector<double> f(n);
+    double qerr = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double q = vals[j].Q[l + 1];
+      f[j] = q > 0 ? std::log(q) : std::log(std::numeric_limits<double>::min());
+      const double e = q > 0 ? vals[j].error[l + 1] / q : 1.0;
+      fit.node_err[l * n + j] = e;
+      qerr = std::max(qerr, e);
+    }
+    const std::vector<double> c = chebyshev_coefficients(f);
+    std::copy(c.begin(), c.end(), fit.coef.begin() + static_cast<std::ptrdiff_t>(l * n));
+    const TruncationError te = truncation_error(c, ctrl[l] != 0, at_orbiting_onset);
+    fit.err[l] = te.value;
+    // Refining cannot resolve below the noise of the data themselves: accept a tail at the level
+    // of the Q errors (which are part of the error anyway).
+    if (ctrl[l] && te.decides > std::max(rel_tol, 2 * qerr)) fit.ok = false;
+  }
+  return fit;
+}
+
+/// Builds the table's panels: fit 17 points, double to 33 and 65 (reusing the points) while the
+/// fit misses its target, then bisect the panel; stop refining when the budget is spent.
+class TableBuilder {
+ public:
+  TableBuilder(const Potential& p, int lmax, std::vector<char> ctrl, const CrossSectionOptions& cso,
+               const CrossSectionTableOptions& opt)
+      : p_(p), lmax_(lmax), ctrl_(std::move(ctrl)), cso_(cso), opt_(opt), phi0_(p.phi0()) {}
+
+  std::vector<Panel> run(std::deque<Panel> todo) {
+    std::vector<Panel> done;
+    while (!todo.empty()) {
+      Panel pn = todo.front();
+      todo.pop_front();
+      if (static_cast<int>(done.size() + todo.size()) >= opt_.max_panels) status = worst(status, Status::max_intervals);
+      const bool ok = interpolate(pn);
+      if (!ok && exhausted(cso_.budget)) {
+        status = worst(status, Status::budget_exhausted);
+      } else if (!ok && can_split(pn, done.size() + todo.size())) {
+        const double xm = 0.5 * (pn.x_lo + pn.x_hi), em = energy_of(pn, xm);
+        Panel left = pn, right = pn;
+        left.x_hi = xm, left.e_hi = em;
+        right.x_lo = xm, right.e_lo = em;
+        todo.push_front(right);
+        todo.push_front(left);
+        continue;
+      } else if (!ok) {
+        status = worst(status, Status::max_intervals);
+      }
+      done.push_back(std::move(pn));
+    }
+    std::sort(done.begin(), done.end(), [](const Panel& a, const Panel& b) { return a.e_lo < b.e_lo; });
+    return done;
+  }
+
+  long cross_sections = 0, chi_evaluations = 0, evaluations = 0;
+  Status status = Status::ok;
+
+ private:
+  /// Fits pn at 17, 33, 65 points; fills its coefficients and errors; returns whether it met the target.
+  bool interpolate(Panel& pn) {
+    const bool onset = pn.variable != PanelVariable::log_energy && pn.e_break != phi0_;
+    std::vector<CrossSections> vals = evaluate(node_energies(pn, first_points, false));
+    PanelFit fit = fit_panel(vals, ctrl_, onset, opt_.rel_tol);
+    int n = first_points;
+    while (!fit.ok && n < max_points && !exhausted(cso_.budget)) {
+      const int n2 = 2 * n - 1;
+      const std::vector<CrossSections> extra = evaluate(node_energies(pn, n2, true));
+      std::vector<CrossSections> v(static_cast<std::size_t>(n2));
+      for (int j = 0; j < n2; ++j)
+        v[static_cast<std::size_t>(j)] = (j % 2 == 0) ? vals[static_cast<std::size_t>(j / 2)] : extra[static_cast<std::size_t>(j / 2)];
+      vals = std::move(v);
+      n = n2;
+      fit = fit_panel(vals, ctrl_, onset, opt_.rel_tol);
+    }
+    pn.n = n;
+    pn.coef = std::move(fit.coef);
+    pn.err = std::move(fit.err);
+    pn.node_err = std::move(fit.node_err);
+    return fit.ok;
+  }
+
+  bool can_split(const Panel& pn, std::size_t panels) const {
+    const double width = pn.x_hi - pn.x_lo;
+    return static_cast<int>(panels) + 2 <= opt_.max_panels &&
+           width > 1e-6 * std::max(std::abs(pn.x_lo), std::abs(pn.x_hi)) && width > 1e-12;
+  }
+
+  std::vector<CrossSections> evaluate(const std::vector<double>& E) {
+    std::vector<CrossSections> cs = evaluate_all(p_, E, lmax_, cso_, opt_.threads);
+    for (const auto& c : cs) {
+      ++cross_sections;
+      chi_evaluations += c.chi_evaluations;
+      evaluations += c.evaluations;
+      if (c.status == Status::max_iterations || c.status == Status::budget_exhausted) status = worst(status, c.status);
+    }
+    return cs;
+  }
+
+  const Potential& p_;
+  int lmax_;
+  std::vector<char> ctrl_;
+  CrossSectionOptions cso_;
+  const CrossSectionTableOptions& opt_;
+  double phi0_;
+};
+
 }  // namespace
 
 CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_max, int lmax,
                                      const CrossSectionTableOptions& opt)
-    : dim_(p.dim()), lmax_(lmax), e_min_(E_min), e_max_(E_max) {
+    : dim_(p.dim()), lmax_(lmax), e_min_(E_min), e_max_(E_max), breaks_(cross_section_breaks(p)) {
   static const char* fn = "CrossSectionTable";
   require_positive(fn, "E_min", E_min);
   require_positive(fn, "E_max", E_max);
@@ -67,167 +285,12 @@ CrossSectionTable::CrossSectionTable(const Potential& p, double E_min, double E_
   }
   CrossSectionOptions cso = opt.cross_section;
   if (!(cso.rel_tol > 0)) cso.rel_tol = 0.1 * opt.rel_tol;
-
-  // Initial panels: √-panels next to each break (out to a factor 1/2 or 3/2 of E_b), log panels
-  // of width ≤ 8 in ln E elsewhere (bisected as needed).
-  std::vector<double> breaks;
-  for (double b : cross_section_breaks(p))
-    if (b > E_min && b < E_max) breaks.push_back(b);
-  std::deque<Panel> todo;
-  auto add_log = [&](double lo, double hi) {
-    if (!(hi > lo)) return;
-    const double xl = std::log(lo), xh = std::log(hi);
-    const int m = std::max(1, static_cast<int>(std::ceil((xh - xl) / 8.0)));
-    for (int i = 0; i < m; ++i) {
-      const double a = xl + (xh - xl) * i / m, b = (i + 1 == m) ? xh : xl + (xh - xl) * (i + 1) / m;
-      todo.push_back({i == 0 ? lo : std::exp(a), i + 1 == m ? hi : std::exp(b), a, b, 0, 0.0, 0, {}, {}, {}});
-    }
-  };
-  double lo = E_min;
-  for (std::size_t i = 0; i <= breaks.size(); ++i) {
-    const double hi = i < breaks.size() ? breaks[i] : E_max;
-    const bool lo_break = i > 0, hi_break = i < breaks.size();
-    double a = lo, b = hi;
-    if (lo_break) {
-      const double top = std::min(hi_break ? 0.5 * (lo + hi) : hi, 1.5 * lo);
-      todo.push_back({lo, top, 0.0, std::sqrt(top - lo), +1, lo, 0, {}, {}, {}});
-      a = top;
-    }
-    if (hi_break) {
-      const double bottom = std::max(lo_break ? std::max(a, 0.5 * (lo + hi)) : lo, 0.5 * hi);
-      todo.push_back({bottom, hi, -std::sqrt(hi - bottom), 0.0, -1, hi, 0, {}, {}, {}});
-      // x = −√(E_b − E) runs upward with E; stored as the negative root so x_lo < x_hi.
-      b = bottom;
-    }
-    add_log(a, b);
-    lo = hi;
-  }
-
-  // A √-panel at an orbiting onset (not at the soft core's φ(0)).
-  const double phi0 = p.phi0();
-  auto orbiting_onset = [phi0](const Panel& pn) { return pn.kind != 0 && pn.e_break != phi0; };
-  auto energy = [](const Panel& pn, double x) {
-    if (pn.kind == 0) return std::exp(x);
-    if (pn.kind > 0) return pn.e_break + x * x;
-    return pn.e_break - x * x;
-  };
-  const std::size_t L = static_cast<std::size_t>(lmax);
-  std::vector<Panel> done;
-  auto node_energies = [&](const Panel& pn, int n, int stride_skip) {
-    // Lobatto points j = 0 … n−1; with stride_skip = 2 only the odd j (the new points of a doubling).
-    std::vector<double> e;
-    for (int j = 0; j < n; ++j) {
-      if (stride_skip == 2 && j % 2 == 0) continue;
-      const double t = std::cos(pi * j / (n - 1));
-      const double x = 0.5 * (pn.x_lo + pn.x_hi) + 0.5 * (pn.x_hi - pn.x_lo) * t;
-      double E = energy(pn, x);
-      if (j == 0) E = pn.e_hi;
-      if (j == n - 1) E = pn.e_lo;
-      e.push_back(E);
-    }
-    return e;
-  };
-  auto account = [&](const std::vector<CrossSections>& cs) {
-    for (const auto& c : cs) {
-      ++cross_sections_;
-      chi_evaluations_ += c.chi_evaluations;
-      evaluations_ += c.evaluations;
-      if (c.status == Status::max_iterations || c.status == Status::budget_exhausted) status_ = worst(status_, c.status);
-    }
-  };
-  constexpr int max_points = 65;
-  while (!todo.empty()) {
-    Panel pn = todo.front();
-    todo.pop_front();
-    if (static_cast<int>(done.size() + todo.size()) >= opt.max_panels) {
-      status_ = worst(status_, Status::max_intervals);
-    }
-    // 17 points, then 33 reusing them.
-    std::vector<CrossSections> v17 = evaluate_all(p, node_energies(pn, 17, 1), lmax, cso, opt.threads);
-    account(v17);
-    // err[l] is the interpolation part of the error; node_err[l][j] the relative error of the Q
-    // value at node j, interpolated between neighbouring nodes at look-up (the Q errors vary by
-    // orders of magnitude across a panel next to an orbiting onset).
-    std::vector<double> node_err;
-    auto fit = [&](const std::vector<CrossSections>& vals, int n, std::vector<double>& coef, std::vector<double>& err,
-                   bool& ok) {
-      coef.assign(L * static_cast<std::size_t>(n), 0.0);
-      err.assign(L, 0.0);
-      node_err.assign(L * static_cast<std::size_t>(n), 0.0);
-      ok = true;
-      for (std::size_t l = 0; l < L; ++l) {
-        std::vector<double> f(static_cast<std::size_t>(n));
-        double qerr = 0;
-        for (int j = 0; j < n; ++j) {
-          const CrossSections& c = vals[static_cast<std::size_t>(j)];
-          const double q = c.Q[l + 1];
-          f[static_cast<std::size_t>(j)] = q > 0 ? std::log(q) : std::log(std::numeric_limits<double>::min());
-          const double e = q > 0 ? c.error[l + 1] / q : 1.0;
-          node_err[l * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = e;
-          qerr = std::max(qerr, e);
-        }
-        const std::vector<double> c = chebyshev_coefficients(f);
-        std::copy(c.begin(), c.end(), coef.begin() + static_cast<std::ptrdiff_t>(l * static_cast<std::size_t>(n)));
-        const double tail = 2 * std::max({std::abs(c[static_cast<std::size_t>(n - 1)]) * 2,
-                                          std::abs(c[static_cast<std::size_t>(n - 2)]),
-                                          std::abs(c[static_cast<std::size_t>(n - 3)])});
-        // Next to an orbiting onset the expansion in x = |E − E_b|^{1/2} still carries x² ln x
-        // terms (the glory ridge just above it), whose coefficients fall off algebraically: there
-        // the truncation error is bounded by the whole upper half of the series.
-        double upper = 0;
-        for (int k = n / 2; k < n; ++k) upper += std::abs(c[static_cast<std::size_t>(k)]);
-        if (ctrl[l]) {
-          err[l] = orbiting_onset(pn) ? std::max(tail, upper) : tail;
-          // Refining cannot resolve below the noise of the data themselves: accept a tail at the
-          // level of the Q errors (which are part of err[l] anyway).
-          // (The decision uses the last coefficients: the upper-half bound next to a break stays an
-          // honest error estimate but would bisect toward the break without end.)
-          if (tail > std::max(opt.rel_tol, 2 * qerr)) ok = false;
-        } else {
-          // An order that does not drive refinement may converge only algebraically (Q^(1) at a
-          // soft core): bound its truncation error by the whole upper half of the series.
-          err[l] = std::max(tail, upper);
-        }
-      }
-    };
-    std::vector<double> coef, err;
-    bool ok;
-    fit(v17, 17, coef, err, ok);
-    int n = 17;
-    std::vector<CrossSections> vals = std::move(v17);
-    while (!ok && n < max_points && !exhausted(cso.budget)) {
-      const int n2 = 2 * n - 1;
-      const std::vector<CrossSections> extra = evaluate_all(p, node_energies(pn, n2, 2), lmax, cso, opt.threads);
-      account(extra);
-      std::vector<CrossSections> v(static_cast<std::size_t>(n2));
-      for (int j = 0; j < n2; ++j)
-        v[static_cast<std::size_t>(j)] = (j % 2 == 0) ? vals[static_cast<std::size_t>(j / 2)] : extra[static_cast<std::size_t>(j / 2)];
-      vals = std::move(v);
-      n = n2;
-      fit(vals, n, coef, err, ok);
-    }
-    const double width = pn.x_hi - pn.x_lo;
-    if (!ok && exhausted(cso.budget)) {
-      status_ = worst(status_, Status::budget_exhausted);
-    } else if (!ok && static_cast<int>(done.size() + todo.size()) + 2 <= opt.max_panels &&
-        width > 1e-6 * std::max(std::abs(pn.x_lo), std::abs(pn.x_hi)) && width > 1e-12) {
-      const double xm = 0.5 * (pn.x_lo + pn.x_hi), em = energy(pn, xm);
-      Panel left = pn, right = pn;
-      left.x_hi = xm, left.e_hi = em;
-      right.x_lo = xm, right.e_lo = em;
-      todo.push_front(right);
-      todo.push_front(left);
-      continue;
-    }
-    if (!ok) status_ = worst(status_, Status::max_intervals);
-    pn.n = n;
-    pn.coef = std::move(coef);
-    pn.err = std::move(err);
-    pn.node_err = std::move(node_err);
-    done.push_back(std::move(pn));
-  }
-  std::sort(done.begin(), done.end(), [](const Panel& a, const Panel& b) { return a.e_lo < b.e_lo; });
-  panels_ = std::move(done);
+  TableBuilder builder(p, lmax, std::move(ctrl), cso, opt);
+  panels_ = builder.run(initial_panels(E_min, E_max, breaks_));
+  cross_sections_ = builder.cross_sections;
+  chi_evaluations_ = builder.chi_evaluations;
+  evaluations_ = builder.evaluations;
+  status_ = builder.status;
 }
 
 const CrossSectionTable::Panel& CrossSectionTable::find(double E) const {
@@ -239,15 +302,9 @@ const CrossSectionTable::Panel& CrossSectionTable::find(double E) const {
   return *it;
 }
 
-double CrossSectionTable::x_of(const Panel& pn, double E) const {
-  if (pn.kind == 0) return std::log(E);
-  if (pn.kind > 0) return std::sqrt(std::max(0.0, E - pn.e_break));
-  return -std::sqrt(std::max(0.0, pn.e_break - E));
-}
-
 void CrossSectionTable::evaluate(double E, double* Q, double* err) const {
   const Panel& pn = find(E);
-  const double x = x_of(pn, E);
+  const double x = variable_of(pn, E);
   const double t = std::clamp((2 * x - pn.x_lo - pn.x_hi) / (pn.x_hi - pn.x_lo), -1.0, 1.0);
   // Lobatto node j sits at t = cos(πj/(n − 1)): the neighbours of t.
   const double jf = std::acos(t) * (pn.n - 1) / pi;
@@ -258,6 +315,19 @@ void CrossSectionTable::evaluate(double E, double* Q, double* err) const {
     Q[l] = q;
     err[l] = q * (pn.err[static_cast<std::size_t>(l - 1)] + std::max(ne[j0], ne[j0 + 1]));
   }
+}
+
+CrossSections CrossSectionTable::at(double E) const {
+  CrossSections cs;
+  cs.lmax = lmax_;
+  cs.energy = E;
+  if (E < e_min_) {
+    evaluate(e_min_, cs.Q.data(), cs.error.data());
+    for (int l = 1; l <= lmax_; ++l) cs.error[static_cast<std::size_t>(l)] = cs.Q[static_cast<std::size_t>(l)];
+  } else {
+    evaluate(E, cs.Q.data(), cs.error.data());
+  }
+  return cs;
 }
 
 double CrossSectionTable::Q(int l, double E) const {

@@ -63,8 +63,8 @@ void check_inputs(const char* fn, double E, double b) {
 /// Length scale for the turning-point scan of a non-monotone, infinite-range potential.
 template <class P>
 double scan_scale(const P& p) {
-  if constexpr (std::is_same_v<P, LennardJones>) return p.sigma();
-  return std::isfinite(p.range()) ? p.range() : 1.0;
+  const double d = p.reference_diameter();
+  return std::isfinite(d) ? d : 1.0;
 }
 
 /// Radius where φ(r) = E for a monotone potential with E < φ(0) (the head-on turning point).

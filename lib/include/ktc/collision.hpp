@@ -18,6 +18,8 @@
 /// node serves all (l, s); the cross sections are computed to rel_tol/10 and their errors are
 /// propagated into Ω's.
 #include <ktc/cross_section.hpp>
+#include <ktc/cross_section_source.hpp>
+#include <ktc/cross_section_table.hpp>
 #include <ktc/error.hpp>
 #include <ktc/potential.hpp>
 
@@ -65,30 +67,36 @@ struct CollisionIntegrals {
   std::size_t index(int l, int s) const;
 };
 
-/// Ω^(l,s)(T), 1 ≤ l ≤ lmax ≤ max_cross_section_order, 1 ≤ s ≤ smax ≤ 30, every pair controlled
-/// to opt.rel_tol (or only the pairs in `controlled`, when it is not empty). Throws InvalidArgument
-/// for T ≤ 0, NaN, indices out of range or bad options.
+/// Ω^(l,s)(T) from a source of cross sections (ktc/cross_section_source.hpp: computed on demand
+/// or tabulated) — the one implementation of the γ-quadrature. 1 ≤ l ≤ lmax ≤ q.lmax(),
+/// 1 ≤ s ≤ smax ≤ 30; every pair controlled to opt.rel_tol (or only the pairs in `controlled`, when
+/// it is not empty); the sources' errors are propagated. The work counters sum the cost of the
+/// look-ups (zero for a table: its own counters hold its cost). Throws InvalidArgument for T ≤ 0,
+/// NaN, indices out of range, bad options, or a source that does not cover the energies T needs
+/// ([collision_energy_min(T), collision_energy_max(T)]).
+CollisionIntegrals collision_integrals(const CrossSectionSource& q, double T, int lmax, int smax,
+                                       const CollisionOptions& opt = {},
+                                       const std::vector<OmegaIndex>& controlled = {});
+
+/// The same with the cross sections computed on demand (DirectCrossSections), under one work
+/// budget of opt.max_evaluations (or opt.budget).
 CollisionIntegrals collision_integrals(const Potential& p, double T, int lmax, int smax,
                                        const CollisionOptions& opt = {},
                                        const std::vector<OmegaIndex>& controlled = {});
 
-class CrossSectionTable;
+/// The cross-section table every temperature of T needs (the many-temperature path, built in this
+/// one place): [collision_energy_min(min T), collision_energy_max(max T)], refined to rel_tol/10 on
+/// the orders l of the `controlled` pairs (all l when empty), nodes evaluated by `threads`
+/// workers, charging `budget` (may be null). Throws InvalidArgument for an empty list or a bad T.
+CrossSectionTable tabulate_cross_sections(const Potential& p, const std::vector<double>& T, int lmax, int smax,
+                                          const CollisionOptions& opt, const std::vector<OmegaIndex>& controlled,
+                                          int threads, WorkBudget* budget);
 
-/// The same from an interpolant of the cross sections (ktc/cross_section_table.hpp) built over at
-/// least [collision_energy_min(T), collision_energy_max(T)]: the γ-quadrature costs table look-ups
-/// only. `E_breaks` are the potential's `cross_section_breaks`. The table's errors are propagated.
-/// Throws InvalidArgument if the table does not cover the energies T needs.
-CollisionIntegrals collision_integrals(const CrossSectionTable& table, const std::vector<double>& E_breaks, double T,
-                                       int lmax, int smax, const CollisionOptions& opt = {},
-                                       const std::vector<OmegaIndex>& controlled = {});
-
-/// The same at many temperatures through one cross-section table over the energies all of them
-/// need (ktc/cross_section_table.hpp): the cross sections are paid for once, each temperature then
-/// costs a γ-quadrature over table look-ups. The table is refined on the orders l of the
-/// `controlled` pairs (all l when empty). Table nodes, then temperatures, are processed by
-/// `threads` workers; the result does not depend on their number. Every element reports the
-/// table's total work in its counters and the table's status folded into its own. Throws
-/// InvalidArgument for an empty list or a bad T.
+/// The same at many temperatures through one table (tabulate_cross_sections): the cross sections
+/// are paid for once, each temperature then costs a γ-quadrature over table look-ups; then the
+/// temperatures are processed by `threads` workers. The result does not depend on their number.
+/// Every element reports the table's total work in its counters and the table's status folded
+/// into its own.
 std::vector<CollisionIntegrals> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax, int smax,
                                                     const CollisionOptions& opt = {},
                                                     const std::vector<OmegaIndex>& controlled = {}, int threads = 1);
@@ -110,9 +118,5 @@ double hard_sphere_omega(int dim, int l, int s, double T, double sigma, double m
 /// spheres, inverse-power and Lennard-Jones potentials, the range of a finite-range user potential.
 /// Throws InvalidArgument for an infinite-range user potential.
 double reference_diameter(const Potential& p);
-
-/// Energies where Q^(l)(E) is not smooth: φ(0) of a soft core, and the orbiting onsets (values of
-/// the local maxima of F = φ + rφ'/2) of an attractive potential. Ascending.
-std::vector<double> cross_section_breaks(const Potential& p);
 
 }  // namespace ktc

@@ -67,6 +67,10 @@ Orbits orbits(const Potential& p, double E);
 /// [1, max_cross_section_order], or bad options.
 CrossSections cross_sections(const Potential& p, double E, int lmax = 2, const CrossSectionOptions& opt = {});
 
+/// Energies where Q^(l)(E) is not smooth: φ(0) of a soft core, and the orbiting onsets (the
+/// values F_max > 0 of the potential's `orbit_maxima`). Ascending.
+std::vector<double> cross_section_breaks(const Potential& p);
+
 /// Closed form for hard disks (D = 2, a length) or hard spheres (D = 3, an area) of diameter σ:
 /// with cos χ = 2b²/σ² − 1, Q^(l) = σ ∫_{−1}^{1} (1 − (2x² − 1)^l) dx in 2D and
 /// πσ² [1 − (1 + (−1)^l)/(2(l + 1))] in 3D.

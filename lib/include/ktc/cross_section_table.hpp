@@ -1,8 +1,8 @@
 #pragma once
 /// \file cross_section_table.hpp
 /// An error-controlled interpolant of the cross sections Q^(l)(E) over an energy range, built once
-/// and shared by every temperature, every Ω^(l,s) and every Sonine order (docs/design.md, "Know what
-/// depends on what").
+/// and shared by every temperature, every Ω^(l,s) and every Sonine order: the tabulated
+/// implementation of the cross-section stage (ktc/cross_section_source.hpp, docs/design.md).
 ///
 /// Representation. [E_min, E_max] is cut at the break energies of ktc/collision.hpp
 /// (`cross_section_breaks`: φ(0) of a soft core, orbiting onsets). Next to a break E_b the variable
@@ -21,12 +21,34 @@
 /// Panels are built in parallel over their nodes with `threads` workers; the result does not
 /// depend on the thread count.
 #include <ktc/cross_section.hpp>
+#include <ktc/cross_section_source.hpp>
 #include <ktc/error.hpp>
 #include <ktc/potential.hpp>
 
 #include <vector>
 
 namespace ktc {
+
+/// Where a table panel's variable x lives: ln E, or |E − E_b|^{1/2} next to a break E_b.
+enum class PanelVariable {
+  log_energy,   ///< x = ln E
+  above_break,  ///< x = √(E − E_b), the break at the panel's low end
+  below_break,  ///< x = −√(E_b − E), the break at the panel's high end (x runs upward with E)
+};
+
+namespace detail {
+/// One Chebyshev panel of a cross-section table (implementation detail of CrossSectionTable).
+struct TablePanel {
+  double e_lo = 0, e_hi = 0;  ///< energy range
+  double x_lo = 0, x_hi = 0;  ///< variable range
+  PanelVariable variable = PanelVariable::log_energy;
+  double e_break = 0;
+  int n = 0;                     ///< Chebyshev coefficients per order
+  std::vector<double> coef;      ///< [l − 1][k], ln Q
+  std::vector<double> err;       ///< [l − 1], relative interpolation error estimate
+  std::vector<double> node_err;  ///< [l − 1][j], relative error of the Q value at node j
+};
+}  // namespace detail
 
 struct CrossSectionTableOptions {
   double rel_tol = 1e-11;        ///< relative interpolation target on each controlled Q^(l)
@@ -37,7 +59,7 @@ struct CrossSectionTableOptions {
   CrossSectionOptions cross_section{-1.0};
 };
 
-class CrossSectionTable {
+class CrossSectionTable final : public CrossSectionSource {
  public:
   /// Builds the interpolant of Q^(1 … lmax) on [E_min, E_max]. Throws InvalidArgument for
   /// 0 < E_min < E_max violated, lmax out of range or bad options.
@@ -50,11 +72,16 @@ class CrossSectionTable {
   double error(int l, double E) const;
   /// All l at once: Q[l], err[l] for l = 1 … lmax (index 0 unused).
   void evaluate(double E, double* Q, double* err) const;
+  /// The cross-section stage's look-up: E above E_max throws InvalidArgument; below E_min (where
+  /// the collision integrals' weight is below 1e-3 of their tolerance) the value at E_min with
+  /// 100 % error. Its work counters are zero: the table's own are below.
+  CrossSections at(double E) const override;
 
-  double E_min() const { return e_min_; }
-  double E_max() const { return e_max_; }
-  int lmax() const { return lmax_; }
-  int dim() const { return dim_; }
+  double E_min() const override { return e_min_; }
+  double E_max() const override { return e_max_; }
+  int lmax() const override { return lmax_; }
+  int dim() const override { return dim_; }
+  const std::vector<double>& breaks() const override { return breaks_; }
   std::size_t panels() const { return panels_.size(); }
   long cross_sections() const { return cross_sections_; }  ///< Q evaluations used to build it
   long chi_evaluations() const { return chi_evaluations_; }
@@ -62,21 +89,12 @@ class CrossSectionTable {
   Status status() const { return status_; }
 
  private:
-  struct Panel {
-    double e_lo, e_hi;  ///< energy range
-    double x_lo, x_hi;  ///< variable range
-    int kind;           ///< 0: x = ln E; +1: x = √(E − E_b) (break at e_lo); −1: x = √(E_b − E) (at e_hi)
-    double e_break;
-    int n;                        ///< Chebyshev coefficients per order
-    std::vector<double> coef;     ///< [l − 1][k], ln Q
-    std::vector<double> err;      ///< [l − 1], relative interpolation error estimate
-    std::vector<double> node_err; ///< [l − 1][j], relative error of the Q value at node j
-  };
+  using Panel = detail::TablePanel;
   const Panel& find(double E) const;
-  double x_of(const Panel& pn, double E) const;
 
   int dim_ = 0, lmax_ = 0;
   double e_min_ = 0, e_max_ = 0;
+  std::vector<double> breaks_;
   std::vector<Panel> panels_;
   long cross_sections_ = 0, chi_evaluations_ = 0, evaluations_ = 0;
   Status status_ = Status::ok;

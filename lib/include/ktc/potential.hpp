@@ -11,6 +11,10 @@
 ///   - `knots()`             radii in (0, range) where φ is only piecewise smooth;
 ///   - `monotone()`          true if φ is non-increasing (repulsive): then the turning point of a
 ///                           collision is unique;
+///   - `orbit_maxima()`      the barrier tops of the effective potential (empty when monotone);
+///   - `reference_diameter()` the length of reduced quantities (Ω*) and the scale of scans: the
+///                           range h of a kernel, σ of hard cores, inverse powers and Lennard-Jones,
+///                           the range of a user potential (∞ when it has none);
 ///   - `name()`, `parameters()`.
 /// `Potential` holds any of them (a closed `std::variant`, so the numerical kernels are compiled
 /// for each type and inlined); `UserPotential` wraps a caller's callables.
@@ -324,6 +328,7 @@ class Kernel {
   int dim() const { return dim_; }
   bool monotone() const { return true; }
   OrbitMaxima orbit_maxima() const { return {}; }
+  double reference_diameter() const { return h_; }
   Knots knots() const {
     Knots k = shape_.knots();
     for (int i = 0; i < k.size; ++i) k.r[i] *= h_;
@@ -361,6 +366,7 @@ class HardSphere {
   int dim() const { return dim_; }
   bool monotone() const { return true; }
   OrbitMaxima orbit_maxima() const { return {}; }
+  double reference_diameter() const { return sigma_; }
   Knots knots() const { return {}; }
   double sigma() const { return sigma_; }
   std::string name() const { return dim_ == 2 ? "hard-disk" : "hard-sphere"; }
@@ -383,6 +389,7 @@ class InversePower {
   int dim() const { return dim_; }
   bool monotone() const { return true; }
   OrbitMaxima orbit_maxima() const { return {}; }
+  double reference_diameter() const { return sigma_; }
   Knots knots() const { return {}; }
   double exponent() const { return n_; }
   double sigma() const { return sigma_; }
@@ -418,6 +425,7 @@ class LennardJones {
     m.size = 1;
     return m;
   }
+  double reference_diameter() const { return sigma_; }
   Knots knots() const { return {}; }
   double sigma() const { return sigma_; }
   std::string name() const { return "lennard-jones"; }
@@ -454,6 +462,7 @@ class UserPotential {
   /// Found once, at construction, by a scan over [10⁻² L, range] (L the range, or 1 and 10³ for an
   /// infinite range); empty for a monotone potential.
   OrbitMaxima orbit_maxima() const { return orbit_maxima_; }
+  double reference_diameter() const { return range_; }
   Knots knots() const { return knots_; }
   std::string name() const { return spec_.name; }
   std::vector<Parameter> parameters() const;
@@ -517,6 +526,10 @@ class Potential {
   }
   OrbitMaxima orbit_maxima() const {
     return std::visit([](const auto& p) { return p.orbit_maxima(); }, v_);
+  }
+  /// The type's reference diameter (∞ for an infinite-range user potential); see the file comment.
+  double reference_diameter() const {
+    return std::visit([](const auto& p) { return p.reference_diameter(); }, v_);
   }
   Knots knots() const {
     return std::visit([](const auto& p) { return p.knots(); }, v_);
