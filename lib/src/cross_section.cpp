@@ -120,226 +120,255 @@ double hard_sphere_cross_section(int dim, int l, double sigma) {
   return sigma * integral;
 }
 
-CrossSections cross_sections(const Potential& p, double E, int lmax, const CrossSectionOptions& opt) {
-  static const char* fn = "cross_sections";
-  require_positive(fn, "E", E);
-  if (lmax < 1 || lmax > L)
-    throw InvalidArgument(fn, "lmax", format_value(lmax), "must be in [1, " + std::to_string(L) + "]");
-  require_positive(fn, "opt.rel_tol", opt.rel_tol);
-  if (opt.max_intervals < 1) throw InvalidArgument(fn, "opt.max_intervals", format_value(opt.max_intervals), "must be ≥ 1");
-  const int dim = p.dim();
-  CrossSections out;
-  out.lmax = lmax;
-  out.energy = E;
+namespace {
 
-  // Break points in b.
-  long pot_evals = 0;
-  const Orbits orb = orbits(p, E);
-  pot_evals += orb.evaluations;
-  const double R = p.range();
+/// The b-line of Q^(l)(E): break points, the tail split b_s, the wall radius and the orbits.
+struct BGeometry {
+  Orbits orb;
+  double rw = 0;               ///< radius inside which φ > E (0: not needed or none)
+  double b_s = 0;              ///< end of the finite part (the range, or the tail split)
+  std::vector<double> breaks;  ///< ascending, from 0 to b_s
+};
+
+/// Breaks where χ(b) turns fast: knots' impact parameters, the soft core's head-on width, the soft
+/// wall, orbiting and ridge impact parameters; and the tail split of an infinite range.
+BGeometry b_geometry(const Potential& p, double E, long& evals) {
+  BGeometry g;
+  g.orb = orbits(p, E);
+  evals += g.orb.evaluations;
+  const double R = p.range(), L1 = std::isfinite(R) ? R : 1.0, phi0 = p.phi0();
   // The radius inside which φ > E, needed by the soft-wall breaks, the tail split and the probe.
-  const bool need_wall = !std::isfinite(R) || (p.monotone() && p.core() == 0 && E < p.phi0());
-  const double rw = need_wall ? wall_radius(p, E, pot_evals) : 0.0;
-  std::vector<double> br{0.0};
+  const bool soft_wall = p.monotone() && p.core() == 0 && E < phi0;
+  if (!std::isfinite(R) || soft_wall) g.rw = wall_radius(p, E, evals);
+  std::vector<double>& br = g.breaks;
+  br.push_back(0.0);
   const Knots kn = p.knots();
   for (int i = 0; i < kn.size; ++i) {
     const double x = 1 - p.phi(kn.r[i]) / E;
     if (x > 0) br.push_back(kn.r[i] * std::sqrt(x));
   }
-  const double phi0 = p.phi0();
-  if (std::isfinite(phi0) && p.core() == 0) {
-    const double r1 = 1e-4 * (std::isfinite(R) ? R : 1.0);
-    const double k = -p.dphi(r1) / r1;
-    if (k > 0) {
-      const double s = std::sqrt(2 * std::abs(E - phi0) / k);
-      if (s < 0.25 * (std::isfinite(R) ? R : 1.0))
-        for (double m : {0.125, 0.5, 2.0, 8.0}) br.push_back(m * s);
-    }
+  if (std::isfinite(phi0) && p.core() == 0) {  // χ(b) leaves its head-on value over s
+    const double r1 = 1e-4 * L1, k = -p.dphi(r1) / r1;
+    const double s = k > 0 ? std::sqrt(2 * std::abs(E - phi0) / k) : infinity;
+    if (s < 0.25 * L1)
+      for (double m : {0.125, 0.5, 2.0, 8.0}) br.push_back(m * s);
   }
   // A soft wall well below φ(0) (finite range R, monotone): the particles scatter like hard disks
   // of diameter r_E (φ(r_E) = E) with the kink of the hard-disk sin²χ at b = r_E smoothed over the
   // wall's width Δ = R − r_E; split there.
-  if (p.monotone() && std::isfinite(R) && p.core() == 0 && E < p.phi0()) {
-    const double d = R - rw;
-    if (rw > 0 && d < 0.25 * R)
-      for (double m : {-3.0, -1.0, 0.0, 0.5}) br.push_back(rw + m * d);
-  }
-  for (double b : orb.b_orbit) br.push_back(b);
-  for (double b : orb.b_ridge) br.push_back(b);
+  if (soft_wall && std::isfinite(R) && g.rw > 0 && R - g.rw < 0.25 * R)
+    for (double m : {-3.0, -1.0, 0.0, 0.5}) br.push_back(g.rw + m * (R - g.rw));
+  for (double b : g.orb.b_orbit) br.push_back(b);
+  for (double b : g.orb.b_ridge) br.push_back(b);
   // Tail split for an infinite range: beyond b_s the deflection is weak (|φ| ≪ E there).
-  double b_s = R;
+  g.b_s = R;
   if (!std::isfinite(R)) {
-    b_s = outer_radius(p, rw > 0 ? rw : 1.0, E, pot_evals);
-    for (double b : br) b_s = std::max(b_s, 2 * b);
+    g.b_s = outer_radius(p, g.rw > 0 ? g.rw : 1.0, E, evals);
+    for (double b : br) g.b_s = std::max(g.b_s, 2 * b);
   }
-  br.erase(std::remove_if(br.begin(), br.end(), [&](double b) { return !(b >= 0 && b < b_s); }), br.end());
-  br.push_back(b_s);
+  br.erase(std::remove_if(br.begin(), br.end(), [&](double b) { return !(b >= 0 && b < g.b_s); }), br.end());
+  br.push_back(g.b_s);
   sort_unique(br);
+  return g;
+}
 
-  // χ tolerance relative to the typical deflection at this energy.
-  ScatteringOptions chi_opt;
-  chi_opt.max_intervals = opt.max_chi_intervals;
-  chi_opt.budget = opt.budget;
-  {
-    double b_probe = 0.5 * b_s;
-    if (!std::isfinite(R)) b_probe = rw > 0 ? 0.5 * rw : 0.25 * b_s;
-    const Deflection probe = deflection(p, E, b_probe, chi_opt);
-    pot_evals += probe.evaluations;
-    ++out.chi_evaluations;
-    const double typ = std::min(1.0, std::abs(probe.chi));
-    chi_opt.abs_tol = std::max(1e-300, std::min(1e-12, 0.1 * opt.rel_tol * typ));
+/// One piece of the b-line, mapped to a unit interval of one global adaptive quadrature (so
+/// refinement goes where the error of the whole is, not where a small piece misses a relative
+/// target of its own).
+enum class PieceMap {
+  linear,     ///< b = a + (c − a)t
+  quadratic,  ///< b = c t² from 0: χ(b) carries b³ ln b terms there (∫ r^k dr/√(r² − b²))
+  orbit,      ///< b = a + side·c·e^{−U1 t}, c the half-width next to an orbiting a
+  tail,       ///< b = a/t beyond the tail split
+};
+struct Piece {
+  PieceMap map;
+  double a, c, side;
+};
+/// One side of an orbiting b_c: b = b_c + side·half·e^{−u}.
+struct OrbitSide {
+  double bc, side, half;
+};
+
+/// One side of an orbiting b_c: χ(u) = c − A u + O(e^{−u} u) as u → ∞ (logarithmic divergence),
+/// so χ is computed for u ≤ U1 and continued beyond (`CrossSectionIntegral::orbit_tail`), where it
+/// is ill-conditioned and expensive while the weight is below e^{−U1} of the segment's. From
+/// below b_c, U1 = 14 (the continuation error then limits Q to ~1e-10 relative when orbiting
+/// dominates, Lennard-Jones well below E = 0.8ε); from above (b > b_c, where the turning point is
+/// the near-double root) χ stays cheap and accurate closer to b_c, so that side goes to u = 22.
+double orbit_cutoff(double side) { return side > 0 ? 22.0 : 14.0; }
+
+void make_pieces(const BGeometry& g, bool infinite_range, std::vector<Piece>& pieces, std::vector<OrbitSide>& sides) {
+  const auto is_orbit = [&](double b) { return std::find(g.orb.b_orbit.begin(), g.orb.b_orbit.end(), b) != g.orb.b_orbit.end(); };
+  auto plain = [](double a, double b) { return a == 0 ? Piece{PieceMap::quadratic, 0.0, b, 0.0} : Piece{PieceMap::linear, a, b, 0.0}; };
+  const std::vector<double>& br = g.breaks;
+  for (std::size_t i = 0; i + 1 < br.size(); ++i) {
+    const double a = br[i], b = br[i + 1];
+    const bool oa = is_orbit(a), ob = is_orbit(b);
+    if (!oa && !ob) {
+      pieces.push_back(plain(a, b));
+      continue;
+    }
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    if (oa) {
+      pieces.push_back({PieceMap::orbit, a, half, +1.0});
+      sides.push_back({a, +1.0, half});
+    } else {
+      pieces.push_back(plain(a, mid));
+    }
+    if (ob) {
+      pieces.push_back({PieceMap::orbit, b, half, -1.0});
+      sides.push_back({b, -1.0, half});
+    } else {
+      pieces.push_back({PieceMap::linear, mid, b, 0.0});
+    }
+  }
+  if (infinite_range) pieces.push_back({PieceMap::tail, g.b_s, 0.0, 0.0});
+}
+
+/// Q^(l)(E), l = 1 … lmax, as one computation: the χ tolerance, the integrand over the pieces of
+/// the b-line, the global quadrature, the orbiting tails, and the assembled result.
+class CrossSectionIntegral {
+ public:
+  CrossSectionIntegral(const Potential& p, double E, int lmax, const CrossSectionOptions& opt)
+      : p_(p), E_(E), lmax_(lmax), opt_(opt), R_(p.range()), U_(std::log(1e3 / opt.rel_tol)) {
+    g_ = b_geometry(p, E, evals_);
+    const double b_first = g_.orb.b_orbit.empty() ? 0.0 : g_.orb.b_orbit.front();
+    q_floor_ = 0.1 * (p.dim() == 2 ? 2 * b_first : pi * b_first * b_first);
+    chi_opt_.max_intervals = opt.max_chi_intervals;
+    chi_opt_.budget = opt.budget;
+    chi_opt_.abs_tol = chi_tolerance();
+    make_pieces(g_, !std::isfinite(R_), pieces_, sides_);
   }
 
-  Status worst_status = Status::ok;
-  auto weight = [dim](double b) { return dim == 2 ? 2.0 : 2 * pi * b; };
-  // The integrand at impact parameter b, times the Jacobian `jac`; `bounded` marks the orbiting
-  // maps, where χ's own status is irrelevant (the integrand is bounded and its weight vanishes).
-  // Near an orbiting b_c, χ is ill-conditioned and costly, while its weight vanishes like
-  // |b − b_c|: there the χ tolerance is relaxed so that its propagated error stays below
-  // 0.1 rel_tol of a lower estimate of Q (a tenth of ∫w db up to the first b_c).
-  const double b_first = orb.b_orbit.empty() ? 0.0 : orb.b_orbit.front();
-  const double q_floor = 0.1 * (dim == 2 ? 2 * b_first : pi * b_first * b_first);
-  const double U = std::log(1e3 / opt.rel_tol);  // cut-off of the orbiting maps: e^{−U} ≤ 1e-3 rel_tol
-  auto integrand = [&](double b, double jac, bool bounded) {
+  CrossSections run() {
+    integrate_pieces();
+    for (const OrbitSide& os : sides_) orbit_tail(os);
+    CrossSections out;
+    out.lmax = lmax_;
+    out.energy = E_;
+    for (int l = 1; l <= lmax_; ++l) {
+      out.Q[l] = q_[l - 1];
+      out.error[l] = e_[l - 1] + prop_[l - 1];
+      if (!std::isfinite(out.Q[l]) || !(out.error[l] <= 10 * opt_.rel_tol * std::abs(out.Q[l])))
+        status_ = worst(status_, Status::max_intervals);
+    }
+    out.chi_evaluations = chi_evals_;
+    out.evaluations = evals_;
+    out.status = status_;
+    return out;
+  }
+
+ private:
+  double weight(double b) const { return p_.dim() == 2 ? 2.0 : 2 * pi * b; }
+
+  Deflection chi(double b, const ScatteringOptions& o) {
+    const Deflection d = deflection(p_, E_, b, o);
+    evals_ += d.evaluations;
+    ++chi_evals_;
+    return d;
+  }
+
+  /// χ's absolute tolerance, relative to the typical deflection at this energy (a probe).
+  double chi_tolerance() {
+    double b_probe = 0.5 * g_.b_s;
+    if (!std::isfinite(R_)) b_probe = g_.rw > 0 ? 0.5 * g_.rw : 0.25 * g_.b_s;
+    const double typ = std::min(1.0, std::abs(chi(b_probe, chi_opt_).chi));
+    return std::max(1e-300, std::min(1e-12, 0.1 * opt_.rel_tol * typ));
+  }
+
+  /// The integrand at impact parameter b, times the Jacobian `jac`; `bounded` marks the orbiting
+  /// maps, where χ's own status is irrelevant (the integrand is bounded and its weight vanishes).
+  /// Near an orbiting b_c, χ is ill-conditioned and costly, while its weight vanishes like
+  /// |b − b_c|: there the χ tolerance is relaxed so that its propagated error stays below
+  /// 0.1 rel_tol of a lower estimate of Q (a tenth of ∫w db up to the first b_c).
+  Vec integrand(double b, double jac, bool bounded) {
     Vec v{};
-    if (!(b < R) || jac == 0) return v;
-    ScatteringOptions o = chi_opt;
-    if (bounded) o.abs_tol = std::max(o.abs_tol, std::min(1e-2, 0.1 * opt.rel_tol * q_floor / (lmax * U * weight(b) * jac)));
-    const Deflection d = deflection(p, E, b, o);
-    pot_evals += d.evaluations;
-    ++out.chi_evaluations;
+    if (!(b < R_) || jac == 0) return v;
+    ScatteringOptions o = chi_opt_;
+    if (bounded)
+      o.abs_tol = std::max(o.abs_tol, std::min(1e-2, 0.1 * opt_.rel_tol * q_floor_ / (lmax_ * U_ * weight(b) * jac)));
+    const Deflection d = chi(b, o);
     // A χ that stopped short of its tolerance (max_intervals) or sits at an ill-conditioned
     // near-double root (orbiting) still carries an honest error estimate, which is propagated
     // below; whether Q meets its target is decided on the total error at the end. A failed
     // turning point is a failure.
-    if (!bounded && d.status == Status::max_iterations) worst_status = worst(worst_status, d.status);
+    if (!bounded && d.status == Status::max_iterations) status_ = worst(status_, d.status);
     const double w = weight(b) * jac;
     if (!std::isfinite(d.chi)) {
       // At (or numerically indistinguishable from) an orbiting b, χ = −∞: 1 − cos^l χ ∈ [0, 2]
       // is undetermined; take the midpoint and carry its full half-width as propagated error, so
       // the total error decides whether Q meets its target.
-      for (int l = 0; l < lmax; ++l) v[l] = v[lmax + l] = std::abs(w);
+      for (int l = 0; l < lmax_; ++l) v[l] = v[lmax_ + l] = std::abs(w);
       return v;
     }
     double f[L], df[L];
-    deflection_weights(d.chi, f, df, lmax);
-    for (int l = 0; l < lmax; ++l) {
+    deflection_weights(d.chi, f, df, lmax_);
+    for (int l = 0; l < lmax_; ++l) {
       v[l] = f[l] * w;
-      v[lmax + l] = df[l] * d.error * std::abs(w);
+      v[lmax_ + l] = df[l] * d.error * std::abs(w);
     }
     return v;
-  };
-
-  // The b-line as pieces, each mapped to a unit interval of one global adaptive quadrature (so
-  // refinement goes where the error of the whole is, not where a small piece misses a relative
-  // target of its own).
-  struct Piece {
-    int kind;  // 0: b = a + (c − a)t; 1: b = c t² (from 0); 2: b = a + side·half·e^{−U1 t} (orbit); 3: b = a/t (tail)
-    double a, c, side;
-  };
-  // One side of an orbiting b_c: b = b_c + side·half·e^{−u}. χ(u) = c − A u + O(e^{−u} u) as
-  // u → ∞ (logarithmic divergence), so χ is computed for u ≤ U1 and continued beyond (see
-  // orbit_tail), where it is ill-conditioned and expensive while the weight is below e^{−U1} of
-  // the segment's. U1 = 14: beyond it χ from below costs thousands of potential evaluations and
-  // its noise (~1e-7 relative at u = 16–18) would stall the quadrature; the continuation error then
-  // limits Q to ~1e-10 relative when orbiting dominates (Lennard-Jones well below E = 0.8ε).
-  // From above b_c (b > b_c: the turning point is the near-double root) χ stays cheap and
-  // accurate much closer to b_c, so that side is computed to u = 22 before continuing.
-  auto U1_of = [](double side) { return side > 0 ? 22.0 : 14.0; };
-  std::vector<Piece> pieces;
-  struct OrbitSide {
-    double bc, side, half;
-  };
-  std::vector<OrbitSide> sides;
-  const auto is_orbit = [&](double b) {
-    return std::find(orb.b_orbit.begin(), orb.b_orbit.end(), b) != orb.b_orbit.end();
-  };
-  for (std::size_t i = 0; i + 1 < br.size(); ++i) {
-    const double a = br[i], b = br[i + 1];
-    const bool oa = is_orbit(a), ob = is_orbit(b);
-    if (!oa && !ob) {
-      // At b → 0, χ(b) carries b³ ln b terms (from ∫ r^k dr/√(r² − b²)); b = b₁t² smooths them.
-      pieces.push_back(a == 0 ? Piece{1, 0.0, b, 0.0} : Piece{0, a, b, 0.0});
-      continue;
-    }
-    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    if (oa) {
-      pieces.push_back({2, a, half, +1.0});
-      sides.push_back({a, +1.0, half});
-    } else {
-      pieces.push_back(a == 0 ? Piece{1, 0.0, mid, 0.0} : Piece{0, a, mid, 0.0});
-    }
-    if (ob) {
-      pieces.push_back({2, b, half, -1.0});
-      sides.push_back({b, -1.0, half});
-    } else {
-      pieces.push_back({0, mid, b, 0.0});
-    }
-  }
-  if (!std::isfinite(R)) pieces.push_back({3, b_s, 0.0, 0.0});
-  std::vector<double> tau;
-  for (std::size_t i = 0; i <= pieces.size(); ++i) tau.push_back(static_cast<double>(i));
-
-  QuadratureOptions qo;
-  qo.abs_tol = 0;
-  qo.rel_tol = opt.rel_tol;
-  qo.max_intervals = opt.max_intervals;
-  qo.budget = opt.budget;
-  const auto res = integrate_vector<21>(
-      [&](double x, double* out_v) {
-        const std::size_t i = std::min(pieces.size() - 1, static_cast<std::size_t>(x));
-        const Piece& pc = pieces[i];
-        const double t = x - static_cast<double>(i);
-        Vec v{};
-        switch (pc.kind) {
-          case 0: v = integrand(pc.a + (pc.c - pc.a) * t, pc.c - pc.a, false); break;
-          case 1: v = integrand(pc.c * t * t, 2 * pc.c * t, false); break;
-          case 2: {
-            const double U1 = U1_of(pc.side), d = pc.c * std::exp(-U1 * t);
-            v = integrand(pc.a + pc.side * d, d * U1, true);
-            break;
-          }
-          default: v = t > 0 ? integrand(pc.a / t, pc.a / (t * t), false) : Vec{}; break;
-        }
-        std::copy(v.begin(), v.begin() + 2 * lmax, out_v);
-      },
-      static_cast<std::size_t>(2 * lmax), tau.data(), tau.size(), qo, static_cast<std::size_t>(lmax));
-  worst_status = worst(worst_status, res[0].status);
-  std::array<double, L> q{}, e{}, prop{};
-  for (int l = 0; l < lmax; ++l) {
-    q[l] = res[l].value;
-    e[l] = res[l].error;
-    prop[l] = res[lmax + l].value;
   }
 
-  // The orbiting tails u > U1. Slopes over the last three unit steps; their changes decay
-  // geometrically (ratio ρ ≈ e^{−1} well below the onset, slower just below it), so the slope is
-  // continued as s(x) = s3 + d3 ρ(1 − ρ^x)/(1 − ρ) and half of that correction is taken as its
-  // error. If the changes are not geometric, the slope is held at s3 and its last change d3 is
-  // charged over the whole tail. The remainder past U is bounded by |f| ≤ 2.
-  for (const OrbitSide& os : sides) {
-    const double U1 = U1_of(os.side);
-    auto chi_at = [&](double u) {
-      ScatteringOptions o = chi_opt;
-      o.abs_tol = std::max(o.abs_tol, 1e-12);
-      const Deflection d = deflection(p, E, os.bc + os.side * os.half * std::exp(-u), o);
-      pot_evals += d.evaluations;
-      ++out.chi_evaluations;
-      return d.chi;
-    };
+  Vec on_piece(double x) {
+    const std::size_t i = std::min(pieces_.size() - 1, static_cast<std::size_t>(x));
+    const Piece& pc = pieces_[i];
+    const double t = x - static_cast<double>(i);
+    switch (pc.map) {
+      case PieceMap::linear: return integrand(pc.a + (pc.c - pc.a) * t, pc.c - pc.a, false);
+      case PieceMap::quadratic: return integrand(pc.c * t * t, 2 * pc.c * t, false);
+      case PieceMap::orbit: {
+        const double U1 = orbit_cutoff(pc.side), d = pc.c * std::exp(-U1 * t);
+        return integrand(pc.a + pc.side * d, d * U1, true);
+      }
+      case PieceMap::tail: return t > 0 ? integrand(pc.a / t, pc.a / (t * t), false) : Vec{};
+    }
+    return Vec{};
+  }
+
+  void integrate_pieces() {
+    std::vector<double> tau;
+    for (std::size_t i = 0; i <= pieces_.size(); ++i) tau.push_back(static_cast<double>(i));
+    qo_.abs_tol = 0;
+    qo_.rel_tol = opt_.rel_tol;
+    qo_.max_intervals = opt_.max_intervals;
+    qo_.budget = opt_.budget;
+    const auto res = integrate_vector<21>(
+        [&](double x, double* out_v) {
+          const Vec v = on_piece(x);
+          std::copy(v.begin(), v.begin() + 2 * lmax_, out_v);
+        },
+        static_cast<std::size_t>(2 * lmax_), tau.data(), tau.size(), qo_, static_cast<std::size_t>(lmax_));
+    status_ = worst(status_, res[0].status);
+    for (int l = 0; l < lmax_; ++l) {
+      q_[l] = res[l].value;
+      e_[l] = res[l].error;
+      prop_[l] = res[lmax_ + l].value;
+    }
+  }
+
+  /// The orbiting tail u > U1 of one side. Slopes over the last three unit steps; their changes
+  /// decay geometrically (ratio ρ ≈ e^{−1} well below the onset, slower just below it), so the
+  /// slope is continued as s(x) = s3 + d3 ρ(1 − ρ^x)/(1 − ρ) and half of that correction is taken
+  /// as its error. If the changes are not geometric, the slope is held at s3 and its last change d3
+  /// is charged over the whole tail. The remainder past U is bounded by |f| ≤ 2.
+  void orbit_tail(const OrbitSide& os) {
+    const double U1 = orbit_cutoff(os.side);
+    ScatteringOptions o = chi_opt_;
+    o.abs_tol = std::max(o.abs_tol, 1e-12);
+    auto chi_at = [&](double u) { return chi(os.bc + os.side * os.half * std::exp(-u), o).chi; };
     const double c3 = chi_at(U1 - 3), c2 = chi_at(U1 - 2), c1 = chi_at(U1 - 1), c0 = chi_at(U1);
     const double s1 = c2 - c3, s2 = c1 - c2, s3 = c0 - c1, d2 = s2 - s1, d3 = s3 - s2;
     const double rho = d2 != 0 ? d3 / d2 : 0.0;
     const bool geometric = rho > 0 && rho < 0.9;
     const double lr = geometric ? -std::log(rho) : 1.0, gain = geometric ? d3 * rho / (1 - rho) : 0.0;
-    auto chi_tail = [&](double x) {
-      return c0 + s3 * x + (geometric ? gain * (x - (1 - std::exp(-lr * x)) / lr) : 0.0);
-    };
+    auto chi_tail = [&](double x) { return c0 + s3 * x + (geometric ? gain * (x - (1 - std::exp(-lr * x)) / lr) : 0.0); };
     const double slope_err = geometric ? 0.5 * std::abs(gain) : std::abs(d3);
     const double t1 = os.half * std::exp(-U1);
-    const double tail[2] = {0.0, U - U1};
-    QuadratureOptions qt = qo;
-    qt.abs_tol = 0.01 * opt.rel_tol * std::abs(q[static_cast<std::size_t>(lmax - 1)]);
+    const double tail[2] = {0.0, U_ - U1};
+    QuadratureOptions qt = qo_;
+    qt.abs_tol = 0.01 * opt_.rel_tol * std::abs(q_[static_cast<std::size_t>(lmax_ - 1)]);
     const auto r = integrate_components<21, L>(
         [&](double x) {
           std::array<double, L> v{};
@@ -349,22 +378,40 @@ CrossSections cross_sections(const Potential& p, double E, int lmax, const Cross
           for (int l = 0; l < L; ++l) v[l] = f[l] * w;
           return v;
         },
-        tail, 2, qt, static_cast<std::size_t>(lmax));
+        tail, 2, qt, static_cast<std::size_t>(lmax_));
     for (int l = 0; l < L; ++l) {
-      q[l] += r[l].value;
+      q_[l] += r[l].value;
       // |∂f/∂χ| ≤ l and ∫ x e^{−x} dx = 1.
-      e[l] += r[l].error + (l + 1) * slope_err * weight(os.bc) * t1 + 2 * weight(os.bc) * os.half * std::exp(-U);
+      e_[l] += r[l].error + (l + 1) * slope_err * weight(os.bc) * t1 + 2 * weight(os.bc) * os.half * std::exp(-U_);
     }
   }
-  for (int l = 1; l <= lmax; ++l) {
-    out.Q[l] = q[l - 1];
-    out.error[l] = e[l - 1] + prop[l - 1];
-    if (!std::isfinite(out.Q[l]) || !(out.error[l] <= 10 * opt.rel_tol * std::abs(out.Q[l])))
-      worst_status = worst(worst_status, Status::max_intervals);
-  }
-  out.evaluations = pot_evals;
-  out.status = worst_status;
-  return out;
+
+  const Potential& p_;
+  double E_;
+  int lmax_;
+  const CrossSectionOptions& opt_;
+  double R_, U_;  ///< the range; the cut-off of the orbiting maps, e^{−U} ≤ 1e-3 rel_tol
+  double q_floor_ = 0;
+  BGeometry g_;
+  ScatteringOptions chi_opt_;
+  QuadratureOptions qo_;
+  std::vector<Piece> pieces_;
+  std::vector<OrbitSide> sides_;
+  std::array<double, L> q_{}, e_{}, prop_{};
+  long evals_ = 0, chi_evals_ = 0;
+  Status status_ = Status::ok;
+};
+
+}  // namespace
+
+CrossSections cross_sections(const Potential& p, double E, int lmax, const CrossSectionOptions& opt) {
+  static const char* fn = "cross_sections";
+  require_positive(fn, "E", E);
+  if (lmax < 1 || lmax > L)
+    throw InvalidArgument(fn, "lmax", format_value(lmax), "must be in [1, " + std::to_string(L) + "]");
+  require_positive(fn, "opt.rel_tol", opt.rel_tol);
+  if (opt.max_intervals < 1) throw InvalidArgument(fn, "opt.max_intervals", format_value(opt.max_intervals), "must be ≥ 1");
+  return CrossSectionIntegral(p, E, lmax, opt).run();
 }
 
 }  // namespace ktc
