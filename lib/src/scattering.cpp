@@ -150,39 +150,46 @@ struct RootInfo {
   double chi_conditioning_err = 0;  ///< χ error from the r0 uncertainty near a double root
   Status status = Status::ok;
   double r_near_double = 0;  ///< location of a near-double root above r0 (0: none)
+  bool scan_failed = false;  ///< the inward scan found no sign change (status max_iterations)
 };
 
-/// Outermost turning point for b > 0.
+/// Monotone potential: for φ' ≤ 0, H is negative where φ ≥ E and increasing where φ < E: one
+/// root, above b (H(b) = −b²φ(b)/E < 0 whenever φ(b) > 0).
 template <class P>
-RootInfo find_turning_point(Counted<P>& c, double E, double b) {
+RootInfo monotone_turning_point(Counted<P>& c, double E, double b) {
   RootInfo out;
   const P& p = c.p;
   auto H = [&](double r) { return c.H(E, b, r); };
-  if (p.monotone()) {
-    // For φ' ≤ 0, H is negative where φ ≥ E and increasing where φ < E: one root, above b
-    // (H(b) = −b²φ(b)/E < 0 whenever φ(b) > 0).
-    double lo = std::max(b, p.core());
-    double hlo = H(lo);
-    if (hlo >= 0) {  // hard wall reached with the radicand still positive, or φ(b) = 0
-      out.r0 = lo;
-      out.r0_minus_b = lo - b;
-      return out;
-    }
-    double hi = p.range();
-    if (!std::isfinite(hi)) {
-      hi = 2 * lo;
-      while (H(hi) <= 0) hi *= 2;
-    }
-    const double d = newton_bracketed(c, E, b, lo, hi, hlo, H(hi), out.status);
-    out.r0 = lo + d;
-    out.r0_minus_b = (lo - b) + d;
-    // d solves d(2b + d) = r²φ(r)/E with φ taken at the rounded r = b + d: its relative error is
-    // that of φ under a one-ulp change of r, ε r|φ'|/φ (large just inside the range, where φ
-    // vanishes like (h − r)³).
-    const double phi_r0 = c.phi(out.r0), cond = phi_r0 > 0 ? out.r0 * std::abs(c.dphi(out.r0)) / phi_r0 : 0.0;
-    out.r0_minus_b_err = 4 * epsilon * (std::abs(lo - b) + d * (1 + cond));
+  double lo = std::max(b, p.core());
+  double hlo = H(lo);
+  if (hlo >= 0) {  // hard wall reached with the radicand still positive, or φ(b) = 0
+    out.r0 = lo;
+    out.r0_minus_b = lo - b;
     return out;
   }
+  double hi = p.range();
+  if (!std::isfinite(hi)) {
+    hi = 2 * lo;
+    while (H(hi) <= 0) hi *= 2;
+  }
+  const double d = newton_bracketed(c, E, b, lo, hi, hlo, H(hi), out.status);
+  out.r0 = lo + d;
+  out.r0_minus_b = (lo - b) + d;
+  // d solves d(2b + d) = r²φ(r)/E with φ taken at the rounded r = b + d: its relative error is
+  // that of φ under a one-ulp change of r, ε r|φ'|/φ (large just inside the range, where φ
+  // vanishes like (h − r)³).
+  const double phi_r0 = c.phi(out.r0), cond = phi_r0 > 0 ? out.r0 * std::abs(c.dphi(out.r0)) / phi_r0 : 0.0;
+  out.r0_minus_b_err = 4 * epsilon * (std::abs(lo - b) + d * (1 + cond));
+  return out;
+}
+
+/// Non-monotone (attractive) potential: the outermost root, and the near-double root above it
+/// (a break point for the quadrature) when there is one.
+template <class P>
+RootInfo attractive_turning_point(Counted<P>& c, double E, double b) {
+  RootInfo out;
+  const P& p = c.p;
+  auto H = [&](double r) { return c.H(E, b, r); };
   // Non-monotone (attractive) potential. H' = 2r(E − F)/E with F = φ + rφ'/2, so H's only local
   // minima are the orbiting radii r_d (orbit_roots.hpp), and between consecutive critical points
   // H is monotone: no root can hide between the points of a scan. Going inward from above all
@@ -228,6 +235,7 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
     if (!(out.r0 > 0)) {
       out.status = Status::max_iterations;
       out.r0 = r_up;
+      out.scan_failed = true;
       return out;
     }
   }
@@ -240,6 +248,13 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
     if (g_m < best_gmin) best_gmin = g_m, out.r_near_double = br.r_max;
   }
   if (!(best_gmin < 0.25) || !(out.r_near_double > out.r0)) out.r_near_double = 0;
+  return out;
+}
+
+/// The conditioning of an attractive potential's root: its uncertainty, the orbiting decision and
+/// χ's error from it.
+template <class P>
+void root_conditioning(Counted<P>& c, double E, double b, RootInfo& out) {
   out.r0_minus_b = out.r0 - b;
   out.r0_minus_b_err = 4 * epsilon * out.r0;
   // Double root: the radial velocity and its derivative vanish together — orbiting. Decided by the
@@ -258,6 +273,14 @@ RootInfo find_turning_point(Counted<P>& c, double E, double b) {
   const double step = 1e-4 * out.r0;
   const double d2h = (dH(out.r0 + step) - dH(out.r0 - step)) / (2 * step);
   out.chi_conditioning_err = 2 * std::abs(d2h) * noise / (dh * dh);
+}
+
+/// Outermost turning point for b > 0.
+template <class P>
+RootInfo find_turning_point(Counted<P>& c, double E, double b) {
+  if (c.p.monotone()) return monotone_turning_point(c, E, b);
+  RootInfo out = attractive_turning_point(c, E, b);
+  if (!out.scan_failed) root_conditioning(c, E, b, out);
   return out;
 }
 
@@ -293,36 +316,137 @@ TurningPoint turning_point_impl(const P& p, double E, double b) {
   return tp;
 }
 
+/// The part of χ a quadrature needs, and the closed-form free-motion part.
+struct ChiParts {
+  QuadratureResult q;
+  double chi_free = 0;
+  bool missed = false;  ///< the radicand went negative beyond rounding: a turning point was missed
+};
+
+/// Finite range R: χ = 2[arccos(b/R) − arccos(r0/R)] + the subtracted integral over [r0, R].
 template <class P>
-Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptions& opt) {
-  Deflection d;
+ChiParts finite_range_chi(Counted<P>& c, const RootInfo& ri, double E, double b, const QuadratureOptions& qo) {
+  const P& p = c.p;
+  const double R = p.range(), r0 = ri.r0, b2 = b * b, inv_r0sq = 1 / (r0 * r0);
+  ChiParts out;
+  bool& missed = out.missed;
+  double& chi_free = out.chi_free;
+  // r = r0 exp(T s²), s ∈ [0, 1]; dr = 2 T s r ds.
+  // Two maps of s ∈ [0, 1] onto [r0, R], both with r − r0 ∝ s² near the turning point:
+  // geometric r = r0 exp(T s²) when r0 ≪ R (it resolves the scales r0 and R alike), and the
+  // cheaper quadratic r = r0 + (R − r0) s² otherwise.
+  const double L = R - r0;
+  const bool geometric = r0 < 0.25 * R;
+  const double T = geometric ? std::log1p(L / r0) : 0.0;
+  auto map = [&](double s, double& dr, double& jac) {  // r − r0 and (dr/ds)/s
+    if (geometric) {
+      dr = r0 * std::expm1(T * s * s);
+      jac = 2 * T * (r0 + dr);
+    } else {
+      dr = L * s * s;
+      jac = 2 * L;
+    }
+  };
+  auto inverse_map = [&](double r) {
+    return geometric ? std::sqrt(std::log(r / r0) / T) : std::sqrt((r - r0) / L);
+  };
+  auto integrand = [&](double s) {
+    double dr, jac;
+    map(s, dr, jac);
+    const double r = r0 + dr;
+    const double A = b2 * dr * (r + r0) * inv_r0sq / (r * r);  // b²(1/r0² − 1/r²)
+    const double D = -c.increment(r0, dr) / E;                 // (φ(r0) − φ(r))/E
+    const double g = A + D;
+    if (g < -1e-12 * (A + std::abs(D))) missed = true;
+    if (!(g > 0) || !(A > 0)) return Sample{};
+    const double sa = std::sqrt(A), sg = std::sqrt(g);
+    const double f = 2 * b * jac * s / (r * r) * D / (sa * sg * (sa + sg));
+    return Sample{f, radicand_noise(f, A, D, g)};
+  };
+  double br[8];
+  std::size_t nb = 0;
+  br[nb++] = 0;
+  const Knots k = p.knots();
+  for (int i = 0; i < k.size; ++i)
+    if (k.r[i] > r0 && k.r[i] < R) br[nb++] = inverse_map(k.r[i]);
+  if (ri.r_near_double > r0 && ri.r_near_double < R) br[nb++] = inverse_map(ri.r_near_double);
+  br[nb++] = 1;
+  sort_small(br, nb);
+  out.q = integrate<31>(integrand, br, nb, qo);
+  // 2[acos(b/R) − acos(r0/R)] in a cancellation-free form (x = b/R < y = r0/R):
+  // asin((y − x)(y + x) / (y √(1 − x²) + x √(1 − y²))).
+  const double x = b / R, y = r0 / R;
+  const double num = (ri.r0_minus_b / R) * (y + x);
+  const double den = y * std::sqrt((1 - x) * (1 + x)) + x * std::sqrt((1 - y) * (1 + y));
+  chi_free = 2 * std::asin(std::min(1.0, num / den));
+  return out;
+}
+
+/// Infinite range: u = r0/r, the whole of χ by quadrature (the free part vanishes).
+template <class P>
+ChiParts infinite_range_chi(Counted<P>& c, const RootInfo& ri, double E, double b, const QuadratureOptions& qo) {
+  const double r0 = ri.r0, phi_r0 = c.phi(r0);
+  ChiParts out;
+  bool& missed = out.missed;
+  // u = r0 / r = 1 − t², t ∈ [0, 1]; du = −2t dt; 1 − u² = t²(2 − t²).
+  const double beta = b / r0;
+  auto integrand = [&](double t) {
+    const double t2 = t * t, u = 1 - t2;
+    const double A = beta * beta * t2 * (2 - t2);  // β²(1 − u²)
+    // r = r0/u, so r − r0 = r0 t²/u; at u = 0 (r = ∞) φ = 0.
+    const double D = u > 0 ? -c.increment(r0, r0 * t2 / u) / E : phi_r0 / E;
+    const double g = A + D;
+    if (g < -1e-12 * (A + std::abs(D))) missed = true;
+    if (!(g > 0) || !(A > 0)) return Sample{};
+    const double sa = std::sqrt(A), sg = std::sqrt(g);
+    const double f = 4 * beta * t * D / (sa * sg * (sa + sg));
+    return Sample{f, radicand_noise(f, A, D, g)};
+  };
+  double br[3];
+  std::size_t nb = 0;
+  br[nb++] = 0;
+  if (ri.r_near_double > r0) br[nb++] = std::sqrt(1 - r0 / ri.r_near_double);
+  br[nb++] = 1;
+  out.q = integrate<31>(integrand, br, nb, qo);
+  return out;
+}
+
+/// χ where no quadrature is needed: b beyond the range, a pure hard core, head-on. Returns false
+/// when χ needs the integral.
+template <class P>
+bool closed_form_deflection(const P& p, double E, double b, Deflection& d) {
   const double R = p.range();
   if (b >= R) {  // no interaction
     d.r0 = b;
-    return d;
+    return true;
   }
   if (p.core() > 0 && p.core() >= R) {  // pure hard core: χ = π − 2 arcsin(b/σ)
     d.r0 = p.core();
     d.chi = pi - 2 * std::asin(b / R);
     d.error = 2 * epsilon * pi;
-    return d;
+    return true;
   }
-  if (b == 0) {
-    const TurningPoint tp = turning_point_impl(p, E, b);
-    d.r0 = tp.r0;
-    d.evaluations = tp.evaluations;
-    d.status = tp.status;
-    if (tp.status == Status::degenerate) {
-      d.chi = half_pi;
-      d.error = half_pi;
-    } else {
-      d.chi = (tp.r0 == 0) ? 0.0 : pi;
-    }
-    return d;
+  if (b != 0) return false;
+  const TurningPoint tp = turning_point_impl(p, E, b);
+  d.r0 = tp.r0;
+  d.evaluations = tp.evaluations;
+  d.status = tp.status;
+  if (tp.status == Status::degenerate) {
+    d.chi = half_pi;
+    d.error = half_pi;
+  } else {
+    d.chi = (tp.r0 == 0) ? 0.0 : pi;
   }
+  return true;
+}
+
+template <class P>
+Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptions& opt) {
+  Deflection d;
+  if (closed_form_deflection(p, E, b, d)) return d;
   Counted<P> c{p};
   const RootInfo ri = find_turning_point(c, E, b);
-  const double r0 = ri.r0;
+  const double R = p.range(), r0 = ri.r0;
   d.r0 = r0;
   d.status = ri.status;
   if (ri.status == Status::orbiting) {
@@ -331,88 +455,15 @@ Deflection deflection_impl(const P& p, double E, double b, const ScatteringOptio
     d.evaluations = c.n;
     return d;
   }
-  const double phi_r0 = c.phi(r0);
-  const double b2 = b * b, inv_r0sq = 1 / (r0 * r0);
   QuadratureOptions qo;
   qo.abs_tol = 0.5 * opt.abs_tol;
   qo.rel_tol = 0;
   qo.max_intervals = opt.max_intervals;
   qo.budget = opt.budget;
-  QuadratureResult q;
-  double chi_free;  // deflection of free motion with the same closest approach, closed form
-  bool missed = false;  // the radicand went negative beyond rounding: a turning point was missed
-  if (std::isfinite(R)) {
-    // r = r0 exp(T s²), s ∈ [0, 1]; dr = 2 T s r ds.
-    // Two maps of s ∈ [0, 1] onto [r0, R], both with r − r0 ∝ s² near the turning point:
-    // geometric r = r0 exp(T s²) when r0 ≪ R (it resolves the scales r0 and R alike), and the
-    // cheaper quadratic r = r0 + (R − r0) s² otherwise.
-    const double L = R - r0;
-    const bool geometric = r0 < 0.25 * R;
-    const double T = geometric ? std::log1p(L / r0) : 0.0;
-    auto map = [&](double s, double& dr, double& jac) {  // r − r0 and (dr/ds)/s
-      if (geometric) {
-        dr = r0 * std::expm1(T * s * s);
-        jac = 2 * T * (r0 + dr);
-      } else {
-        dr = L * s * s;
-        jac = 2 * L;
-      }
-    };
-    auto inverse_map = [&](double r) {
-      return geometric ? std::sqrt(std::log(r / r0) / T) : std::sqrt((r - r0) / L);
-    };
-    auto integrand = [&](double s) {
-      double dr, jac;
-      map(s, dr, jac);
-      const double r = r0 + dr;
-      const double A = b2 * dr * (r + r0) * inv_r0sq / (r * r);  // b²(1/r0² − 1/r²)
-      const double D = -c.increment(r0, dr) / E;                 // (φ(r0) − φ(r))/E
-      const double g = A + D;
-      if (g < -1e-12 * (A + std::abs(D))) missed = true;
-      if (!(g > 0) || !(A > 0)) return Sample{};
-      const double sa = std::sqrt(A), sg = std::sqrt(g);
-      const double f = 2 * b * jac * s / (r * r) * D / (sa * sg * (sa + sg));
-      return Sample{f, radicand_noise(f, A, D, g)};
-    };
-    double br[8];
-    std::size_t nb = 0;
-    br[nb++] = 0;
-    const Knots k = p.knots();
-    for (int i = 0; i < k.size; ++i)
-      if (k.r[i] > r0 && k.r[i] < R) br[nb++] = inverse_map(k.r[i]);
-    if (ri.r_near_double > r0 && ri.r_near_double < R) br[nb++] = inverse_map(ri.r_near_double);
-    br[nb++] = 1;
-    sort_small(br, nb);
-    q = integrate<31>(integrand, br, nb, qo);
-    // 2[acos(b/R) − acos(r0/R)] in a cancellation-free form (x = b/R < y = r0/R):
-    // asin((y − x)(y + x) / (y √(1 − x²) + x √(1 − y²))).
-    const double x = b / R, y = r0 / R;
-    const double num = (ri.r0_minus_b / R) * (y + x);
-    const double den = y * std::sqrt((1 - x) * (1 + x)) + x * std::sqrt((1 - y) * (1 + y));
-    chi_free = 2 * std::asin(std::min(1.0, num / den));
-  } else {
-    // u = r0 / r = 1 − t², t ∈ [0, 1]; du = −2t dt; 1 − u² = t²(2 − t²).
-    const double beta = b / r0;
-    auto integrand = [&](double t) {
-      const double t2 = t * t, u = 1 - t2;
-      const double A = beta * beta * t2 * (2 - t2);  // β²(1 − u²)
-      // r = r0/u, so r − r0 = r0 t²/u; at u = 0 (r = ∞) φ = 0.
-      const double D = u > 0 ? -c.increment(r0, r0 * t2 / u) / E : phi_r0 / E;
-      const double g = A + D;
-      if (g < -1e-12 * (A + std::abs(D))) missed = true;
-      if (!(g > 0) || !(A > 0)) return Sample{};
-      const double sa = std::sqrt(A), sg = std::sqrt(g);
-      const double f = 4 * beta * t * D / (sa * sg * (sa + sg));
-      return Sample{f, radicand_noise(f, A, D, g)};
-    };
-    double br[3];
-    std::size_t nb = 0;
-    br[nb++] = 0;
-    if (ri.r_near_double > r0) br[nb++] = std::sqrt(1 - r0 / ri.r_near_double);
-    br[nb++] = 1;
-    q = integrate<31>(integrand, br, nb, qo);
-    chi_free = 0;
-  }
+  const ChiParts parts = std::isfinite(R) ? finite_range_chi(c, ri, E, b, qo) : infinite_range_chi(c, ri, E, b, qo);
+  const QuadratureResult& q = parts.q;
+  const double chi_free = parts.chi_free;
+  const bool missed = parts.missed;
   d.chi = chi_free + q.value;
   // Quadrature error; rounding in the assembly and in the radicand (the computed radicand is that
   // of a problem with b and E perturbed by a few ε, hence a relative term); and the uncertainty of
