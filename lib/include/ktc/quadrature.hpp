@@ -212,6 +212,117 @@ QuadratureResult integrate(F&& f, const double* breaks, std::size_t n, const Qua
   return res;
 }
 
+namespace detail {
+
+/// The state of a vector-valued adaptive quadrature: segments whose K (value, error, ∫|f|)
+/// triples live in one store, the rule applied to a segment, the totals and the segment to split.
+template <unsigned N>
+class VectorQuadrature {
+ public:
+  static constexpr unsigned half = GKRule<N>::half, nodes = 2 * half - 1;
+  struct Seg {
+    double a, b;
+    std::size_t slot;  ///< offset of this segment's value/error/l1 triples in `store`
+  };
+
+  explicit VectorQuadrature(std::size_t K) : K_(K), fv_(nodes * K), q(K), e(K), l1(K), target(K) {}
+
+  /// Applies the rule on [a, b] and stores the K triples.
+  template <class F>
+  Seg segment(F& f, double a, double b) {
+    const auto& r = GKRule<N>::get();
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    f(c, &fv_[0]);
+    for (unsigned i = 1; i < half; ++i) {
+      f(c + h * r.x[i], &fv_[(2 * i - 1) * K_]);
+      f(c - h * r.x[i], &fv_[(2 * i) * K_]);
+    }
+    evaluations += nodes;
+    const std::size_t slot = take_slot();
+    for (std::size_t k = 0; k < K_; ++k) rule(k, h, &store_[slot + 3 * k]);
+    return Seg{a, b, slot};
+  }
+
+  void release(const Seg& s) { free_slots_.push_back(s.slot); }
+
+  /// Sums the triples of all segments into q, e, l1.
+  void totals(const std::vector<Seg>& seg) {
+    std::fill(q.begin(), q.end(), 0.0);
+    std::fill(e.begin(), e.end(), 0.0);
+    std::fill(l1.begin(), l1.end(), 0.0);
+    for (const auto& s : seg) {
+      const double* v = &store_[s.slot];
+      for (std::size_t k = 0; k < K_; ++k) q[k] += v[3 * k], e[k] += v[3 * k + 1], l1[k] += v[3 * k + 2];
+    }
+  }
+
+  /// Sets each controlled component's target; true when all are met.
+  bool converged(std::size_t controlled, const QuadratureOptions& opt) {
+    bool done = true;
+    for (std::size_t k = 0; k < controlled; ++k) {
+      target[k] = std::max({opt.abs_tol, opt.rel_tol * std::abs(q[k]), 100 * epsilon * l1[k]});
+      if (e[k] > target[k]) done = false;
+    }
+    return done;
+  }
+
+  /// The segment with the largest error relative to its component's target.
+  std::size_t worst(const std::vector<Seg>& seg, std::size_t controlled) const {
+    std::size_t worst_i = 0;
+    double worst_ratio = -1;
+    for (std::size_t i = 0; i < seg.size(); ++i) {
+      const double* v = &store_[seg[i].slot];
+      for (std::size_t k = 0; k < controlled; ++k) {
+        const double w = target[k] > 0 ? v[3 * k + 1] / target[k] : v[3 * k + 1];
+        if (w > worst_ratio) worst_ratio = w, worst_i = i;
+      }
+    }
+    return worst_i;
+  }
+
+  long evaluations = 0;
+
+ private:
+  std::size_t take_slot() {
+    if (!free_slots_.empty()) {
+      const std::size_t slot = free_slots_.back();
+      free_slots_.pop_back();
+      return slot;
+    }
+    const std::size_t slot = store_.size();
+    store_.resize(store_.size() + 3 * K_);
+    return slot;
+  }
+
+  /// Component k's Kronrod value, QUADPACK error and ∫|f| from the node values.
+  void rule(std::size_t k, double h, double* out) const {
+    const auto& r = GKRule<N>::get();
+    auto at = [&](unsigned j) { return fv_[j * K_ + k]; };
+    double kr = at(0) * r.wk[0], g = at(0) * r.wg[0], a1 = std::abs(at(0)) * r.wk[0];
+    for (unsigned i = 1; i < half; ++i) {
+      const double sum = at(2 * i - 1) + at(2 * i);
+      kr += sum * r.wk[i];
+      g += sum * r.wg[i];
+      a1 += (std::abs(at(2 * i - 1)) + std::abs(at(2 * i))) * r.wk[i];
+    }
+    const double mean = 0.5 * kr;
+    double asc = std::abs(at(0) - mean) * r.wk[0];
+    for (unsigned i = 1; i < half; ++i) asc += (std::abs(at(2 * i - 1) - mean) + std::abs(at(2 * i) - mean)) * r.wk[i];
+    out[0] = kr * h;
+    out[1] = quadpack_error(kr, g, asc, a1) * std::abs(h);
+    out[2] = a1 * std::abs(h);
+  }
+
+  std::size_t K_;
+  std::vector<double> fv_, store_;
+  std::vector<std::size_t> free_slots_;
+
+ public:
+  std::vector<double> q, e, l1, target;
+};
+
+}  // namespace detail
+
 /// Vector-valued form: f(x, out) writes K values to out[0 … K), all components integrated on one
 /// shared set of subintervals (one evaluation of f per node serves every component). Each
 /// controlled component k < `controlled` must meet max(abs_tol, rel_tol·|Q_k|, 100 ε ∫|f_k|); the
@@ -225,76 +336,16 @@ std::vector<QuadratureResult> integrate_vector(F&& f, std::size_t K, const doubl
   std::vector<QuadratureResult> res(K);
   if (n < 2 || K == 0) return res;
   controlled = std::min(controlled, K);
-  const auto& r = detail::GKRule<N>::get();
-  constexpr unsigned half = detail::GKRule<N>::half;
-  constexpr unsigned nodes = 2 * half - 1;
-  struct Seg {
-    double a, b;
-    std::size_t slot;  // offset of this segment's value/error/l1 triples in `store`
-  };
-  std::vector<double> store, fv(nodes * K);
-  std::vector<std::size_t> free_slots;
-  long count = 0;
-  auto segment = [&](double a, double b) {
-    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-    f(c, &fv[0]);
-    for (unsigned i = 1; i < half; ++i) {
-      f(c + h * r.x[i], &fv[(2 * i - 1) * K]);
-      f(c - h * r.x[i], &fv[(2 * i) * K]);
-    }
-    count += nodes;
-    std::size_t slot;
-    if (!free_slots.empty()) {
-      slot = free_slots.back();
-      free_slots.pop_back();
-    } else {
-      slot = store.size();
-      store.resize(store.size() + 3 * K);
-    }
-    double* out = &store[slot];
-    for (std::size_t k = 0; k < K; ++k) {
-      auto at = [&](unsigned j) { return fv[j * K + k]; };
-      double kr = at(0) * r.wk[0], g = at(0) * r.wg[0], l1 = std::abs(at(0)) * r.wk[0];
-      for (unsigned i = 1; i < half; ++i) {
-        const double sum = at(2 * i - 1) + at(2 * i);
-        kr += sum * r.wk[i];
-        g += sum * r.wg[i];
-        l1 += (std::abs(at(2 * i - 1)) + std::abs(at(2 * i))) * r.wk[i];
-      }
-      const double mean = 0.5 * kr;
-      double asc = std::abs(at(0) - mean) * r.wk[0];
-      for (unsigned i = 1; i < half; ++i)
-        asc += (std::abs(at(2 * i - 1) - mean) + std::abs(at(2 * i) - mean)) * r.wk[i];
-      out[3 * k] = kr * h;
-      out[3 * k + 1] = detail::quadpack_error(kr, g, asc, l1) * std::abs(h);
-      out[3 * k + 2] = l1 * std::abs(h);
-    }
-    return Seg{a, b, slot};
-  };
+  detail::VectorQuadrature<N> vq(K);
+  using Seg = typename detail::VectorQuadrature<N>::Seg;
   std::vector<Seg> seg;
   seg.reserve(64);
   for (std::size_t i = 0; i + 1 < n; ++i)
-    if (breaks[i + 1] > breaks[i]) seg.push_back(segment(breaks[i], breaks[i + 1]));
-  std::vector<double> q(K), e(K), l1(K), target(K);
+    if (breaks[i + 1] > breaks[i]) seg.push_back(vq.segment(f, breaks[i], breaks[i + 1]));
   Status status = Status::ok;
   for (;;) {
-    std::fill(q.begin(), q.end(), 0.0);
-    std::fill(e.begin(), e.end(), 0.0);
-    std::fill(l1.begin(), l1.end(), 0.0);
-    for (const auto& s : seg) {
-      const double* v = &store[s.slot];
-      for (std::size_t k = 0; k < K; ++k) {
-        q[k] += v[3 * k];
-        e[k] += v[3 * k + 1];
-        l1[k] += v[3 * k + 2];
-      }
-    }
-    bool done = true;
-    for (std::size_t k = 0; k < controlled; ++k) {
-      target[k] = std::max({opt.abs_tol, opt.rel_tol * std::abs(q[k]), 100 * epsilon * l1[k]});
-      if (e[k] > target[k]) done = false;
-    }
-    if (done || seg.empty()) break;
+    vq.totals(seg);
+    if (vq.converged(controlled, opt) || seg.empty()) break;
     if (static_cast<int>(seg.size()) >= opt.max_intervals) {
       status = Status::max_intervals;
       break;
@@ -303,29 +354,18 @@ std::vector<QuadratureResult> integrate_vector(F&& f, std::size_t K, const doubl
       status = Status::budget_exhausted;
       break;
     }
-    std::size_t worst_i = 0;
-    double worst_ratio = -1;
-    for (std::size_t i = 0; i < seg.size(); ++i) {
-      const double* v = &store[seg[i].slot];
-      for (std::size_t k = 0; k < controlled; ++k) {
-        const double w = target[k] > 0 ? v[3 * k + 1] / target[k] : v[3 * k + 1];
-        if (w > worst_ratio) {
-          worst_ratio = w;
-          worst_i = i;
-        }
-      }
-    }
+    const std::size_t worst_i = vq.worst(seg, controlled);
     const Seg s = seg[worst_i];
     const double mid = 0.5 * (s.a + s.b);
-    if (!(mid > s.a && mid < s.b)) {
+    if (!(mid > s.a && mid < s.b)) {  // interval at machine resolution: cannot refine further
       status = Status::max_intervals;
       break;
     }
-    free_slots.push_back(s.slot);
-    seg[worst_i] = segment(s.a, mid);
-    seg.push_back(segment(mid, s.b));
+    vq.release(s);
+    seg[worst_i] = vq.segment(f, s.a, mid);
+    seg.push_back(vq.segment(f, mid, s.b));
   }
-  for (std::size_t k = 0; k < K; ++k) res[k] = {q[k], e[k], l1[k], 0.0, count, status};
+  for (std::size_t k = 0; k < K; ++k) res[k] = {vq.q[k], vq.e[k], vq.l1[k], 0.0, vq.evaluations, status};
   return res;
 }
 
