@@ -42,16 +42,7 @@ Gas make_gas(int dim, std::size_t n, double kT, double m, detail::Rng& rng) {
   Gas g;
   g.dim = dim;
   g.n = n;
-  g.v.assign(3 * n, 0.0);
-  const double s = std::sqrt(kT / m);
-  double mean[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < dim; ++k) {
-      g.v[3 * i + static_cast<std::size_t>(k)] = s * rng.normal();
-      mean[k] += g.v[3 * i + static_cast<std::size_t>(k)];
-    }
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < dim; ++k) g.v[3 * i + static_cast<std::size_t>(k)] -= mean[k] / static_cast<double>(n);
+  detail::maxwellian_velocities(rng, n, dim, std::sqrt(kT / m), g.v);
   g.scale(std::sqrt(dim * static_cast<double>(n) * kT / m / g.kinetic2()));
   g.vmax2 = 0;
   for (std::size_t i = 0; i < n; ++i) g.vmax2 = std::max(g.vmax2, g.speed2(i));

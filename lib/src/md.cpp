@@ -242,8 +242,9 @@ std::vector<std::pair<std::size_t, std::size_t>> neighbour_pairs(const Potential
   return out;
 }
 
-MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
-  static const char* fn = "molecular_dynamics";
+namespace {
+
+void validate_md(const char* fn, const MdOptions& opt) {
   if (opt.particles < 2) throw InvalidArgument(fn, "opt.particles", format_value(static_cast<double>(opt.particles)), "must be ≥ 2");
   require_positive(fn, "opt.density", opt.density);
   require_positive(fn, "opt.dt", opt.dt);
@@ -254,15 +255,11 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
   if (opt.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(opt.blocks), "must be ≥ 2");
   if (opt.steps < opt.blocks) throw InvalidArgument(fn, "opt.steps", format_value(static_cast<double>(opt.steps)), "must be ≥ blocks");
   if (opt.equilibration < 0) throw InvalidArgument(fn, "opt.equilibration", format_value(static_cast<double>(opt.equilibration)), "must be ≥ 0");
-  const int dim = p.dim();
-  const auto N = static_cast<std::size_t>(opt.particles);
-  const double L = std::pow(static_cast<double>(N) / opt.density, 1.0 / dim);
-  check_box(fn, p, L);
-  const double m = opt.mass, kT_set = opt.boltzmann * opt.temperature;
+}
 
-  // Start: a square (cubic) lattice with a small random displacement, Maxwellian velocities.
-  detail::Rng rng(opt.seed);
-  std::vector<double> x(3 * N, 0.0), v(3 * N, 0.0), f;
+/// Start: a square (cubic) lattice with a small random displacement (positions three per particle).
+void lattice_positions(detail::Rng& rng, std::size_t N, int dim, double L, std::vector<double>& x) {
+  x.assign(3 * N, 0.0);
   const auto side = static_cast<std::size_t>(std::ceil(std::pow(static_cast<double>(N), 1.0 / dim) - 1e-9));
   const double a = L / static_cast<double>(side);
   for (std::size_t i = 0; i < N; ++i) {
@@ -271,168 +268,194 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
     x[3 * i + 1] = (static_cast<double>(iy) + 0.5 + 0.1 * (rng.uniform() - 0.5)) * a;
     if (dim == 3) x[3 * i + 2] = (static_cast<double>(iz) + 0.5 + 0.1 * (rng.uniform() - 0.5)) * a;
   }
-  double mom[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < N; ++i)
-    for (int k = 0; k < dim; ++k) {
-      v[3 * i + static_cast<std::size_t>(k)] = rng.normal();
-      mom[k] += v[3 * i + static_cast<std::size_t>(k)];
-    }
-  for (std::size_t i = 0; i < N; ++i)
-    for (int k = 0; k < dim; ++k) v[3 * i + static_cast<std::size_t>(k)] -= mom[k] / static_cast<double>(N);
+}
 
-  MdResult out;
-  out.density = opt.density;
-  out.particles = opt.particles;
-  out.ensemble = opt.ensemble;
-  auto kinetic = [&]() {
+/// One MD run: the state, the force evaluation (neighbour list or cells), the integrators, the
+/// thermostat and the block averages.
+class MdRun {
+ public:
+  MdRun(const Potential& p, const MdOptions& opt)
+      : p_(p), opt_(opt), dim_(p.dim()), N_(static_cast<std::size_t>(opt.particles)), Nd_(static_cast<double>(N_)),
+        L_(std::pow(Nd_ / opt.density, 1.0 / dim_)), m_(opt.mass),
+        use_list_(opt.skin * p.range() > 0 && L_ >= 2 * (p.range() + opt.skin * p.range())),
+        list_(dim_, L_, p.range(), opt.skin * p.range()) {}
+
+  MdResult run() {
+    check_box("molecular_dynamics", p_, L_);
+    start();
+    const long nfine = detail::fine_blocks(opt_.steps, opt_.blocks);
+    per_block_ = opt_.steps / nfine;
+    const long total = opt_.equilibration + per_block_ * nfine;
+    b_phi_.assign(static_cast<std::size_t>(nfine), 0.0), b_kin_ = b_phi_, b_vir_ = b_phi_;
+    for (long step = 0; step < total; ++step) {
+      refresh_list();
+      if (opt_.integrator == Integrator::verlet) verlet_step();
+      else rk4_step();
+      const double K = kinetic();
+      drift_ = std::max(drift_, std::abs(sums_.potential + K - E0_) / std::abs(E0_));
+      if (opt_.rescale && !rescale()) break;
+      if (step >= opt_.equilibration) accumulate(step);
+    }
+    return result(total);
+  }
+
+ private:
+  double kinetic() const {
     double s = 0;
-    for (double u : v) s += u * u;
-    return 0.5 * m * s;
-  };
-  auto set_kinetic = [&](double K) {
-    const double k0 = kinetic();
-    const double c = std::sqrt(K / k0);
-    for (double& u : v) u *= c;
-  };
-  // Forces: through the neighbour list (skin > 0 and the box wide enough), else the cell list.
-  const double skin = opt.skin * p.range();
-  const bool use_list = skin > 0 && L >= 2 * (p.range() + skin);
-  NeighbourList list(dim, L, p.range(), skin);
-  auto forces = [&](std::vector<double>& pos, std::vector<double>& force) -> ForceSums {
-    if (!use_list) return pair_forces(p, pos, L, force);
-    return std::visit([&](const auto& q) { return list.forces(q, pos, force); }, p.variant());
-  };
-  if (use_list) list.build(x, v);
-  ForceSums sums = forces(x, f);
-  long force_evals = 1, pair_evals = sums.pairs;
-  const double Nd = static_cast<double>(N);
-  auto target_kinetic = [&](double phi) {
-    return opt.ensemble == Ensemble::isokinetic ? 0.5 * dim * Nd * kT_set : opt.energy * Nd - phi;
-  };
-  if (!(target_kinetic(sums.potential) > 0))
-    throw InvalidArgument(fn, "opt.energy", format_value(opt.energy),
-                          "is below the potential energy per particle of the starting lattice (" +
-                              format_value(sums.potential / Nd) + ")");
-  set_kinetic(target_kinetic(sums.potential));
-  const double E0 = sums.potential + kinetic();
+    for (double u : v_) s += u * u;
+    return 0.5 * m_ * s;
+  }
+  void set_kinetic(double K) {
+    const double c = std::sqrt(K / kinetic());
+    for (double& u : v_) u *= c;
+  }
+  double target_kinetic(double phi) const {
+    return opt_.ensemble == Ensemble::isokinetic ? 0.5 * dim_ * Nd_ * opt_.boltzmann * opt_.temperature
+                                                 : opt_.energy * Nd_ - phi;
+  }
+  /// Forces: through the neighbour list (skin > 0 and the box wide enough), else the cell list.
+  ForceSums forces(std::vector<double>& pos, std::vector<double>& force) {
+    ++force_evals_;
+    const ForceSums s = use_list_ ? std::visit([&](const auto& q) { return list_.forces(q, pos, force); }, p_.variant())
+                                  : pair_forces(p_, pos, L_, force);
+    pair_evals_ += s.pairs;
+    return s;
+  }
 
-  const bool gauss = opt.ensemble == Ensemble::isokinetic && opt.integrator == Integrator::rk4;
-  std::vector<double> x0, v0, kx, kv, xs, vs, fs;
-  // dv/dt = f/m − ζ v (ζ = 0 unless Gauss's isokinetic constraint)
-  auto accel = [&](const std::vector<double>& vel, const std::vector<double>& force, std::vector<double>& out_a) {
-    double zeta = 0;
-    if (gauss) {
-      double fv = 0, vv = 0;
-      for (std::size_t k = 0; k < vel.size(); ++k) {
-        fv += force[k] * vel[k];
-        vv += vel[k] * vel[k];
-      }
-      zeta = fv / (m * vv);
-    }
-    out_a.resize(vel.size());
-    for (std::size_t k = 0; k < vel.size(); ++k) out_a[k] = force[k] / m - zeta * vel[k];
-  };
+  void start() {
+    detail::Rng rng(opt_.seed);
+    lattice_positions(rng, N_, dim_, L_, x_);
+    detail::maxwellian_velocities(rng, N_, dim_, 1.0, v_);
+    if (use_list_) list_.build(x_, v_);
+    sums_ = forces(x_, f_);
+    pair_evals_ = sums_.pairs;
+    if (!(target_kinetic(sums_.potential) > 0))
+      throw InvalidArgument("molecular_dynamics", "opt.energy", format_value(opt_.energy),
+                            "is below the potential energy per particle of the starting lattice (" +
+                                format_value(sums_.potential / Nd_) + ")");
+    set_kinetic(target_kinetic(sums_.potential));
+    E0_ = sums_.potential + kinetic();
+  }
 
-  const long nfine = detail::fine_blocks(opt.steps, opt.blocks);
-  const long per_block = opt.steps / nfine;
-  const long total = opt.equilibration + per_block * nfine;
-  std::vector<double> b_phi(static_cast<std::size_t>(nfine), 0.0), b_kin(b_phi.size(), 0.0), b_vir(b_phi.size(), 0.0);
-  double drift = 0;
-  auto vmax = [&]() {
+  /// The list must hold for every position this step evaluates forces at (Verlet: x itself;
+  /// RK4's stages lie within ~dt·|v| of x); rebuilding also wraps x into the box.
+  void refresh_list() {
+    if (!use_list_) return;
     double w = 0;
-    for (std::size_t k = 0; k < 3 * N; k += 3) w = std::max(w, v[k] * v[k] + v[k + 1] * v[k + 1] + v[k + 2] * v[k + 2]);
-    return std::sqrt(w);
-  };
-  for (long step = 0; step < total; ++step) {
-    // The list must hold for every position this step evaluates forces at (Verlet: x itself;
-    // RK4's stages lie within ~dt·|v| of x); rebuilding also wraps x into the box.
-    if (use_list && list.stale(x, opt.integrator == Integrator::rk4 ? 1.5 * opt.dt * vmax() : 0.0)) {
-      list.build(x, v);
-      sums = forces(x, f);
-      ++force_evals;
-    }
-    if (opt.integrator == Integrator::verlet) {
-      for (std::size_t k = 0; k < 3 * N; ++k) v[k] += 0.5 * opt.dt * f[k] / m;
-      for (std::size_t k = 0; k < 3 * N; ++k) x[k] = use_list ? x[k] + opt.dt * v[k] : wrap(x[k] + opt.dt * v[k], L);
-      sums = forces(x, f);
-      for (std::size_t k = 0; k < 3 * N; ++k) v[k] += 0.5 * opt.dt * f[k] / m;
-      ++force_evals;
-      pair_evals += sums.pairs;
-    } else {
-      x0 = x;
-      v0 = v;
-      std::vector<double> sx(3 * N, 0.0), sv(3 * N, 0.0);
-      const double w[4] = {1, 2, 2, 1}, c[4] = {0, 0.5, 0.5, 1};
-      xs = x0;
-      vs = v0;
-      fs = f;
-      for (int st = 0; st < 4; ++st) {
-        if (st > 0) {
-          for (std::size_t k = 0; k < 3 * N; ++k) {
-            xs[k] = x0[k] + c[st] * opt.dt * kx[k];
-            vs[k] = v0[k] + c[st] * opt.dt * kv[k];
-          }
-          const ForceSums s = forces(xs, fs);
-          ++force_evals;
-          pair_evals += s.pairs;
-        }
-        kx = vs;
-        accel(vs, fs, kv);
-        for (std::size_t k = 0; k < 3 * N; ++k) {
-          sx[k] += w[st] * kx[k];
-          sv[k] += w[st] * kv[k];
-        }
-      }
-      for (std::size_t k = 0; k < 3 * N; ++k) {
-        x[k] = use_list ? x0[k] + opt.dt / 6 * sx[k] : wrap(x0[k] + opt.dt / 6 * sx[k], L);
-        v[k] = v0[k] + opt.dt / 6 * sv[k];
-      }
-      sums = forces(x, f);
-      ++force_evals;
-      pair_evals += sums.pairs;
-    }
-    const double K = kinetic();
-    drift = std::max(drift, std::abs(sums.potential + K - E0) / std::abs(E0));
-    if (opt.rescale) {
-      const double Kt = target_kinetic(sums.potential);
-      if (!(Kt > 0)) {
-        out.status = Status::degenerate;
-        break;
-      }
-      set_kinetic(Kt);
-    }
-    if (step >= opt.equilibration) {
-      const auto blk = static_cast<std::size_t>((step - opt.equilibration) / per_block);
-      const double inv = 1.0 / (Nd * static_cast<double>(per_block));
-      b_phi[blk] += sums.potential * inv;
-      b_kin[blk] += kinetic() * inv;
-      b_vir[blk] += sums.virial / dim * inv;
+    if (opt_.integrator == Integrator::rk4)
+      for (std::size_t k = 0; k < 3 * N_; k += 3) w = std::max(w, v_[k] * v_[k] + v_[k + 1] * v_[k + 1] + v_[k + 2] * v_[k + 2]);
+    if (list_.stale(x_, opt_.integrator == Integrator::rk4 ? 1.5 * opt_.dt * std::sqrt(w) : 0.0)) {
+      list_.build(x_, v_);
+      sums_ = forces(x_, f_);
+      pair_evals_ -= sums_.pairs;  // a rebuild's forces replace the step's, not a new evaluation of pairs
     }
   }
-  const detail::BlockStats sp = detail::block_stats(b_phi, opt.blocks), sk = detail::block_stats(b_kin, opt.blocks),
-                           sv = detail::block_stats(b_vir, opt.blocks);
-  out.E_pot = sp.mean;
-  out.E_pot_stderr = sp.stderr_;
-  out.E_kin = sk.mean;
-  out.E_kin_stderr = sk.stderr_;
-  out.PV_pot = sv.mean;
-  out.PV_pot_stderr = sv.stderr_;
-  out.PV_kin = 2.0 / dim * sk.mean;
-  out.PV_kin_stderr = 2.0 / dim * sk.stderr_;
-  out.temperature = 2 * sk.mean / (dim * opt.boltzmann);
-  out.energy_drift = drift;
-  double P[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < N; ++i)
-    for (int k = 0; k < 3; ++k) P[k] += v[3 * i + static_cast<std::size_t>(k)];
-  const double kTend = std::max(out.temperature * opt.boltzmann, 1e-300);
-  out.momentum = m * std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / (Nd * std::sqrt(m * kTend));
-  out.steps = total;
-  out.list_builds = list.builds();
-  out.force_evaluations = force_evals;
-  out.pair_evaluations = pair_evals;
-  for (double q : {out.E_pot, out.E_kin, out.PV_pot})
-    if (!std::isfinite(q)) out.status = Status::degenerate;
-  return out;
+
+  double moved(double x0, double dx) const { return use_list_ ? x0 + dx : wrap(x0 + dx, L_); }
+
+  void verlet_step() {
+    const double dt = opt_.dt;
+    for (std::size_t k = 0; k < 3 * N_; ++k) v_[k] += 0.5 * dt * f_[k] / m_;
+    for (std::size_t k = 0; k < 3 * N_; ++k) x_[k] = moved(x_[k], dt * v_[k]);
+    sums_ = forces(x_, f_);
+    for (std::size_t k = 0; k < 3 * N_; ++k) v_[k] += 0.5 * dt * f_[k] / m_;
+  }
+
+  /// dv/dt = f/m − ζ v (ζ = 0 unless Gauss's isokinetic constraint with RK4).
+  void acceleration(const std::vector<double>& vel, const std::vector<double>& force, std::vector<double>& a) const {
+    double zeta = 0;
+    if (opt_.ensemble == Ensemble::isokinetic && opt_.integrator == Integrator::rk4) {
+      double fv = 0, vv = 0;
+      for (std::size_t k = 0; k < vel.size(); ++k) fv += force[k] * vel[k], vv += vel[k] * vel[k];
+      zeta = fv / (m_ * vv);
+    }
+    a.resize(vel.size());
+    for (std::size_t k = 0; k < vel.size(); ++k) a[k] = force[k] / m_ - zeta * vel[k];
+  }
+
+  void rk4_step() {
+    const double dt = opt_.dt, w[4] = {1, 2, 2, 1}, c[4] = {0, 0.5, 0.5, 1};
+    const std::vector<double> x0 = x_, v0 = v_;
+    std::vector<double> sx(3 * N_, 0.0), sv(3 * N_, 0.0), xs = x0, vs = v0, fs = f_, kx, kv;
+    for (int st = 0; st < 4; ++st) {
+      if (st > 0) {
+        for (std::size_t k = 0; k < 3 * N_; ++k) xs[k] = x0[k] + c[st] * dt * kx[k], vs[k] = v0[k] + c[st] * dt * kv[k];
+        forces(xs, fs);
+      }
+      kx = vs;
+      acceleration(vs, fs, kv);
+      for (std::size_t k = 0; k < 3 * N_; ++k) sx[k] += w[st] * kx[k], sv[k] += w[st] * kv[k];
+    }
+    for (std::size_t k = 0; k < 3 * N_; ++k) x_[k] = moved(x0[k], dt / 6 * sx[k]), v_[k] = v0[k] + dt / 6 * sv[k];
+    sums_ = forces(x_, f_);
+  }
+
+  /// The paper's rescaling to the target kinetic energy; false when there is none (E below Φ).
+  bool rescale() {
+    const double Kt = target_kinetic(sums_.potential);
+    if (!(Kt > 0)) {
+      status_ = Status::degenerate;
+      return false;
+    }
+    set_kinetic(Kt);
+    return true;
+  }
+
+  void accumulate(long step) {
+    const auto blk = static_cast<std::size_t>((step - opt_.equilibration) / per_block_);
+    const double inv = 1.0 / (Nd_ * static_cast<double>(per_block_));
+    b_phi_[blk] += sums_.potential * inv;
+    b_kin_[blk] += kinetic() * inv;
+    b_vir_[blk] += sums_.virial / dim_ * inv;
+  }
+
+  MdResult result(long total) const {
+    MdResult out;
+    out.density = opt_.density;
+    out.particles = opt_.particles;
+    out.ensemble = opt_.ensemble;
+    out.status = status_;
+    const detail::BlockStats sp = detail::block_stats(b_phi_, opt_.blocks), sk = detail::block_stats(b_kin_, opt_.blocks),
+                             sv = detail::block_stats(b_vir_, opt_.blocks);
+    out.E_pot = sp.mean, out.E_pot_stderr = sp.stderr_;
+    out.E_kin = sk.mean, out.E_kin_stderr = sk.stderr_;
+    out.PV_pot = sv.mean, out.PV_pot_stderr = sv.stderr_;
+    out.PV_kin = 2.0 / dim_ * sk.mean, out.PV_kin_stderr = 2.0 / dim_ * sk.stderr_;
+    out.temperature = 2 * sk.mean / (dim_ * opt_.boltzmann);
+    out.energy_drift = drift_;
+    double P[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < N_; ++i)
+      for (int k = 0; k < 3; ++k) P[k] += v_[3 * i + static_cast<std::size_t>(k)];
+    const double kTend = std::max(out.temperature * opt_.boltzmann, 1e-300);
+    out.momentum = m_ * std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / (Nd_ * std::sqrt(m_ * kTend));
+    out.steps = total;
+    out.list_builds = list_.builds();
+    out.force_evaluations = force_evals_;
+    out.pair_evaluations = pair_evals_;
+    for (double q : {out.E_pot, out.E_kin, out.PV_pot})
+      if (!std::isfinite(q)) out.status = Status::degenerate;
+    return out;
+  }
+
+  const Potential& p_;
+  const MdOptions& opt_;
+  int dim_;
+  std::size_t N_;
+  double Nd_, L_, m_;
+  bool use_list_;
+  NeighbourList list_;
+  std::vector<double> x_, v_, f_, b_phi_, b_kin_, b_vir_;
+  ForceSums sums_;
+  double E0_ = 0, drift_ = 0;
+  long per_block_ = 1, force_evals_ = 0, pair_evals_ = 0;
+  Status status_ = Status::ok;
+};
+
+}  // namespace
+
+MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
+  validate_md("molecular_dynamics", opt);
+  return MdRun(p, opt).run();
 }
 
 }  // namespace ktc

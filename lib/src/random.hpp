@@ -4,6 +4,7 @@
 // unrelated streams. Private to the library.
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace ktc::detail {
 
@@ -58,5 +59,20 @@ class Rng {
   double spare_ = 0;
   bool has_spare_ = false;
 };
+
+/// Maxwellian velocities: v[3i + k] = scale·N(0, 1) for k < dim (drawn particle by particle, k
+/// fastest), then the mean velocity removed so the total momentum is zero. v has 3n entries (the
+/// third zero in 2D). The caller sets the exact kinetic energy.
+inline void maxwellian_velocities(Rng& rng, std::size_t n, int dim, double scale, std::vector<double>& v) {
+  v.assign(3 * n, 0.0);
+  double mean[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < dim; ++k) {
+      v[3 * i + static_cast<std::size_t>(k)] = scale * rng.normal();
+      mean[k] += v[3 * i + static_cast<std::size_t>(k)];
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < dim; ++k) v[3 * i + static_cast<std::size_t>(k)] -= mean[k] / static_cast<double>(n);
+}
 
 }  // namespace ktc::detail
