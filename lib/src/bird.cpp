@@ -35,6 +35,17 @@ struct Gas {
     for (double& x : v) x *= f;
     vmax2 *= f * f;
   }
+  /// The majorant reset to the true maximum.
+  void refresh_vmax() {
+    vmax2 = 0;
+    for (std::size_t i = 0; i < n; ++i) vmax2 = std::max(vmax2, speed2(i));
+  }
+  /// |Σ v| / (N (kT/m)^{1/2}): the drift of the total momentum.
+  double momentum_drift(double kT, double m) const {
+    double px = 0, py = 0, pz = 0;
+    for (std::size_t i = 0; i < n; ++i) px += v[3 * i], py += v[3 * i + 1], pz += v[3 * i + 2];
+    return std::sqrt(px * px + py * py + pz * pz) / (static_cast<double>(n) * std::sqrt(kT / m));
+  }
 };
 
 /// Maxwellian velocities with zero total momentum and kinetic energy exactly (D/2) N kT.
@@ -44,8 +55,7 @@ Gas make_gas(int dim, std::size_t n, double kT, double m, detail::Rng& rng) {
   g.n = n;
   detail::maxwellian_velocities(rng, n, dim, std::sqrt(kT / m), g.v);
   g.scale(std::sqrt(dim * static_cast<double>(n) * kT / m / g.kinetic2()));
-  g.vmax2 = 0;
-  for (std::size_t i = 0; i < n; ++i) g.vmax2 = std::max(g.vmax2, g.speed2(i));
+  g.refresh_vmax();
   return g;
 }
 
@@ -168,6 +178,27 @@ double bird_collision_rate(int dim, double range, double T, double mass, double 
   throw InvalidArgument(fn, "dim", format_value(dim), "must be 2 or 3");
 }
 
+namespace {
+
+/// η and κ from the chain's block statistics of δ² and δ_q² (bird.hpp): η = kT/(Γ⟨δ²⟩),
+/// κ = k (kT/m) ((D + 2)/2)² / (Γ⟨δ_q²⟩), Γ the collision rate per particle.
+void chain_estimates(BirdEquilibrium& out, const BlockStats& s, const BlockStats& q, int dim, double h, double T,
+                     const BirdOptions& opt) {
+  const double kT = opt.boltzmann * T, m = opt.mass;
+  out.delta2 = s.mean;
+  out.delta2_stderr = s.stderr_;
+  out.delta_q2 = q.mean;
+  out.delta_q2_stderr = q.stderr_;
+  out.collision_rate = bird_collision_rate(dim, h, T, m, opt.boltzmann);
+  out.eta = kT / (out.collision_rate * s.mean);
+  out.eta_stderr = out.eta * s.stderr_ / s.mean;
+  const double c2 = 0.25 * (dim + 2) * (dim + 2);
+  out.kappa = opt.boltzmann * (kT / m) * c2 / (out.collision_rate * q.mean);
+  out.kappa_stderr = out.kappa * q.stderr_ / q.mean;
+}
+
+}  // namespace
+
 BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOptions& opt) {
   static const char* fn = "bird_equilibrium";
   validate(fn, T, opt);
@@ -210,8 +241,7 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
     // collisions keeps it tight (and still a bound at every moment).
     if (--refresh == 0) {
       refresh = opt.particles;
-      gas.vmax2 = 0;
-      for (std::size_t k = 0; k < N; ++k) gas.vmax2 = std::max(gas.vmax2, gas.speed2(k));
+      gas.refresh_vmax();
     }
     if (counted) {
       const double* wi = gas.at(i);
@@ -231,29 +261,13 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
     }
     ++accepted;
   }
-  const BlockStats s = block_stats(d2, opt.blocks), q = block_stats(dq2, opt.blocks);
-  out.delta2 = s.mean;
-  out.delta2_stderr = s.stderr_;
-  out.delta_q2 = q.mean;
-  out.delta_q2_stderr = q.stderr_;
-  out.collision_rate = bird_collision_rate(dim, h, T, m, opt.boltzmann);
-  out.eta = kT / (out.collision_rate * s.mean);
-  out.eta_stderr = out.eta * s.stderr_ / s.mean;
-  const double c2 = 0.25 * (dim + 2) * (dim + 2);
-  out.kappa = opt.boltzmann * (kT / m) * c2 / (out.collision_rate * q.mean);
-  out.kappa_stderr = out.kappa * q.stderr_ / q.mean;
+  chain_estimates(out, block_stats(d2, opt.blocks), block_stats(dq2, opt.blocks), dim, h, T, opt);
   out.collisions = per_block * nfine;
   out.candidates = candidates;
   out.exact_chi = collide.exact;
   out.max_energy_error = collide.max_energy_error;
   out.energy_drift = gas.kinetic2() / e_start - 1;
-  double px = 0, py = 0, pz = 0;
-  for (std::size_t i = 0; i < N; ++i) {
-    px += gas.v[3 * i];
-    py += gas.v[3 * i + 1];
-    pz += gas.v[3 * i + 2];
-  }
-  out.momentum_drift = std::sqrt(px * px + py * py + pz * pz) / (static_cast<double>(N) * std::sqrt(kT / m));
+  out.momentum_drift = gas.momentum_drift(kT, m);
   if (!std::isfinite(out.eta) || !std::isfinite(out.kappa)) out.status = Status::degenerate;
   return out;
 }
@@ -350,8 +364,7 @@ class ShearRun {
 
   void thermostat() {
     gas_.scale(std::sqrt(dim_ * static_cast<double>(N_) * kT_ / m_ / gas_.kinetic2()));
-    gas_.vmax2 = 0;
-    for (std::size_t i = 0; i < N_; ++i) gas_.vmax2 = std::max(gas_.vmax2, gas_.speed2(i));
+    gas_.refresh_vmax();
   }
 
   void sample(std::size_t blk) {
