@@ -192,48 +192,74 @@ namespace {
 
 /// B3 with the targets of every level scaled to `scale` (the magnitude the relative target
 /// refers to).
-VirialCoefficient third_virial_scaled(const Potential& p, double T, const VirialOptions& opt, double scale3,
-                                      const VirialCoefficient& b2) {
-  const Mayer m{p, opt.boltzmann * T, T};
-  const int dim = p.dim();
-  const bool infinite = !std::isfinite(p.range());
-  const double r_end = infinite ? tail_start(p, m.kT) : p.range();
-  const std::vector<double> rho = special_radii(p);
-  const double S = surface(dim), C = dim == 2 ? 2.0 : 2 * pi;
+/// The nested quadratures of B3: the θ-integral I(r, s) (3D: through the cumulative integral of
+/// f), the s-integral over the half triangle s ≤ r, and their targets.
+class ThirdVirialIntegral {
+ public:
+  ThirdVirialIntegral(const Potential& p, double T, const VirialOptions& opt, double scale3)
+      : m_{p, opt.boltzmann * T, T}, dim_(p.dim()), infinite_(!std::isfinite(p.range())),
+        r_end_(infinite_ ? tail_start(p, m_.kT) : p.range()), rho_(special_radii(p)), S_(surface(dim_)),
+        C_(dim_ == 2 ? 2.0 : 2 * pi) {
+    set_targets(opt, scale3);
+    if (dim_ == 3) cum_ = std::make_unique<Cumulative>(m_, rho_, r_end_, infinite_);
+  }
 
-  // Scale for the absolute targets of the inner integrals: l1 = ∫ r^{D−1}|f| dr.
-  QuadratureOptions q1;
-  q1.abs_tol = 0;
-  q1.rel_tol = 1e-6;
-  q1.max_intervals = opt.max_intervals;
-  const auto l1 = radial<1>(
-      [&](double x) {
-        const double f = m.f(x);
-        return std::array<double, 1>{(dim == 2 ? x : x * x) * std::abs(f)};
-      },
-      rho, r_end, infinite, q1);
-  Status status = b2.status;
-  QuadratureOptions qt, qs, qr;
-  qt.rel_tol = qs.rel_tol = 0;
-  qr.rel_tol = opt.rel_tol;
-  qt.max_intervals = qs.max_intervals = qr.max_intervals = opt.max_intervals;
-  // Outer target ≈ rel_tol·max(|B3|, 1e-3 B2²); inner targets a hundredth of what would move the
-  // outer integral by that much.
-  qr.abs_tol = opt.rel_tol * scale3 / (S / 3);
-  // An error δo in o(r) moves the outer integral by δo ∫ r^{D−1}|f| dr = δo·l1; an error δI in the
-  // θ-integral moves the s-integral by δI·l1.
-  const double l1r = std::max(1e-300, l1[0].value);
-  qs.abs_tol = 0.1 * qr.abs_tol / (C * l1r);
-  qt.abs_tol = 0.1 * qs.abs_tol / l1r;
+  /// B3 and dB3/dT (per particle, the sign and factor S/3 applied).
+  VirialCoefficient run(double T, const VirialOptions& opt, double scale3) {
+    std::vector<double> br = rho_;
+    for (double a : rho_) {
+      br.push_back(0.5 * a);  // where the inner break |r − ρ| meets the upper limit s = r
+      for (double b : rho_) br.push_back(a + b);
+    }
+    const auto q = radial<2>(
+        [&](double r) {
+          if (!(r > 0)) return std::array<double, 2>{0.0, 0.0};
+          double f, df;
+          m_.f_dT(r, f, df);
+          if (f == 0 && df == 0) return std::array<double, 2>{0.0, 0.0};
+          const auto A = half_overlap(r);
+          const double w = dim_ == 2 ? r : r * r;
+          return std::array<double, 2>{2 * w * f * A[0], w * (df * A[0] + f * A[1])};
+        },
+        br, r_end_, infinite_, qr_);
+    VirialCoefficient out;
+    out.T = T;
+    out.value = -(S_ / 3) * q[0].value;
+    out.error = (S_ / 3) * q[0].error + 0.2 * opt.rel_tol * scale3;  // + the inner targets' share (≤ 0.11 by construction)
+    out.dT = -S_ * q[1].value;  // ∫∫ ḟ(r) f(s) I over the square = ∫∫ [ḟ(r) f(s) + f(r) ḟ(s)] I over the triangle
+    out.dT_error = S_ * q[1].error;
+    out.evaluations = m_.n;
+    out.status = worst(status_, q[0].status);
+    return out;
+  }
 
-  std::unique_ptr<Cumulative> cum;
-  if (dim == 3) cum = std::make_unique<Cumulative>(m, rho, r_end, infinite);
-  auto theta_integral = [&](double r, double s) {
-    if (cum) return ((*cum)(r + s) - (*cum)(std::abs(r - s))) / (r * s);
-    // ∫₀^π f(t) sin^{D−2}θ dθ, t² = (r − s)² + 4rs sin²(θ/2), split where t crosses a ρ_k.
+ private:
+  /// Outer target ≈ rel_tol·max(|B3|, 1e-3 B2²); inner targets a hundredth of what would move the
+  /// outer integral by that much: an error δo in o(r) moves it by δo ∫ r^{D−1}|f| dr = δo·l1, an
+  /// error δI in the θ-integral moves the s-integral by δI·l1.
+  void set_targets(const VirialOptions& opt, double scale3) {
+    QuadratureOptions q1;
+    q1.abs_tol = 0;
+    q1.rel_tol = 1e-6;
+    q1.max_intervals = opt.max_intervals;
+    const auto l1 = radial<1>(
+        [&](double x) { return std::array<double, 1>{(dim_ == 2 ? x : x * x) * std::abs(m_.f(x))}; }, rho_, r_end_,
+        infinite_, q1);
+    qt_.rel_tol = qs_.rel_tol = 0;
+    qr_.rel_tol = opt.rel_tol;
+    qt_.max_intervals = qs_.max_intervals = qr_.max_intervals = opt.max_intervals;
+    qr_.abs_tol = opt.rel_tol * scale3 / (S_ / 3);
+    const double l1r = std::max(1e-300, l1[0].value);
+    qs_.abs_tol = 0.1 * qr_.abs_tol / (C_ * l1r);
+    qt_.abs_tol = 0.1 * qs_.abs_tol / l1r;
+  }
+
+  /// ∫₀^π f(t) sin^{D−2}θ dθ, t² = (r − s)² + 4rs sin²(θ/2), split where t crosses a ρ_k.
+  double theta_integral(double r, double s) {
+    if (cum_) return ((*cum_)(r + s) - (*cum_)(std::abs(r - s))) / (r * s);
     std::vector<double> br{0.0};
     const double lo = std::abs(r - s), hi = r + s;
-    for (double rk : rho)
+    for (double rk : rho_)
       if (rk > lo && rk < hi) {
         // t = ρ: sin²(θ/2) = (ρ² − (r − s)²)/(4rs)
         const double x = (rk - lo) * (rk + lo) / (4 * r * s);
@@ -245,55 +271,49 @@ VirialCoefficient third_virial_scaled(const Potential& p, double T, const Virial
         [&](double th) {
           const double sh = std::sin(0.5 * th);
           const double t = std::sqrt((r - s) * (r - s) + 4 * r * s * sh * sh);
-          return (dim == 2 ? 1.0 : std::sin(th)) * m.f(t);
+          return (dim_ == 2 ? 1.0 : std::sin(th)) * m_.f(t);
         },
-        br.data(), br.size(), qt);
-    status = worst(status, q.status);
+        br.data(), br.size(), qt_);
+    status_ = worst(status_, q.status);
     return q.value;
-  };
-  // The integrand f(r) f(s) I(r, s) is symmetric in r ↔ s (particles 2 and 3), so s runs over
-  // [0, r] only and the value doubles; the T-derivative needs ∂/∂T of f(r) f(s) on that triangle:
-  // A(r) = ∫₀^r s^{D−1} f(s) I ds and A'(r) = ∫₀^r s^{D−1} ∂f/∂T(s) I ds.
-  auto half_overlap = [&](double r) {
-    std::vector<double> br = rho;
-    for (double rk : rho) br.push_back(std::abs(r - rk));
+  }
+
+  /// The integrand f(r) f(s) I(r, s) is symmetric in r ↔ s (particles 2 and 3), so s runs over
+  /// [0, r] only and the value doubles; the T-derivative needs ∂/∂T of f(r) f(s) on that triangle:
+  /// A(r) = ∫₀^r s^{D−1} f(s) I ds and A'(r) = ∫₀^r s^{D−1} ∂f/∂T(s) I ds.
+  std::array<double, 2> half_overlap(double r) {
+    std::vector<double> br = rho_;
+    for (double rk : rho_) br.push_back(std::abs(r - rk));
     const auto q = radial<2>(
         [&](double s) {
           if (!(s > 0)) return std::array<double, 2>{0.0, 0.0};
           double f, df;
-          m.f_dT(s, f, df);
+          m_.f_dT(s, f, df);
           if (f == 0 && df == 0) return std::array<double, 2>{0.0, 0.0};
-          const double w = (dim == 2 ? s : s * s) * theta_integral(r, s);
+          const double w = (dim_ == 2 ? s : s * s) * theta_integral(r, s);
           return std::array<double, 2>{w * f, w * df};
         },
-        br, r, false, qs);
-    status = worst(status, q[0].status);
-    return std::array<double, 2>{C * q[0].value, C * q[1].value};
-  };
-  std::vector<double> br = rho;
-  for (double a : rho) {
-    br.push_back(0.5 * a);  // where the inner break |r − ρ| meets the upper limit s = r
-    for (double b : rho) br.push_back(a + b);
+        br, r, false, qs_);
+    status_ = worst(status_, q[0].status);
+    return std::array<double, 2>{C_ * q[0].value, C_ * q[1].value};
   }
-  const auto q = radial<2>(
-      [&](double r) {
-        if (!(r > 0)) return std::array<double, 2>{0.0, 0.0};
-        double f, df;
-        m.f_dT(r, f, df);
-        if (f == 0 && df == 0) return std::array<double, 2>{0.0, 0.0};
-        const auto A = half_overlap(r);
-        const double w = dim == 2 ? r : r * r;
-        return std::array<double, 2>{2 * w * f * A[0], w * (df * A[0] + f * A[1])};
-      },
-      br, r_end, infinite, qr);
-  VirialCoefficient out;
-  out.T = T;
-  out.value = -(S / 3) * q[0].value;
-  out.error = (S / 3) * q[0].error + 0.2 * opt.rel_tol * scale3;  // + the inner targets' share (≤ 0.11 by construction)
-  out.dT = -S * q[1].value;  // ∫∫ ḟ(r) f(s) I over the square = ∫∫ [ḟ(r) f(s) + f(r) ḟ(s)] I over the triangle
-  out.dT_error = S * q[1].error;
-  out.evaluations = m.n;
-  out.status = worst(status, q[0].status);
+
+  const Mayer m_;
+  int dim_;
+  bool infinite_;
+  double r_end_;
+  std::vector<double> rho_;
+  double S_, C_;
+  QuadratureOptions qt_, qs_, qr_;
+  std::unique_ptr<Cumulative> cum_;
+  Status status_ = Status::ok;
+};
+
+VirialCoefficient third_virial_scaled(const Potential& p, double T, const VirialOptions& opt, double scale3,
+                                      const VirialCoefficient& b2) {
+  ThirdVirialIntegral b3(p, T, opt, scale3);
+  VirialCoefficient out = b3.run(T, opt, scale3);
+  out.status = worst(out.status, b2.status);
   return out;
 }
 
