@@ -71,7 +71,12 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
   }
   nb_ = opt.b_nodes;
   db_ = 1.0 / (nb_ - 1);
-  const bool split = std::isfinite(phi0_) && p.core() == 0 && E_min < phi0_ * (1 - gap) && E_max > phi0_ * (1 + gap);
+  layout_grids(E_min, E_max);
+  build_evaluations_ = fill_nodes() + check_centres();
+}
+
+void ChiTable::layout_grids(double E_min, double E_max) {
+  const bool split = std::isfinite(phi0_) && p_.core() == 0 && E_min < phi0_ * (1 - gap) && E_max > phi0_ * (1 + gap);
   auto setup = [&](Grid& g, int side, double a, double b, int n) {
     g.side = side;
     g.nx = std::max(8, n);
@@ -84,31 +89,34 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
     gap_lo_ = phi0_ * (1 - gap);
     gap_hi_ = phi0_ * (1 + gap);
     const double a0 = x_of(-1, E_min), a1 = x_of(-1, gap_lo_), b0 = x_of(1, gap_hi_), b1 = x_of(1, E_max);
-    const int n_lo = static_cast<int>(std::lround(opt.energy_nodes * (a1 - a0) / (a1 - a0 + b1 - b0)));
+    const int n_lo = static_cast<int>(std::lround(opt_.energy_nodes * (a1 - a0) / (a1 - a0 + b1 - b0)));
     setup(lo_, -1, a0, a1, n_lo);
-    setup(hi_, 1, b0, b1, opt.energy_nodes - n_lo);
+    setup(hi_, 1, b0, b1, opt_.energy_nodes - n_lo);
   } else {
     gap_lo_ = gap_hi_ = 0;
-    setup(hi_, 0, std::log(E_min), std::log(E_max), opt.energy_nodes);
+    setup(hi_, 0, std::log(E_min), std::log(E_max), opt_.energy_nodes);
   }
-  std::vector<double> b_node(static_cast<std::size_t>(nb_)), b_mid(static_cast<std::size_t>(nb_ - 1));
+}
+
+long ChiTable::fill_nodes() {
+  std::vector<double> b_node(static_cast<std::size_t>(nb_));
   for (int j = 0; j < nb_; ++j) b_node[static_cast<std::size_t>(j)] = j == 0 ? 0.0 : j == nb_ - 1 ? b_max_ : b_of(db_ * j);
-  for (int j = 0; j + 1 < nb_; ++j) b_mid[static_cast<std::size_t>(j)] = b_of(db_ * (j + 0.5));
   long evals = 0;
-  std::vector<long> row_evals;
   for (Grid* g : {&lo_, &hi_}) {
     if (g->nx == 0) continue;
-    row_evals.assign(static_cast<std::size_t>(g->nx), 0);
-    parallel_for(static_cast<std::size_t>(g->nx), opt.threads, [&](std::size_t i) {
+    parallel_for(static_cast<std::size_t>(g->nx), opt_.threads, [&](std::size_t i) {
       const double E = e_of(g->side, g->x0 + g->dx * static_cast<double>(i));
-      for (int j = 0; j < nb_; ++j) {
+      for (int j = 0; j < nb_; ++j)
         g->v[i * static_cast<std::size_t>(nb_) + static_cast<std::size_t>(j)] = exact_chi(E, b_node[static_cast<std::size_t>(j)]);
-        ++row_evals[i];
-      }
     });
-    for (long r : row_evals) evals += r;
+    evals += static_cast<long>(g->nx) * nb_;
   }
-  // Centre checks: mark the cells the stencil does not serve to tol.
+  return evals;
+}
+
+long ChiTable::check_centres() {
+  std::vector<double> b_mid(static_cast<std::size_t>(nb_ - 1));
+  for (int j = 0; j + 1 < nb_; ++j) b_mid[static_cast<std::size_t>(j)] = b_of(db_ * (j + 0.5));
   double worst = 0;
   long marked = 0, cells = 0;
   for (Grid* g : {&lo_, &hi_}) {
@@ -116,13 +124,12 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
     const std::size_t ncx = static_cast<std::size_t>(g->nx - 1), ncb = static_cast<std::size_t>(nb_ - 1);
     std::vector<double> row_worst(ncx, 0.0);
     std::vector<long> row_marked(ncx, 0);
-    parallel_for(ncx, opt.threads, [&](std::size_t i) {
+    parallel_for(ncx, opt_.threads, [&](std::size_t i) {
       const double x = g->x0 + g->dx * (static_cast<double>(i) + 0.5);
       const double E = e_of(g->side, x);
       for (std::size_t j = 0; j < ncb; ++j) {
-        const double s = db_ * (static_cast<double>(j) + 0.5);
-        const double err = std::abs(interpolate(*g, x, s) - exact_chi(E, b_mid[j]));
-        if (!(err <= opt.tol)) {
+        const double err = std::abs(interpolate(*g, x, db_ * (static_cast<double>(j) + 0.5)) - exact_chi(E, b_mid[j]));
+        if (!(err <= opt_.tol)) {
           g->exact[i * ncb + j] = 1;
           ++row_marked[i];
         } else {
@@ -135,11 +142,10 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
       marked += row_marked[i];
     }
     cells += static_cast<long>(ncx * ncb);
-    evals += static_cast<long>(ncx * ncb);
   }
   bound_ = 4 * worst;
   exact_fraction_ = cells > 0 ? static_cast<double>(marked) / static_cast<double>(cells) : 0.0;
-  build_evaluations_ = evals;
+  return cells;
 }
 
 double ChiTable::exact_chi(double E, double b) const {

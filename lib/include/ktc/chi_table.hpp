@@ -68,6 +68,9 @@ class ChiTable {
   };
   double interpolate(const Grid& g, double x, double s) const;
   double exact_chi(double E, double b) const;
+  void layout_grids(double E_min, double E_max);  ///< the energy grids, split around φ(0) of a soft core
+  long fill_nodes();                              ///< exact χ at every node; returns the χ count
+  long check_centres();                           ///< marks cells the stencil misses; returns the χ count
   double x_of(int side, double E) const;
   double e_of(int side, double x) const;
   double b_of(double s) const;
