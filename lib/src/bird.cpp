@@ -168,14 +168,14 @@ void validate(const char* fn, double T, const BirdOptions& o) {
 
 double bird_collision_rate(int dim, double range, double T, double mass, double boltzmann) {
   static const char* fn = "bird_collision_rate";
+  require_dimension(fn, dim);
   require_positive(fn, "range", range);
   require_positive(fn, "T", T);
   require_positive(fn, "mass", mass);
   require_positive(fn, "boltzmann", boltzmann);
   const double kT = boltzmann * T;
   if (dim == 2) return 2 * range * std::sqrt(pi * kT / mass);
-  if (dim == 3) return pi * range * range * 4 * std::sqrt(kT / (pi * mass));
-  throw InvalidArgument(fn, "dim", format_value(dim), "must be 2 or 3");
+  return pi * range * range * 4 * std::sqrt(kT / (pi * mass));
 }
 
 namespace {

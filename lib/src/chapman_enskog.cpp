@@ -6,7 +6,7 @@
 namespace ktc {
 
 double first_order_eucken_ratio(int dim) {
-  if (dim != 2 && dim != 3) throw InvalidArgument("first_order_eucken_ratio", "dim", format_value(dim), "must be 2 or 3");
+  require_dimension("first_order_eucken_ratio", dim);
   return dim * (dim + 2) / (2.0 * (dim - 1));
 }
 

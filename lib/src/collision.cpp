@@ -164,7 +164,7 @@ CrossSectionOptions cross_section_options(const CollisionOptions& opt, WorkBudge
 
 double collision_energy_min(double T, double rel_tol, double boltzmann, int dim) {
   require_positive("collision_energy_min", "T", T);
-  if (dim != 2 && dim != 3) throw InvalidArgument("collision_energy_min", "dim", format_value(dim), "must be 2 or 3");
+  require_dimension("collision_energy_min", dim);
   // Below γ_min the weight γ^{2s+D} e^{−γ²} ≤ γ^{2+D} (s ≥ 1) integrates to < 1e-3 rel_tol of
   // the smallest moment: γ_min^{3+D}/(3 + D) ≤ 1e-3 rel_tol Γ((3 + D)/2)/2.
   const double a = 3.0 + dim;
@@ -287,7 +287,7 @@ std::vector<CollisionIntegrals> collision_integrals(const Potential& p, const st
 CollisionIntegrals hard_sphere_collision_integrals(int dim, double T, int lmax, int smax, double sigma, double mass,
                                                    double boltzmann) {
   static const char* fn = "hard_sphere_collision_integrals";
-  if (dim != 2 && dim != 3) throw InvalidArgument(fn, "dim", format_value(dim), "must be 2 or 3");
+  require_dimension(fn, dim);
   if (lmax < 1) throw InvalidArgument(fn, "lmax", format_value(lmax), "must be ≥ 1");
   if (smax < 1 || smax > 30) throw InvalidArgument(fn, "smax", format_value(smax), "must be in [1, 30]");
   require_positive(fn, "sigma", sigma);

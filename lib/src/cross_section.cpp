@@ -109,7 +109,7 @@ DirectCrossSections::DirectCrossSections(Potential p, int lmax, const CrossSecti
 }
 
 double hard_sphere_cross_section(int dim, int l, double sigma) {
-  if (dim != 2 && dim != 3) throw InvalidArgument("hard_sphere_cross_section", "dim", format_value(dim), "must be 2 or 3");
+  require_dimension("hard_sphere_cross_section", dim);
   if (l < 1) throw InvalidArgument("hard_sphere_cross_section", "l", format_value(l), "must be ≥ 1");
   require_positive("hard_sphere_cross_section", "sigma", sigma);
   if (dim == 3) return pi * sigma * sigma * (1 - (1 + ((l % 2) ? -1.0 : 1.0)) / (2.0 * (l + 1)));

@@ -37,6 +37,10 @@ void require_nonnegative(const char* function, const char* argument, double x) {
     throw InvalidArgument(function, argument, format_value(x), "must be finite and >= 0");
 }
 
+void require_dimension(const std::string& function, int dim, const char* argument) {
+  if (dim != 2 && dim != 3) throw InvalidArgument(function, argument, std::to_string(dim), "must be 2 or 3");
+}
+
 const char* to_string(Status s) noexcept {
   switch (s) {
     case Status::ok: return "ok";

@@ -5,13 +5,6 @@
 #include <algorithm>
 
 namespace ktc {
-namespace {
-
-void require_dim(const char* function, int dim) {
-  if (dim != 2 && dim != 3) throw InvalidArgument(function, "dim", std::to_string(dim), "must be 2 or 3");
-}
-
-}  // namespace
 
 OrbitMaxima scan_orbit_maxima(const std::function<double(double)>& F, double lo, double hi, int n) {
   OrbitMaxima m;
@@ -53,13 +46,13 @@ template class Kernel<shapes::WendlandC6>;
 template class Kernel<shapes::TruncatedGaussian>;
 
 HardSphere::HardSphere(int dim, double sigma) : dim_(dim), sigma_(sigma) {
-  require_dim("HardSphere", dim);
+  require_dimension("HardSphere", dim);
   require_positive("HardSphere", "sigma", sigma);
 }
 std::vector<Parameter> HardSphere::parameters() const { return {{"dim", dim_}, {"sigma", sigma_}}; }
 
 InversePower::InversePower(int dim, double n, double eps, double sigma) : dim_(dim), n_(n), eps_(eps), sigma_(sigma) {
-  require_dim("InversePower", dim);
+  require_dimension("InversePower", dim);
   require_positive("InversePower", "n", n);
   require_positive("InversePower", "eps", eps);
   require_positive("InversePower", "sigma", sigma);
@@ -69,7 +62,7 @@ std::vector<Parameter> InversePower::parameters() const {
 }
 
 LennardJones::LennardJones(int dim, double eps, double sigma) : dim_(dim), eps_(eps), sigma_(sigma) {
-  require_dim("LennardJones", dim);
+  require_dimension("LennardJones", dim);
   require_positive("LennardJones", "eps", eps);
   require_positive("LennardJones", "sigma", sigma);
 }
@@ -78,7 +71,7 @@ std::vector<Parameter> LennardJones::parameters() const { return {{"dim", dim_},
 UserPotential::UserPotential(UserPotentialSpec spec) : spec_(std::move(spec)) {
   if (!spec_.phi) throw InvalidArgument("UserPotential", "phi", "empty", "a callable is required");
   if (!spec_.dphi) throw InvalidArgument("UserPotential", "dphi", "empty", "a callable is required");
-  require_dim("UserPotential", spec_.dim);
+  require_dimension("UserPotential", spec_.dim);
   if (!(spec_.range > 0))
     throw InvalidArgument("UserPotential", "range", format_value(spec_.range), "must be > 0 (or infinity)");
   range_ = spec_.range;

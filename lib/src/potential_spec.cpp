@@ -87,7 +87,7 @@ Potential parse_potential(const std::string& spec, int default_dim) {
   if (n == "hard-disk") dim_default = 2;
   if (n == "hard-sphere" || n == "lennard-jones") dim_default = 3;
   const double dd = get("dim", dim_default);
-  if (dd != 2 && dd != 3) throw InvalidArgument(kFn, "dim", format_value(dd), "must be 2 or 3");
+  if (dd != 2 && dd != 3) throw InvalidArgument(kFn, "dim", format_value(dd), "must be 2 or 3");  // before the int cast
   const int dim = static_cast<int>(dd);
   const double nan = std::nan("");
   if (n == "lucy") return Lucy(dim, get("h", 1));

@@ -5,7 +5,7 @@
 namespace ktc {
 
 double scale_factor(Quantity q, int dim, double h) {
-  if (dim != 2 && dim != 3) throw InvalidArgument("scale_factor", "dim", format_value(dim), "must be 2 or 3");
+  require_dimension("scale_factor", dim);
   require_positive("scale_factor", "h", h);
   const double D = dim;
   double p = 0;  // the power of h

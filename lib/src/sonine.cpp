@@ -189,7 +189,7 @@ class Generator {
 
 SonineBrackets::SonineBrackets(int dim, SonineKind kind, int order) : dim_(dim), order_(order), kind_(kind) {
   static const char* fn = "SonineBrackets";
-  if (dim != 2 && dim != 3) throw InvalidArgument(fn, "dim", format_value(dim), "must be 2 or 3");
+  require_dimension(fn, dim);
   if (order < 1 || order > max_order)
     throw InvalidArgument(fn, "order", format_value(order), "must be in [1, " + std::to_string(max_order) + "]");
   const Generator g(dim, kind, order);

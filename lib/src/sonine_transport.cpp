@@ -99,7 +99,7 @@ SonineTransport sonine_transport(const CollisionIntegrals& om, int order, double
   static const char* fn = "sonine_transport";
   check_order(fn, order, SonineBrackets::max_order);
   require_positive(fn, "tol", tol);
-  if (om.dim != 2 && om.dim != 3) throw InvalidArgument(fn, "omega.dim", format_value(om.dim), "must be 2 or 3");
+  require_dimension(fn, om.dim, "omega.dim");
   const int lmax = sonine_lmax(om.dim, order), smax = sonine_smax(om.dim, order);
   if (om.lmax < lmax || om.smax < smax)
     throw InvalidArgument(fn, "omega", "lmax = " + std::to_string(om.lmax) + ", smax = " + std::to_string(om.smax),

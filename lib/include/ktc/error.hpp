@@ -38,6 +38,8 @@ void require_positive(const char* function, const char* argument, double x);
 void require_nonnegative(const char* function, const char* argument, double x);
 /// Throws InvalidArgument unless x is finite.
 void require_finite(const char* function, const char* argument, double x);
+/// Throws InvalidArgument unless the space dimension `dim` is 2 or 3 (`argument` names it).
+void require_dimension(const std::string& function, int dim, const char* argument = "dim");
 
 /// Outcome of a numerical computation.
 enum class Status {
