@@ -22,11 +22,8 @@ namespace ktc::app {
 namespace {
 
 double parse_number(const std::string& s, const std::string& option) {
-  char* end = nullptr;
-  errno = 0;
-  const double x = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(x))
-    throw BadInput(option + ": \"" + s + "\" is not a finite number");
+  double x = 0;
+  if (!ktc::parse_finite_number(s, x)) throw BadInput(option + ": \"" + s + "\" is not a finite number");
   return x;
 }
 

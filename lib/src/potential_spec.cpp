@@ -46,6 +46,15 @@ std::string potential_help() {
   return os.str();
 }
 
+bool parse_finite_number(const std::string& text, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(x)) return false;
+  out = x;
+  return true;
+}
+
 Potential parse_potential(const std::string& spec, int default_dim) {
   const auto colon = spec.find(':');
   std::string name = spec.substr(0, colon);
@@ -72,11 +81,8 @@ Potential parse_potential(const std::string& spec, int default_dim) {
         for (const auto& k : info->keys) keys += (keys.empty() ? "" : ", ") + k;
         throw InvalidArgument(kFn, key, "\"" + val + "\"", "unknown key for " + info->name + "; keys: " + keys);
       }
-      char* end = nullptr;
-      errno = 0;
-      const double x = std::strtod(val.c_str(), &end);
-      if (val.empty() || end != val.c_str() + val.size() || errno == ERANGE || !std::isfinite(x))
-        throw InvalidArgument(kFn, key, "\"" + val + "\"", "not a finite number");
+      double x = 0;
+      if (!parse_finite_number(val, x)) throw InvalidArgument(kFn, key, "\"" + val + "\"", "not a finite number");
       if (kv.count(key)) throw InvalidArgument(kFn, key, "\"" + val + "\"", "key given twice");
       kv[key] = x;
     }

@@ -17,6 +17,10 @@ struct PotentialInfo {
   std::string description;
 };
 
+/// Parses the whole of `text` as a finite number (strtod syntax); false for anything else (empty,
+/// trailing characters, overflow, inf, nan). Shared by the spec parser and the apps.
+bool parse_finite_number(const std::string& text, double& out);
+
 /// Every potential `parse_potential` understands.
 const std::vector<PotentialInfo>& potential_catalogue();
 
