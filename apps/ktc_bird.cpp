@@ -14,7 +14,6 @@
 #include <ktc/potential_spec.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -106,8 +105,7 @@ int main(int argc, char** argv) {
               {"chi_table_exact_cells", ktc::format_value(table.exact_cell_fraction())}};
     std::vector<std::vector<ktc::app::Cell>> out(rows.size());
     std::vector<char> ok(rows.size(), 1);
-    std::atomic<int> done{0};
-    const bool progress = static_cast<double>(collisions) * static_cast<double>(rows.size()) >= 1e8;
+    ktc::app::Progress progress("ktc-bird", static_cast<long>(rows.size()), ktc::app::progress_wanted(co.quiet));
     ktc::parallel_for(rows.size(), co.threads, [&](std::size_t k) {
       const auto [T, rate] = rows[k];
       ktc::BirdOptions bo;
@@ -131,8 +129,7 @@ int main(int argc, char** argv) {
         out[k] = {T, r.eta, r.eta_stderr, r.collisions, r.kappa, r.kappa_stderr, r.exact_chi,
                   std::string(ktc::to_string(r.status))};
       }
-      const int d = ++done;
-      if (progress) std::fprintf(stderr, "ktc-bird: row %d of %zu done (T = %g)\n", d, rows.size(), T);
+      progress.row_done();
     });
     if (shear)
       t.columns = {"T", "rate", "eta", "eta_stderr", "collisions", "pxy_over_p", "normal_stress",

@@ -13,7 +13,6 @@
 #include <ktc/virial.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -115,7 +114,7 @@ int main(int argc, char** argv) {
     if (virial) t.columns.insert(t.columns.end(), {"PV_pot_2", "PV_pot_3", "PV_pot_3_err"});
     std::vector<std::vector<ktc::app::Cell>> rows(points.size());
     std::vector<char> ok(points.size(), 1);
-    std::atomic<int> done{0};
+    ktc::app::Progress progress("ktc-eos", static_cast<long>(points.size()), ktc::app::progress_wanted(co.quiet));
     ktc::parallel_for(points.size(), co.threads, [&](std::size_t k) {
       const StatePoint& sp = points[k];
       ktc::MdOptions o;
@@ -146,8 +145,7 @@ int main(int argc, char** argv) {
         row.insert(row.end(), {vs.PV_pot_2, vs.PV_pot_3, vs.PV_pot_3_err});
       }
       rows[k] = row;
-      const int d = ++done;
-      std::fprintf(stderr, "ktc-eos: state point %d of %zu done (rho = %g)\n", d, points.size(), sp.rho);
+      progress.row_done();
     });
     t.rows = rows;
     return ktc::app::finish("ktc-eos", t, fmt, std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; }),

@@ -42,10 +42,14 @@ int main(int argc, char** argv) {
     ktc::VirialOptions opt;
     opt.rel_tol = co.rtol;
     std::vector<ktc::VirialCoefficient> b2(Ts.size()), b3(Ts.size());
-    ktc::parallel_for(Ts.size(), co.threads, [&](std::size_t i) {
-      b2[i] = ktc::second_virial(pot, Ts[i], opt);
-      b3[i] = ktc::third_virial(pot, Ts[i], opt);
-    });
+    {
+      ktc::app::Progress progress("ktc-virial", static_cast<long>(Ts.size()), ktc::app::progress_wanted(co.quiet));
+      ktc::parallel_for(Ts.size(), co.threads, [&](std::size_t i) {
+        b2[i] = ktc::second_virial(pot, Ts[i], opt);
+        b3[i] = ktc::third_virial(pot, Ts[i], opt);
+        progress.row_done();
+      });
+    }
 
     ktc::app::Table t;
     t.meta = {{"potential", pot.spec()}};

@@ -143,6 +143,11 @@ int main(int argc, char** argv) {
     opt.rel_tol = co.rtol;
     opt.mass = co.mass;
     opt.max_evaluations = co.max_evaluations;
+    // One budget for the whole run, reporting its progress.
+    ktc::WorkBudget budget(co.max_evaluations);
+    ktc::app::Progress progress("ktc-viscosity", 0, ktc::app::progress_wanted(co.quiet));
+    budget.observe([&](long used) { progress.work(used, budget.limit()); }, 2'000'000);
+    opt.budget = &budget;
     t.meta.emplace_back("mass", ktc::format_value(co.mass));
     if (omega) {
       const double sigma = ktc::reference_diameter(pot);

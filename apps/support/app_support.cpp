@@ -119,6 +119,7 @@ Format parse_format(const std::string& text) {
 }
 
 void print(const Table& t, Format f) {
+  clear_progress_line();
   std::string out;
   if (f == Format::csv) {
     for (std::size_t j = 0; j < t.columns.size(); ++j) out += (j ? "," : "") + t.columns[j];
@@ -212,11 +213,12 @@ void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol
   cli.add_option("--m", o.mass, mass_help);
   cli.add_option("--rtol", o.rtol, rtol_help);
   cli.add_option("--threads", o.threads, "worker threads (default: all cores)");
+  cli.add_flag("--quiet", o.quiet, "no progress line on stderr (drawn only when stderr is a terminal)");
 }
 
 void add_budget_option(CLI::App& cli, CommonOptions& o) {
   cli.add_option("--max-evaluations", o.max_evaluations,
-                 "work budget of each computation in potential evaluations (default 2e9; <= 0: unlimited). "
+                 "work budget of the run in potential evaluations (default 2e9; <= 0: unlimited). "
                  "When it is spent the best values are printed with their errors, status budget_exhausted, exit 3");
 }
 

@@ -5,6 +5,8 @@
 #include <ktc/budget.hpp>
 #include <ktc/potential.hpp>
 
+#include "progress.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -50,7 +52,8 @@ struct CommonOptions {
   int dim = 0;
   double h = 0, mass = 1, rtol = 1e-10;
   int threads = 1;
-  long max_evaluations = default_max_evaluations;  ///< work budget of each computation (--max-evaluations)
+  long max_evaluations = default_max_evaluations;  ///< work budget of the run (--max-evaluations)
+  bool quiet = false;                               ///< --quiet: no progress line
 };
 /// Registers them on `cli` (threads defaults to all cores); `rtol_help` and `mass_help` describe
 /// what the tolerance and the mass mean for this app.

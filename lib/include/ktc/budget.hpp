@@ -15,6 +15,8 @@
 /// result (status budget_exhausted) is not reproducible bit for bit; a run that stays within its
 /// budget is.
 #include <atomic>
+#include <functional>
+#include <utility>
 
 namespace ktc {
 
@@ -31,7 +33,16 @@ class WorkBudget {
   WorkBudget(const WorkBudget&) = delete;
   WorkBudget& operator=(const WorkBudget&) = delete;
 
-  void charge(long evaluations) noexcept { used_.fetch_add(evaluations, std::memory_order_relaxed); }
+  void charge(long evaluations) {
+    const long before = used_.fetch_add(evaluations, std::memory_order_relaxed);
+    if (observer_ && before / every_ != (before + evaluations) / every_) observer_(before + evaluations);
+  }
+  /// Calls f(used) whenever the evaluations used cross a multiple of `every` (from whichever
+  /// thread charged them: f must be thread-safe). For progress reports; set before the work starts.
+  void observe(std::function<void(long)> f, long every) {
+    observer_ = std::move(f);
+    every_ = every > 0 ? every : 1;
+  }
   bool exhausted() const noexcept { return limit_ > 0 && used_.load(std::memory_order_relaxed) >= limit_; }
   long used() const noexcept { return used_.load(std::memory_order_relaxed); }
   long limit() const noexcept { return limit_; }
@@ -39,6 +50,8 @@ class WorkBudget {
  private:
   long limit_;
   std::atomic<long> used_{0};
+  std::function<void(long)> observer_;
+  long every_ = 1;
 };
 
 /// True when `b` is set and spent (a null budget never is).
