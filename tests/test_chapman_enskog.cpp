@@ -130,8 +130,24 @@ TEST_CASE("Lucy 2D: eta(T) against Hoover & Hess Table 4, converged to 1e-9", "[
     // The paper claims about 1 %; the largest difference is 2.7 % at T = 0.3 (0.2168 vs 0.211),
     // where the paper's own nonequilibrium value is 0.22. None exceeds 3 %.
     CHECK(std::abs(a.eta / row.eta_eq - 1) < 0.03);
-    CHECK(std::abs(a.kappa / (4 * a.eta) - 1) < 1e-15);
   }
+}
+
+TEST_CASE("hard disks and spheres: first-order eta and kappa against the closed forms", "[chapman_enskog][literature]") {
+  // Through the numerical chain (χ, Q, Ω for a hard core), against the textbook closed forms —
+  // κ's Eucken factor and the Ω normalisation are checked, not assumed:
+  // 2D (Gass 1971): η = (1/2σ)(mkT/π)^{1/2}, κ = (2k/σ)(kT/πm)^{1/2};
+  // 3D (Chapman & Cowling, Eq. 10.21): η = (5/16σ²)(mkT/π)^{1/2}, κ = (75k/64σ²)(kT/πm)^{1/2}.
+  const double sigma = 0.8, m = 1.7, T = 2.3;
+  CollisionOptions o;
+  o.mass = m;
+  const Transport d2 = first_order_transport(HardSphere(2, sigma), T, o), d3 = first_order_transport(HardSphere(3, sigma), T, o);
+  REQUIRE(d2.status == Status::ok);
+  REQUIRE(d3.status == Status::ok);
+  CHECK(d2.eta == Approx(1 / (2 * sigma) * std::sqrt(m * T / pi)).epsilon(1e-10));
+  CHECK(d2.kappa == Approx(2 / sigma * std::sqrt(T / (pi * m))).epsilon(1e-10));
+  CHECK(d3.eta == Approx(5 / (16 * sigma * sigma) * std::sqrt(m * T / pi)).epsilon(1e-10));
+  CHECK(d3.kappa == Approx(75 / (64 * sigma * sigma) * std::sqrt(T / (pi * m))).epsilon(1e-10));
 }
 
 TEST_CASE("Lucy: corresponding states, eta_h(T) = h^(1 - 3D/2) eta_1(T h^D) at fixed m", "[chapman_enskog][scaling]") {

@@ -126,7 +126,11 @@ TEST_CASE("energy error orders: Verlet dt^2; RK4 dt^4 for a smooth kernel, less 
   CHECK(rk4_lucy < 3.2);
 }
 
-TEST_CASE("momentum is conserved to rounding; isokinetic holds K exactly", "[md][conservation]") {
+TEST_CASE("momentum is conserved to rounding; Gauss's constraint and Newton hold K and E without rescaling",
+          "[md][conservation]") {
+  // With the per-step rescaling off, nothing sets K or E: Gauss's isokinetic equations (RK4) must
+  // keep K/N = kT, and Newton's equations E/N, to the integrator's accuracy alone — checks of the
+  // constraint force and of the force–energy consistency, not of a value the code assigns.
   const Potential lucy = parse_potential("lucy");
   for (Integrator integ : {Integrator::rk4, Integrator::verlet}) {
     MdOptions o;
@@ -138,18 +142,31 @@ TEST_CASE("momentum is conserved to rounding; isokinetic holds K exactly", "[md]
     o.equilibration = 0;
     const MdResult r = molecular_dynamics(lucy, o);
     CHECK(r.momentum < 1e-13);
-    CHECK(r.E_kin == Approx(2.0).epsilon(1e-12));  // K/N = kT in 2D
-    CHECK(r.PV_kin == Approx(r.E_kin).epsilon(1e-12));
   }
-  MdOptions o;
-  o.ensemble = Ensemble::isoenergetic;
-  o.energy = 5;
-  o.density = 4;
-  o.particles = 100;
-  o.steps = 400;
-  const MdResult r = molecular_dynamics(lucy, o);
-  CHECK(r.E_pot + r.E_kin == Approx(5).epsilon(1e-12));
-  CHECK(r.momentum < 1e-13);
+  MdOptions g;
+  g.density = 4;
+  g.particles = 100;
+  g.temperature = 2;
+  g.integrator = Integrator::rk4;
+  g.rescale = false;
+  g.dt = 0.01;
+  g.steps = 400;
+  g.equilibration = 0;
+  const MdResult rg = molecular_dynamics(lucy, g);
+  CHECK(rg.momentum < 1e-13);
+  CHECK(std::abs(rg.E_kin - 2.0) < 1e-6);  // K/N = kT in 2D, held by the constraint force only
+  MdOptions n;
+  n.ensemble = Ensemble::isoenergetic;
+  n.energy = 5;
+  n.density = 4;
+  n.particles = 100;
+  n.rescale = false;
+  n.dt = 0.01;
+  n.steps = 400;
+  const MdResult rn = molecular_dynamics(lucy, n);
+  CHECK(rn.momentum < 1e-13);
+  CHECK(rn.energy_drift < 2e-5);  // measured 4e-6: RK4 with Lucy's C² kink at the range
+  CHECK(std::abs(rn.E_pot + rn.E_kin - 5) < 1e-5);  // the block means of a conserved total
 }
 
 TEST_CASE("Tables 2 and 3: within the printed precision (0.01) or 1 %", "[md][paper]") {

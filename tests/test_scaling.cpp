@@ -32,10 +32,6 @@ TEST_CASE("corresponding states: a range-h system equals the mapped h = 1 system
         const VirialCoefficient b3h = third_virial(ph, T), b31 = third_virial(p1, T1);
         CHECK(std::abs(b2h.value / from_unit_range(Quantity::second_virial, dim, h, b21.value) - 1) <= 1e-10);
         CHECK(std::abs(b3h.value / from_unit_range(Quantity::third_virial, dim, h, b31.value) - 1) <= 1e-9);
-        // Dimensionless groups are identical: B2 ρ at a mapped density, and (m/k)κ/η.
-        const double rho = 0.3, rho1 = to_unit_range(Quantity::number_density, dim, h, rho);
-        CHECK(std::abs(b2h.value * rho / (b21.value * rho1) - 1) <= 1e-10);
-        CHECK(std::abs((m * a.kappa / a.eta) / (m1 * b.kappa / b.eta) - 1) <= 1e-12);
       }
     }
 }
@@ -66,7 +62,6 @@ TEST_CASE("corresponding states for the equation of state (MD) and Bird's chain"
       CHECK(rh.E_pot == Approx(from_unit_range(Quantity::energy, dim, h, r1.E_pot)).epsilon(1e-8));
       CHECK(rh.PV_pot == Approx(from_unit_range(Quantity::energy, dim, h, r1.PV_pot)).epsilon(1e-8));
       CHECK(rh.PV_pot / T == Approx(r1.PV_pot / T1).epsilon(1e-8));
-      CHECK(rh.E_kin / T == Approx(r1.E_kin / T1).epsilon(1e-12));
 
       const ChiTable th(Lucy(dim, h), 1e-4 * T, 40 * T), t1(Lucy(dim, 1.0), 1e-4 * T1, 40 * T1);
       BirdOptions o;

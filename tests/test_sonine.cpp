@@ -194,7 +194,8 @@ TEST_CASE("hard spheres, 3D: Sonine sequence to the classical converged factors"
   }
   CHECK(r.eta.converged_order > 0);
   CHECK(r.kappa.converged_order > 0);
-  CHECK(r.eucken_ratio(1) == Approx(15.0 / 4).epsilon(1e-14));
+  // κ from its own (conductivity) bracket at first order, against the closed form (75k/64σ²)(kT/πm)^{1/2}.
+  CHECK(r.kappa.at(1) == Approx(75.0 / (64 * 0.8 * 0.8) * std::sqrt(1.7 / pi)).epsilon(1e-13));
 }
 
 TEST_CASE("hard disks, 2D: converged factors against Gass (1971)", "[sonine][literature]") {
@@ -210,7 +211,8 @@ TEST_CASE("hard disks, 2D: converged factors against Gass (1971)", "[sonine][lit
   CHECK(std::abs(r.eta.ratio(N) - 1.022) < 5e-4);
   CHECK(r.kappa.ratio(N) >= 1.029);
   CHECK(r.kappa.ratio(N) < 1.030);
-  CHECK(r.eucken_ratio(1) == Approx(4).epsilon(1e-14));
+  // κ from its own bracket at first order, against Gass's (2k/σ)(kT/πm)^{1/2} (σ = T = m = 1).
+  CHECK(r.kappa.at(1) == Approx(2 * std::sqrt(1 / pi)).epsilon(1e-13));
   for (int n = 2; n <= N; ++n) CHECK(r.eta.at(n) > r.eta.at(n - 1));
 }
 
