@@ -74,6 +74,14 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ktcConfigVersion.cm
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ktcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ktcConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ktc)
 
+# `cmake --build build --target docs`: the API reference (docs/Doxyfile.in), when doxygen is found.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(${PROJECT_SOURCE_DIR}/docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_BINARY_DIR}/Doxyfile
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "API reference into build/docs/html")
+endif()
+
 # `cmake --build build --target paper`: the whole paper reproduced into paper/ (scripts/paper.py).
 if(KTC_BUILD_APPS)
   add_custom_target(paper
