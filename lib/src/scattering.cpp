@@ -46,7 +46,13 @@ struct Counted {
 /// ~4ε of its terms, δg ≈ 4ε(A + |D|), and |∂ ln f/∂ ln g| ≤ 1. Near a near-double turning point
 /// (b close to an orbiting b_c) g ≪ A + |D| and this noise, not the quadrature, limits χ: the
 /// quadrature stops at it instead of spending its interval budget on rounding.
-double radicand_noise(double f, double A, double D, double g) { return std::abs(f) * 4 * epsilon * (A + std::abs(D)) / g; }
+/// Where the radicand is not a small difference (g ≥ (A + |D|)/4) its noise, ≤ 16ε|f|, is below the
+/// quadrature's own rounding floor (50ε ∫|f| per segment), and the division is skipped (it is
+/// the hot loop of every χ).
+double radicand_noise(double f, double A, double D, double g) {
+  const double s = A + std::abs(D);
+  return g >= 0.25 * s ? 0.0 : std::abs(f) * 4 * epsilon * s / g;
+}
 
 /// Insertion sort for the handful of quadrature break points (std::sort trips a GCC 12
 /// -Warray-bounds false positive on tiny arrays).

@@ -222,11 +222,32 @@ struct TruncatedGaussian {
 
 }  // namespace shapes
 
-/// m-point Gauss–Legendre rule on [a, b] (Boost.Math's nodes and weights): exact for
-/// polynomials of degree 2m − 1.
+/// Boost.Math's m-point Gauss–Legendre nodes x ≥ 0 and weights, copied once into plain arrays
+/// (the inner loop of `phi_increment` is hot; Boost's own `integrate` is several times slower
+/// for m ≤ 6).
+template <int M>
+struct GaussLegendreRule {
+  static constexpr std::size_t size = (M + 1) / 2;
+  std::array<double, size> x{}, w{};
+  GaussLegendreRule() {
+    const auto& a = boost::math::quadrature::gauss<double, M>::abscissa();
+    const auto& b = boost::math::quadrature::gauss<double, M>::weights();
+    for (std::size_t i = 0; i < size; ++i) x[i] = a[i], w[i] = b[i];
+  }
+  static const GaussLegendreRule& get() {
+    static const GaussLegendreRule rule;
+    return rule;
+  }
+};
+
+/// m-point Gauss–Legendre rule on [a, b]: exact for polynomials of degree 2m − 1.
 template <int M, class F>
 double gauss_legendre(F&& f, double a, double b) {
-  return boost::math::quadrature::gauss<double, M>::integrate(std::forward<F>(f), a, b);
+  const GaussLegendreRule<M>& r = GaussLegendreRule<M>::get();
+  const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+  double sum = 0;
+  for (std::size_t i = 0; i < r.size; ++i) sum += r.w[i] * (r.x[i] == 0 ? f(c) : f(c - h * r.x[i]) + f(c + h * r.x[i]));
+  return h * sum;
 }
 
 template <class S, class = void>
