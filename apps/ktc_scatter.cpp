@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     const auto bs = ktc::app::parse_list(b_list, "--b");
     ktc::ScatteringOptions opt;
     opt.abs_tol = tol;
+    ktc::app::record_tolerance("chi abs_tol", tol);
     ktc::app::Table t;
     t.columns = {"E", "b", "r0", "chi", "chi_err", "status", "evaluations"};
     if (fig2) t.columns.push_back("E2_sin2_chi");

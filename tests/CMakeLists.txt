@@ -54,6 +54,10 @@ if(KTC_BUILD_APPS)
   foreach(app ktc-scatter ktc-viscosity ktc-virial ktc-bird ktc-eos)
     ktc_app_test(app_version_${app} 0 $<TARGET_FILE:${app}> --version)
   endforeach()
+  # JSON parses and carries the metadata (version, units, tolerance, command line).
+  add_test(NAME app_json_valid
+           COMMAND /usr/bin/python3 -c "import json,subprocess,sys; out=subprocess.run([sys.argv[1],'--E','1','--b','0.5','--format','json','--potential','lucy:h=1','--tol','1e-12'],capture_output=True,text=True,check=True).stdout; m=json.loads(out)['meta']; assert m['ktc_version'] and m['units'] and m['tolerance']=='chi abs_tol 1e-12' and 'lucy:h=1' in m['command'], m"
+                   $<TARGET_FILE:ktc-scatter>)
   set(S $<TARGET_FILE:ktc-scatter>)
   ktc_app_test(app_scatter_ok 0 ${S} --E 1,2.5 --b 0.1,0.5)
   ktc_app_test(app_scatter_csv 0 ${S} --format csv --E 1 --b 0:0.9:4)

@@ -1,10 +1,15 @@
+#include <ktc/potential.hpp>
 #include <ktc/quadrature.hpp>
+
+#include <boost/math/quadrature/gauss.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using ktc::integrate;
+using ktc::GaussLegendreTable;
 
 TEST_CASE("Gauss-Kronrod integrates polynomials and smooth functions", "[quadrature]") {
   // K21 is exact for polynomials of degree 31.
@@ -51,4 +56,23 @@ TEST_CASE("break points and budget exhaustion", "[quadrature]") {
   CHECK(s.status == ktc::Status::max_intervals);
   CHECK(std::abs(s.value - 2) > 1e-14);
   CHECK(std::abs(s.value - 2) <= s.error);
+}
+
+TEST_CASE("Gauss-Legendre tables equal Boost.Math's nodes", "[quadrature][potential]") {
+  // potential.hpp keeps compile-time copies for m = 2 … 6 (phi_increment's hot loop): they must be
+  // Boost's rule, to the last bit or one ulp.
+  auto check = [](auto table, const auto& bx, const auto& bw) {
+    const std::size_t n = sizeof(table.x) / sizeof(double);
+    REQUIRE(n == bx.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      CHECK(std::abs(table.x[i] - bx[i]) <= 2.3e-16 * std::max(1.0, std::abs(bx[i])));
+      CHECK(std::abs(table.w[i] - bw[i]) <= 2.3e-16 * std::max(1.0, std::abs(bw[i])));
+    }
+  };
+  using boost::math::quadrature::gauss;
+  check(GaussLegendreTable<2>{}, gauss<double, 2>::abscissa(), gauss<double, 2>::weights());
+  check(GaussLegendreTable<3>{}, gauss<double, 3>::abscissa(), gauss<double, 3>::weights());
+  check(GaussLegendreTable<4>{}, gauss<double, 4>::abscissa(), gauss<double, 4>::weights());
+  check(GaussLegendreTable<5>{}, gauss<double, 5>::abscissa(), gauss<double, 5>::weights());
+  check(GaussLegendreTable<6>{}, gauss<double, 6>::abscissa(), gauss<double, 6>::weights());
 }

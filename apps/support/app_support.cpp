@@ -60,6 +60,11 @@ std::string& command_line() {
   return c;
 }
 
+std::string& tolerance() {  // the run's --rtol / --tol, for the JSON meta
+  static std::string t;
+  return t;
+}
+
 }  // namespace
 
 std::string json_string(const std::string& s) {
@@ -134,6 +139,7 @@ void print(const Table& t, Format f) {
       return std::any_of(meta.begin(), meta.end(), [k](const auto& kv) { return kv.first == k; });
     };
     if (!has("units")) meta.emplace_back("units", "reduced: m = k_B = 1, lengths in the range h (or sigma) of the potential");
+    if (!has("tolerance") && !tolerance().empty()) meta.emplace_back("tolerance", tolerance());
     meta.emplace_back("ktc_version", ktc::version_string);
     meta.emplace_back("command", command_line());
     out += "{\"meta\": {";
@@ -222,7 +228,10 @@ void add_budget_option(CLI::App& cli, CommonOptions& o) {
                  "When it is spent the best values are printed with their errors, status budget_exhausted, exit 3");
 }
 
+void record_tolerance(const std::string& what, double value) { tolerance() = what + " " + ktc::format_value(value); }
+
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
+  record_tolerance("rtol", o.rtol);
   if (cli.count("--dim") && o.dim != 2 && o.dim != 3) throw BadInput("--dim must be 2 or 3");
   if (!(o.rtol > 0 && o.rtol < 1)) throw BadInput("--rtol must be in (0, 1)");
   if (o.threads < 1) throw BadInput("--threads must be >= 1");

@@ -60,6 +60,8 @@ struct CommonOptions {
 void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol_help, const std::string& mass_help);
 /// Registers --max-evaluations (the work budget of the Chapman–Enskog chain, ktc/budget.hpp).
 void add_budget_option(CLI::App& cli, CommonOptions& o);
+/// Records the run's tolerance ("rtol 1e-10") for the JSON meta (resolve_common_options does it).
+void record_tolerance(const std::string& what, double value);
 /// Validates them (BadInput) and returns the potential, with --h and --dim applied.
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o);
 

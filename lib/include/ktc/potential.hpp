@@ -25,8 +25,6 @@
 #include <ktc/constants.hpp>
 #include <ktc/error.hpp>
 
-#include <boost/math/quadrature/gauss.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -222,31 +220,51 @@ struct TruncatedGaussian {
 
 }  // namespace shapes
 
-/// Boost.Math's m-point Gauss–Legendre nodes x ≥ 0 and weights, copied once into plain arrays
-/// (the inner loop of `phi_increment` is hot; Boost's own `integrate` is several times slower
-/// for m ≤ 6).
+/// Nodes x ≥ 0 and weights of the m-point Gauss–Legendre rule on [−1, 1], m = 2 … 6
+/// (Abramowitz & Stegun, Table 25.4, 20 digits), as compile-time constants: `phi_increment`'s inner
+/// loop is hot, and Boost.Math's run-time nodes cost it ~40 % more instructions (callgrind). The
+/// test "Gauss-Legendre tables equal Boost.Math's nodes" keeps them identical to Boost's rule, the
+/// one used everywhere else.
 template <int M>
-struct GaussLegendreRule {
-  static constexpr std::size_t size = (M + 1) / 2;
-  std::array<double, size> x{}, w{};
-  GaussLegendreRule() {
-    const auto& a = boost::math::quadrature::gauss<double, M>::abscissa();
-    const auto& b = boost::math::quadrature::gauss<double, M>::weights();
-    for (std::size_t i = 0; i < size; ++i) x[i] = a[i], w[i] = b[i];
-  }
-  static const GaussLegendreRule& get() {
-    static const GaussLegendreRule rule;
-    return rule;
-  }
+struct GaussLegendreTable;
+template <>
+struct GaussLegendreTable<2> {
+  static constexpr double x[1] = {0.57735026918962576451};
+  static constexpr double w[1] = {1.0};
+};
+template <>
+struct GaussLegendreTable<3> {
+  static constexpr double x[2] = {0.0, 0.77459666924148337704};
+  static constexpr double w[2] = {0.88888888888888888889, 0.55555555555555555556};
+};
+template <>
+struct GaussLegendreTable<4> {
+  static constexpr double x[2] = {0.33998104358485626480, 0.86113631159405257522};
+  static constexpr double w[2] = {0.65214515486254614263, 0.34785484513745385737};
+};
+template <>
+struct GaussLegendreTable<5> {
+  static constexpr double x[3] = {0.0, 0.53846931010568309104, 0.90617984593866399280};
+  static constexpr double w[3] = {0.56888888888888888889, 0.47862867049936646804, 0.23692688505618908751};
+};
+template <>
+struct GaussLegendreTable<6> {
+  static constexpr double x[3] = {0.23861918608319690863, 0.66120938646626451366, 0.93246951420315202781};
+  static constexpr double w[3] = {0.46791393457269104739, 0.36076157304813860757, 0.17132449237917034504};
 };
 
 /// m-point Gauss–Legendre rule on [a, b]: exact for polynomials of degree 2m − 1.
 template <int M, class F>
 double gauss_legendre(F&& f, double a, double b) {
-  const GaussLegendreRule<M>& r = GaussLegendreRule<M>::get();
+  using T = GaussLegendreTable<M>;
   const double c = 0.5 * (a + b), h = 0.5 * (b - a);
   double sum = 0;
-  for (std::size_t i = 0; i < r.size; ++i) sum += r.w[i] * (r.x[i] == 0 ? f(c) : f(c - h * r.x[i]) + f(c + h * r.x[i]));
+  for (std::size_t i = 0; i < sizeof(T::x) / sizeof(double); ++i) {
+    if (T::x[i] == 0)
+      sum += T::w[i] * f(c);
+    else
+      sum += T::w[i] * (f(c - h * T::x[i]) + f(c + h * T::x[i]));
+  }
   return h * sum;
 }
 
