@@ -132,37 +132,27 @@ TEST_CASE("momentum is conserved to rounding; Gauss's constraint and Newton hold
   // keep K/N = kT, and Newton's equations E/N, to the integrator's accuracy alone — checks of the
   // constraint force and of the force–energy consistency, not of a value the code assigns.
   const Potential lucy = parse_potential("lucy");
-  for (Integrator integ : {Integrator::rk4, Integrator::verlet}) {
+  auto options = [](Integrator integ, bool rescale, double dt) {  // ρ = 4, N = 100, kT = 2, 400 steps
     MdOptions o;
     o.density = 4;
     o.particles = 100;
     o.temperature = 2;
     o.integrator = integ;
+    o.rescale = rescale;
+    o.dt = dt;
     o.steps = 400;
     o.equilibration = 0;
-    const MdResult r = molecular_dynamics(lucy, o);
-    CHECK(r.momentum < 1e-13);
-  }
-  MdOptions g;
-  g.density = 4;
-  g.particles = 100;
-  g.temperature = 2;
-  g.integrator = Integrator::rk4;
-  g.rescale = false;
-  g.dt = 0.01;
-  g.steps = 400;
-  g.equilibration = 0;
-  const MdResult rg = molecular_dynamics(lucy, g);
+    return o;
+  };
+  for (Integrator integ : {Integrator::rk4, Integrator::verlet})
+    CHECK(molecular_dynamics(lucy, options(integ, true, 0.02)).momentum < 1e-13);
+  const MdResult rg = molecular_dynamics(lucy, options(Integrator::rk4, false, 0.01));
   CHECK(rg.momentum < 1e-13);
   CHECK(std::abs(rg.E_kin - 2.0) < 1e-6);  // K/N = kT in 2D, held by the constraint force only
-  MdOptions n;
+  MdOptions n = options(Integrator::rk4, false, 0.01);
   n.ensemble = Ensemble::isoenergetic;
   n.energy = 5;
-  n.density = 4;
-  n.particles = 100;
-  n.rescale = false;
-  n.dt = 0.01;
-  n.steps = 400;
+  n.equilibration = MdOptions{}.equilibration;  // 2000 steps of free NVE before the 400 measured
   const MdResult rn = molecular_dynamics(lucy, n);
   CHECK(rn.momentum < 1e-13);
   CHECK(rn.energy_drift < 2e-5);  // measured 4e-6: RK4 with Lucy's C² kink at the range
