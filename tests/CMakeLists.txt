@@ -51,6 +51,7 @@ if(KTC_BUILD_APPS)
   # Bounded work: a tiny budget prints its table and exits 3; --version on every app.
   ktc_app_test(app_viscosity_budget_exhausted 3 $<TARGET_FILE:ktc-viscosity> --potential lj --dim 3 --T 1
                --max-evaluations 2000000)
+  ktc_app_test(app_viscosity_lj_dim2 0 $<TARGET_FILE:ktc-viscosity> --potential lj --dim 2 --T 1 --rtol 1e-6)
   foreach(app ktc-scatter ktc-viscosity ktc-virial ktc-bird ktc-eos)
     ktc_app_test(app_version_${app} 0 $<TARGET_FILE:${app}> --version)
   endforeach()

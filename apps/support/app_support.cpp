@@ -236,7 +236,12 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
   if (!(o.rtol > 0 && o.rtol < 1)) throw BadInput("--rtol must be in (0, 1)");
   if (o.threads < 1) throw BadInput("--threads must be >= 1");
   if (!(o.mass > 0) || !std::isfinite(o.mass)) throw BadInput("--m must be finite and > 0");
-  const Potential pot = parse_potential(cli.count("--h") ? with_range(o.spec, o.h) : o.spec, o.dim == 0 ? 2 : o.dim);
+  std::string spec = cli.count("--h") ? with_range(o.spec, o.h) : o.spec;
+  // --dim is the spec's dim= when the spec has none (hard-sphere and lennard-jones would otherwise
+  // keep their own default of 3 and then conflict).
+  if (cli.count("--dim") && spec.find("dim=") == std::string::npos)
+    spec += (spec.find(':') == std::string::npos ? ":dim=" : ",dim=") + std::to_string(o.dim);
+  const Potential pot = parse_potential(spec, o.dim == 0 ? 2 : o.dim);
   if (cli.count("--dim") && pot.dim() != o.dim) throw BadInput("--dim conflicts with the potential's dim");
   return pot;
 }

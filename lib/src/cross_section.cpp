@@ -191,12 +191,16 @@ struct OrbitSide {
 };
 
 /// One side of an orbiting b_c: χ(u) = c − A u + O(e^{−u} u) as u → ∞ (logarithmic divergence),
-/// so χ is computed for u ≤ U1 and continued beyond (`CrossSectionIntegral::orbit_tail`), where it
-/// is ill-conditioned and expensive while the weight is below e^{−U1} of the segment's. From
-/// below b_c, U1 = 14 (the continuation error then limits Q to ~1e-10 relative when orbiting
-/// dominates, Lennard-Jones well below E = 0.8ε); from above (b > b_c, where the turning point is
-/// the near-double root) χ stays cheap and accurate closer to b_c, so that side goes to u = 22.
-double orbit_cutoff(double side) { return side > 0 ? 22.0 : 14.0; }
+/// so χ is computed for u ≤ U1 and continued beyond (`CrossSectionIntegral::orbit_tail`), where its
+/// weight is below e^{−U1} of the segment's. From above b_c (b > b_c, where the turning point is
+/// the near-double root) χ stays accurate close to b_c: U1 = 22. From below, U1 follows the target,
+/// ln(1/rel_tol) − 8 within [14, 22]: the continuation error falls like e^{−U1}, and χ's cost near
+/// b_c grows with U1 (since χ stops at its rounding noise, u ≈ 22 is reachable). At rel_tol 1e-11
+/// (Ω to 1e-10) U1 ≈ 17: Lennard-Jones η at T* = 0.5 then converges (its error was 4.6e-10 with
+/// U1 = 14) for ~35 % more evaluations; at 1e-9 and looser nothing changes.
+double orbit_cutoff(double side, double rel_tol) {
+  return side > 0 ? 22.0 : std::clamp(std::log(1 / rel_tol) - 8, 14.0, 22.0);
+}
 
 void make_pieces(const BGeometry& g, bool infinite_range, std::vector<Piece>& pieces, std::vector<OrbitSide>& sides) {
   const auto is_orbit = [&](double b) { return std::find(g.orb.b_orbit.begin(), g.orb.b_orbit.end(), b) != g.orb.b_orbit.end(); };
@@ -319,7 +323,7 @@ class CrossSectionIntegral {
       case PieceMap::linear: return integrand(pc.a + (pc.c - pc.a) * t, pc.c - pc.a, false);
       case PieceMap::quadratic: return integrand(pc.c * t * t, 2 * pc.c * t, false);
       case PieceMap::orbit: {
-        const double U1 = orbit_cutoff(pc.side), d = pc.c * std::exp(-U1 * t);
+        const double U1 = orbit_cutoff(pc.side, opt_.rel_tol), d = pc.c * std::exp(-U1 * t);
         return integrand(pc.a + pc.side * d, d * U1, true);
       }
       case PieceMap::tail: return t > 0 ? integrand(pc.a / t, pc.a / (t * t), false) : Vec{};
@@ -354,7 +358,7 @@ class CrossSectionIntegral {
   /// as its error. If the changes are not geometric, the slope is held at s3 and its last change d3
   /// is charged over the whole tail. The remainder past U is bounded by |f| ≤ 2.
   void orbit_tail(const OrbitSide& os) {
-    const double U1 = orbit_cutoff(os.side);
+    const double U1 = orbit_cutoff(os.side, opt_.rel_tol);
     ScatteringOptions o = chi_opt_;
     o.abs_tol = std::max(o.abs_tol, 1e-12);
     auto chi_at = [&](double u) { return chi(os.bc + os.side * os.half * std::exp(-u), o).chi; };
