@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
               rho_list, format = "table";
   ktc::app::CommonOptions co;
   ktc::app::add_common_options(cli, co, "relative error target (default 1e-10)", "particle mass (accepted for uniformity; B2, B3 do not depend on it)");
+  ktc::app::add_budget_option(cli, co);
   cli.add_option("--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n");
   cli.add_option("--rho", rho_list, "number densities: add the virial-series PV and E parts, one row per (T, rho)");
   cli.add_option("--format", format, "table | csv | json");
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
     }
     ktc::VirialOptions opt;
     opt.rel_tol = co.rtol;
+    opt.max_evaluations = co.max_evaluations;
     std::vector<ktc::VirialCoefficient> b2(Ts.size()), b3(Ts.size());
     {
       ktc::app::Progress progress("ktc-virial", static_cast<long>(Ts.size()), ktc::app::progress_wanted(co.quiet));

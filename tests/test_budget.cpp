@@ -3,6 +3,7 @@
 #include <ktc/budget.hpp>
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/potential_spec.hpp>
+#include <ktc/virial.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -59,4 +60,15 @@ TEST_CASE("catalogue: every potential in 2D and 3D at the app's defaults stays w
       }
     }
   }
+}
+
+TEST_CASE("B3 under a tiny budget: budget_exhausted, and the value inside its stated error", "[budget][virial]") {
+  const Potential disks = HardSphere(2, 1.0);  // f jumps at σ: the costliest B3 of the catalogue
+  const VirialCoefficient full = third_virial(disks, 1.0);
+  REQUIRE(full.status == Status::ok);
+  VirialOptions tiny;
+  tiny.max_evaluations = 200'000;  // ~2 % of what the default target needs
+  const VirialCoefficient b = third_virial(disks, 1.0, tiny);
+  CHECK(b.status == Status::budget_exhausted);
+  CHECK(std::abs(b.value - full.value) <= b.error);
 }

@@ -224,7 +224,7 @@ void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol
 
 void add_budget_option(CLI::App& cli, CommonOptions& o) {
   cli.add_option("--max-evaluations", o.max_evaluations,
-                 "work budget of the run in potential evaluations (default 2e9; <= 0: unlimited). "
+                 "work budget in potential (B2, B3: Mayer-function) evaluations (default 2e9; <= 0: unlimited). "
                  "When it is spent the best values are printed with their errors, status budget_exhausted, exit 3");
 }
 

@@ -17,15 +17,19 @@ struct Mayer {
   const Potential& p;
   double kT, T;
   mutable long n = 0;
+  WorkBudget* budget = nullptr;  ///< charged every 4096 evaluations (may be null)
+  void count() const {
+    if ((++n & 4095) == 0 && budget) budget->charge(4096);
+  }
   double f(double r) const {
-    ++n;
+    count();
     const double phi = p.phi(r);
     if (!(phi < infinity)) return -1.0;
     return std::expm1(-phi / kT);
   }
   /// f and ∂f/∂T.
   void f_dT(double r, double& f, double& df) const {
-    ++n;
+    count();
     const double phi = p.phi(r);
     if (!(phi < infinity)) {
       f = -1.0, df = 0.0;
@@ -159,7 +163,8 @@ double surface(int dim) { return dim == 2 ? 2 * pi : 4 * pi; }
 
 VirialCoefficient second_virial(const Potential& p, double T, const VirialOptions& opt) {
   validate("second_virial", T, opt);
-  const Mayer m{p, opt.boltzmann * T, T};
+  WorkBudget budget(opt.max_evaluations);
+  const Mayer m{p, opt.boltzmann * T, T, 0, &budget};
   const int dim = p.dim();
   const bool infinite = !std::isfinite(p.range());
   const double r_end = infinite ? tail_start(p, m.kT) : p.range();
@@ -167,6 +172,7 @@ VirialCoefficient second_virial(const Potential& p, double T, const VirialOption
   qo.abs_tol = 0;
   qo.rel_tol = opt.rel_tol;
   qo.max_intervals = opt.max_intervals;
+  qo.budget = &budget;
   const auto r = radial<2>(
       [&](double x) {
         double f, df;
@@ -196,8 +202,8 @@ namespace {
 /// f), the s-integral over the half triangle s ≤ r, and their targets.
 class ThirdVirialIntegral {
  public:
-  ThirdVirialIntegral(const Potential& p, double T, const VirialOptions& opt, double scale3)
-      : m_{p, opt.boltzmann * T, T}, dim_(p.dim()), infinite_(!std::isfinite(p.range())),
+  ThirdVirialIntegral(const Potential& p, double T, const VirialOptions& opt, double scale3, WorkBudget* budget)
+      : m_{p, opt.boltzmann * T, T, 0, budget}, dim_(p.dim()), infinite_(!std::isfinite(p.range())),
         r_end_(infinite_ ? tail_start(p, m_.kT) : p.range()), rho_(special_radii(p)), S_(surface(dim_)),
         C_(dim_ == 2 ? 2.0 : 2 * pi) {
     set_targets(opt, scale3);
@@ -248,6 +254,7 @@ class ThirdVirialIntegral {
     qt_.rel_tol = qs_.rel_tol = 0;
     qr_.rel_tol = opt.rel_tol;
     qt_.max_intervals = qs_.max_intervals = qr_.max_intervals = opt.max_intervals;
+    qt_.budget = qs_.budget = qr_.budget = m_.budget;
     qr_.abs_tol = opt.rel_tol * scale3 / (S_ / 3);
     const double l1r = std::max(1e-300, l1[0].value);
     qs_.abs_tol = 0.1 * qr_.abs_tol / (C_ * l1r);
@@ -310,8 +317,8 @@ class ThirdVirialIntegral {
 };
 
 VirialCoefficient third_virial_scaled(const Potential& p, double T, const VirialOptions& opt, double scale3,
-                                      const VirialCoefficient& b2) {
-  ThirdVirialIntegral b3(p, T, opt, scale3);
+                                      const VirialCoefficient& b2, WorkBudget* budget) {
+  ThirdVirialIntegral b3(p, T, opt, scale3, budget);
   VirialCoefficient out = b3.run(T, opt, scale3);
   out.status = worst(out.status, b2.status);
   return out;
@@ -326,9 +333,10 @@ VirialCoefficient third_virial(const Potential& p, double T, const VirialOptions
   const double floor3 = std::max(1e-300, 1e-3 * b2.value * b2.value);
   VirialOptions coarse = opt;
   coarse.rel_tol = std::max(opt.rel_tol, 1e-4);
-  const VirialCoefficient c = third_virial_scaled(p, T, coarse, floor3, b2);
+  WorkBudget budget(opt.max_evaluations);
+  const VirialCoefficient c = third_virial_scaled(p, T, coarse, floor3, b2, &budget);
   if (coarse.rel_tol == opt.rel_tol) return c;
-  VirialCoefficient out = third_virial_scaled(p, T, opt, std::max(floor3, std::abs(c.value)), b2);
+  VirialCoefficient out = third_virial_scaled(p, T, opt, std::max(floor3, std::abs(c.value)), b2, &budget);
   out.evaluations += c.evaluations;
   if (!std::isfinite(out.value) || !std::isfinite(out.dT)) out.status = worst(out.status, Status::degenerate);
   return out;

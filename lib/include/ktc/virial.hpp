@@ -18,6 +18,7 @@
 /// The equation of state from the series: the potential parts
 ///     PV_pot/N = kT (B2 ρ + B3 ρ²),   E_pot/N = −kT² (B2' ρ + B3' ρ²/2)   (' = d/dT),
 /// to two terms (B2 only) and three (B2 and B3).
+#include <ktc/budget.hpp>
 #include <ktc/error.hpp>
 #include <ktc/potential.hpp>
 
@@ -27,6 +28,9 @@ struct VirialOptions {
   double rel_tol = 1e-10;   ///< relative target (B3: relative to max(|B3|, 1e-3 B2²))
   int max_intervals = 400;  ///< per quadrature level
   double boltzmann = 1;
+  /// Work budget of one B2 or B3 call in Mayer-function evaluations (ktc/budget.hpp; ≤ 0:
+  /// unlimited). When spent, the quadratures stop with status budget_exhausted.
+  long max_evaluations = default_max_evaluations;
 };
 
 /// A virial coefficient and its temperature derivative, with error estimates.
