@@ -225,7 +225,10 @@ class VectorQuadrature {
     std::size_t slot;  ///< offset of this segment's value/error/l1 triples in `store`
   };
 
-  explicit VectorQuadrature(std::size_t K) : K_(K), fv_(nodes * K), q(K), e(K), l1(K), target(K) {}
+  explicit VectorQuadrature(std::size_t K) : q(K), e(K), l1(K), target(K), K_(K), fv_(nodes * K) {}
+
+  std::vector<double> q, e, l1, target;  ///< per component: totals of value, error, ∫|f|; the target
+  long evaluations = 0;                  ///< integrand calls
 
   /// Applies the rule on [a, b] and stores the K triples.
   template <class F>
@@ -280,8 +283,6 @@ class VectorQuadrature {
     return worst_i;
   }
 
-  long evaluations = 0;
-
  private:
   std::size_t take_slot() {
     if (!free_slots_.empty()) {
@@ -316,9 +317,6 @@ class VectorQuadrature {
   std::size_t K_;
   std::vector<double> fv_, store_;
   std::vector<std::size_t> free_slots_;
-
- public:
-  std::vector<double> q, e, l1, target;
 };
 
 }  // namespace detail
