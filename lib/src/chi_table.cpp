@@ -24,9 +24,12 @@ constexpr double gap = 1e-6;  // relative half-width of the exact band around φ
 
 // Energy variables: below φ(0) x = ln(E/(φ(0) − E)) (ln E when cold, −ln(φ(0) − E) at the barrier
 // top); above, x = ln(E − φ(0)); without a soft core in range, x = ln E. b = b_max s², s uniform.
-double ChiTable::x_of(int side, double E) const {
-  if (side < 0) return std::log(E / (phi0_ - E));
-  if (side > 0) return std::log(E - phi0_);
+double ChiTable::x_of(Side side, double E) const {
+  switch (side) {
+    case Side::below: return std::log(E / (phi0_ - E));
+    case Side::above: return std::log(E - phi0_);
+    case Side::whole: break;
+  }
   return std::log(E);
 }
 
@@ -46,9 +49,12 @@ double ChiTable::b_of(double s) const {
   return 0.5 * (lo + hi) * b_max_;
 }
 
-double ChiTable::e_of(int side, double x) const {
-  if (side < 0) return phi0_ / (1 + std::exp(-x));
-  if (side > 0) return phi0_ + std::exp(x);
+double ChiTable::e_of(Side side, double x) const {
+  switch (side) {
+    case Side::below: return phi0_ / (1 + std::exp(-x));
+    case Side::above: return phi0_ + std::exp(x);
+    case Side::whole: break;
+  }
   return std::exp(x);
 }
 
@@ -77,7 +83,7 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
 
 void ChiTable::layout_grids(double E_min, double E_max) {
   const bool split = std::isfinite(phi0_) && p_.core() == 0 && E_min < phi0_ * (1 - gap) && E_max > phi0_ * (1 + gap);
-  auto setup = [&](Grid& g, int side, double a, double b, int n) {
+  auto setup = [&](Grid& g, Side side, double a, double b, int n) {
     g.side = side;
     g.nx = std::max(8, n);
     g.x0 = a;
@@ -88,13 +94,14 @@ void ChiTable::layout_grids(double E_min, double E_max) {
   if (split) {
     gap_lo_ = phi0_ * (1 - gap);
     gap_hi_ = phi0_ * (1 + gap);
-    const double a0 = x_of(-1, E_min), a1 = x_of(-1, gap_lo_), b0 = x_of(1, gap_hi_), b1 = x_of(1, E_max);
+    const double a0 = x_of(Side::below, E_min), a1 = x_of(Side::below, gap_lo_);
+    const double b0 = x_of(Side::above, gap_hi_), b1 = x_of(Side::above, E_max);
     const int n_lo = static_cast<int>(std::lround(opt_.energy_nodes * (a1 - a0) / (a1 - a0 + b1 - b0)));
-    setup(lo_, -1, a0, a1, n_lo);
-    setup(hi_, 1, b0, b1, opt_.energy_nodes - n_lo);
+    setup(lo_, Side::below, a0, a1, n_lo);
+    setup(hi_, Side::above, b0, b1, opt_.energy_nodes - n_lo);
   } else {
     gap_lo_ = gap_hi_ = 0;
-    setup(hi_, 0, std::log(E_min), std::log(E_max), opt_.energy_nodes);
+    setup(hi_, Side::whole, std::log(E_min), std::log(E_max), opt_.energy_nodes);
   }
 }
 

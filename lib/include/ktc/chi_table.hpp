@@ -59,8 +59,14 @@ class ChiTable {
   const Potential& potential() const { return p_; }
 
  private:
+  /// Which energy variable a grid uses (see x_of).
+  enum class Side {
+    whole,  ///< no soft core in range: x = ln E
+    below,  ///< below φ(0): x = ln(E/(φ(0) − E))
+    above,  ///< above φ(0): x = ln(E − φ(0))
+  };
   struct Grid {
-    int side = 0;           ///< −1 below φ(0), +1 above, 0 no soft core in range (see x_of)
+    Side side = Side::whole;
     double x0 = 0, dx = 1;  ///< energy variable of node 0, spacing
     int nx = 0;
     std::vector<double> v;       ///< [i·nb + j]
@@ -71,8 +77,8 @@ class ChiTable {
   void layout_grids(double E_min, double E_max);  ///< the energy grids, split around φ(0) of a soft core
   long fill_nodes();                              ///< exact χ at every node; returns the χ count
   long check_centres();                           ///< marks cells the stencil misses; returns the χ count
-  double x_of(int side, double E) const;
-  double e_of(int side, double x) const;
+  double x_of(Side side, double E) const;
+  double e_of(Side side, double x) const;
   double b_of(double s) const;
   double s_of(double b) const;
 
