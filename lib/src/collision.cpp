@@ -184,11 +184,11 @@ CollisionIntegrals collision_integrals(const CrossSectionSource& q, double T, in
   const int dim = q.dim();
   if (lmax > q.lmax()) throw InvalidArgument(fn, "lmax", format_value(lmax), "exceeds the cross sections' lmax");
   const double kT = opt.boltzmann * T;
-  if (collision_energy_max(T, smax, dim, opt.rel_tol, opt.boltzmann) > q.E_max() * (1 + 1e-12) ||
-      collision_energy_min(T, opt.rel_tol, opt.boltzmann, dim) < q.E_min() * (1 - 1e-12))
+  const double e_lo = collision_energy_min(T, opt.rel_tol, opt.boltzmann, dim);
+  const double e_hi = collision_energy_max(T, smax, dim, opt.rel_tol, opt.boltzmann);
+  if (e_hi > q.E_max() * (1 + 1e-12) || e_lo < q.E_min() * (1 - 1e-12))
     throw InvalidArgument(fn, "T", format_value(T),
-                          "needs cross sections on [" + format_value(collision_energy_min(T, opt.rel_tol, opt.boltzmann, dim)) +
-                              ", " + format_value(collision_energy_max(T, smax, dim, opt.rel_tol, opt.boltzmann)) +
+                          "needs cross sections on [" + format_value(e_lo) + ", " + format_value(e_hi) +
                               "], outside the source's [" + format_value(q.E_min()) + ", " + format_value(q.E_max()) + "]");
   CollisionIntegrals out;
   out.T = T, out.dim = dim, out.lmax = lmax, out.smax = smax;
