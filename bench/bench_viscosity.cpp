@@ -3,6 +3,8 @@
 // Run: build/bench/ktc-bench-viscosity --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/cross_section.hpp>
+#include <ktc/potential_spec.hpp>
+#include <ktc/tabulated_potential.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -81,6 +83,30 @@ void BM_cross_section_lucy(benchmark::State& state) {
   report(state, calls, chi, ev, calls, 1);
 }
 
+/// A kernel as a table of 401 points of its φ (ktc::tabulated_potential) against the built-in:
+/// range(0) = 0 Lucy's table, 1 Lucy, 2 the truncated Gaussian's table, 3 the truncated Gaussian;
+/// Table 4 through one shared cross-section table, one thread. The issue-15 goal is the table
+/// within 2× the built-in's time. The table is built outside the loop.
+void BM_eta_table4_tabulated_vs_builtin(benchmark::State& state) {
+  const bool table = state.range(0) % 2 == 0;
+  const ktc::Potential k = state.range(0) < 2 ? ktc::Potential(ktc::Lucy(2)) : ktc::parse_potential("gaussian");
+  std::vector<double> r(401), phi(401);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = static_cast<double>(i) / 400.0, phi[i] = k.phi(r[i]);
+  phi.back() = 0;
+  ktc::TabulatedPotentialInfo info;
+  const ktc::Potential p = table ? ktc::tabulated_potential(r, phi, 2, &info) : k;
+  ktc::CollisionOptions opt;
+  opt.rel_tol = 1e-10;
+  long q = 0, chi = 0, ev = 0, calls = 0;
+  for (auto _ : state) {
+    const auto t = ktc::first_order_transport(p, kTable4, opt, 1);
+    benchmark::DoNotOptimize(t.back().eta);
+    q += t[0].cross_sections, chi += t[0].chi_evaluations, ev += t[0].evaluations, ++calls;
+  }
+  report(state, q, chi, ev, calls, 7);
+  state.SetLabel(k.name() + (table ? " table, degree " + std::to_string(info.chebyshev_degree) : " built-in"));
+}
+
 }  // namespace
 
 /// η for 1000 temperatures 0.01 … 10 (geometric), one shared table: the C++ side of the Python
@@ -95,5 +121,6 @@ BENCHMARK(BM_cross_section_lucy)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_eta_lucy_direct)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_eta_lucy_table4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_eta_lj_table50)->Args({6, 1})->Args({6, 2})->Args({8, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_eta_table4_tabulated_vs_builtin)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_eta_lucy_1000T)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -23,6 +23,7 @@ add_executable(ktc_tests
   test_md_integrator.cpp
   test_transport_md.cpp
   test_tabulated_potential.cpp
+  test_chebyshev.cpp
 )
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2 GSL::gsl Eigen3::Eigen)
 # test_md_integrator.cpp is a white-box test of the private integrator (lib/src/md_integrator.hpp).
@@ -42,7 +43,7 @@ endif()
 set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering cross_section collision
     chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport chi_table bird md
     md_engine md_state correlator green_kubo shear enskog heat_flow lammps
-    tabulated_potential)
+    tabulated_potential chebyshev)
 set(_header_tus)
 foreach(h IN LISTS KTC_PUBLIC_HEADERS)
   set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_${h}.cpp)

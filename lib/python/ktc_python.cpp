@@ -354,7 +354,7 @@ void bind_potential(py::module_& m) {
     const ktc::Potential p = ktc::tabulated_potential(to_vector(r), to_vector(phi), dim, &info);
     py::dict d;
     d["interpolation_error"] = info.interpolation_error, d["max_phi"] = info.max_phi, d["points"] = info.points;
-    d["uniform"] = info.uniform;
+    d["uniform"] = info.uniform, d["chebyshev_degree"] = info.chebyshev_degree;
     return py::make_tuple(p, d);
   }, py::arg("r"), py::arg("phi"), py::arg("dim"));
   m.def("catalogue", &catalogue);

@@ -97,8 +97,23 @@ std::vector<Parameter> UserPotential::parameters() const {
   return {{"dim", spec_.dim}, {"range", range_}};
 }
 
+ChebyshevPotential::ChebyshevPotential(ChebyshevSeries phi, int dim, bool monotone, std::vector<Parameter> parameters,
+                                       std::string spec)
+    : range_(phi.length()), dim_(dim), monotone_(monotone) {
+  require_dimension("ChebyshevPotential", dim);
+  require_positive("ChebyshevPotential", "range", range_);
+  auto s = std::make_shared<Shared>();
+  s->phi = std::move(phi);
+  s->parameters = std::move(parameters);
+  s->spec = std::move(spec);
+  s_ = s;
+  if (!monotone)
+    s->orbit_maxima = scan_orbit_maxima([this](double r) { return this->phi(r) + 0.5 * r * dphi(r); }, 1e-2 * range_, range_);
+}
+
 std::string Potential::spec() const {
   if (const auto* u = std::get_if<UserPotential>(&v_); u && !u->spec_text().empty()) return u->spec_text();
+  if (const auto* c = std::get_if<ChebyshevPotential>(&v_); c && !c->spec_text().empty()) return c->spec_text();
   std::string s = name();
   const auto ps = parameters();
   for (std::size_t i = 0; i < ps.size(); ++i) {

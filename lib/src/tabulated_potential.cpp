@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace ktc {
@@ -69,38 +70,6 @@ class Spline {
   std::vector<double> x_, y_, m_;
   bool uniform_ = false;
   double inv_dx_ = 0;
-};
-
-/// A Chebyshev series on [0, R] with its derivative series: smooth everywhere, so the adaptive
-/// quadratures of the collision chain see no knots (a cubic spline's third-derivative jumps at
-/// every table point cost them two orders of magnitude in evaluations).
-class Chebyshev {
- public:
-  Chebyshev(std::vector<double> c, double R) : c_(std::move(c)), R_(R) {
-    const std::size_t n = c_.size();
-    d_.assign(n, 0.0);  // T'_k series: d_{k−1} = d_{k+1} + 2k c_k, then scaled by dx/dr = 2/R
-    for (std::size_t k = n - 1; k >= 1; --k) {
-      d_[k - 1] = (k + 1 < n ? d_[k + 1] : 0.0) + 2.0 * static_cast<double>(k) * c_[k];
-      if (k == 1) break;
-    }
-    d_[0] *= 0.5;
-    for (double& x : d_) x *= 2 / R_;
-  }
-  double value(double r) const { return clenshaw(c_, 2 * r / R_ - 1); }
-  std::size_t degree() const { return c_.size() - 1; }
-  double deriv(double r) const { return clenshaw(d_, 2 * r / R_ - 1); }
-
- private:
-  static double clenshaw(const std::vector<double>& a, double x) {
-    double b1 = 0, b2 = 0;
-    for (std::size_t k = a.size(); k-- > 1;) {
-      const double b0 = 2 * x * b1 - b2 + a[k];
-      b2 = b1, b1 = b0;
-    }
-    return x * b1 - b2 + a[0];
-  }
-  std::vector<double> c_, d_;
-  double R_;
 };
 
 /// The least-squares Chebyshev fit of degree N to the table.
@@ -173,23 +142,23 @@ double interpolation_error(const std::vector<double>& r, const std::vector<doubl
   return e / 15;
 }
 
-/// The smooth representation when one reproduces the table: the lowest Chebyshev degree (up to
+/// The smooth representation when one reproduces the table: the lowest Chebyshev degree (4, 6, 9, … up to
 /// n/3, 160) whose largest deviation from the spline at the table points and midpoints is within
 /// max(4 × the spline's error, 1e-13 max|φ|); empty when none does (rough data: the spline is used).
-std::shared_ptr<Chebyshev> smooth_fit(const std::vector<double>& r, const std::vector<double>& phi, const Spline& s,
+std::optional<ChebyshevSeries> smooth_fit(const std::vector<double>& r, const std::vector<double>& phi, const Spline& s,
                                       double spline_err, double big, double* deviation) {
   const double target = std::max(4 * spline_err, 1e-13 * big);
-  for (std::size_t N = 8; N <= std::min<std::size_t>(160, r.size() / 3); N = N * 3 / 2) {
-    auto c = std::make_shared<Chebyshev>(chebyshev_fit(r, phi, N), r.back());
+  for (std::size_t N = 4; N <= std::min<std::size_t>(160, r.size() / 3); N = N * 3 / 2) {
+    const ChebyshevSeries c(chebyshev_fit(r, phi, N), r.back());
     double dev = 0;
     for (std::size_t i = 0; i + 1 < r.size(); ++i)
-      for (double t : {r[i], 0.5 * (r[i] + r[i + 1])}) dev = std::max(dev, std::abs(c->value(t) - s.value(t)));
+      for (double t : {r[i], 0.5 * (r[i] + r[i + 1])}) dev = std::max(dev, std::abs(c.value(t) - s.value(t)));
     if (dev <= target) {
       *deviation = dev;
       return c;
     }
   }
-  return nullptr;
+  return std::nullopt;
 }
 
 Potential make(const std::vector<double>& r, const std::vector<double>& phi, int dim, TabulatedPotentialInfo* info,
@@ -201,27 +170,9 @@ Potential make(const std::vector<double>& r, const std::vector<double>& phi, int
   for (double p : phi) big = std::max(big, std::abs(p));
   const double spline_err = interpolation_error(r, phi, *s);
   double dev = 0;
-  const std::shared_ptr<Chebyshev> c = smooth_fit(r, phi, *s, spline_err, big, &dev);
+  const std::optional<ChebyshevSeries> c = smooth_fit(r, phi, *s, spline_err, big, &dev);
   bool monotone = true;
   for (std::size_t i = 1; i < phi.size(); ++i) monotone = monotone && phi[i] <= phi[i - 1];
-  UserPotentialSpec u;
-  if (c) {
-    u.phi = [c](double x) { return c->value(x); };
-    u.dphi = [c](double x) { return c->deriv(x); };
-  } else {
-    u.phi = [s](double x) { return s->value(x); };
-    u.dphi = [s](double x) {
-      double v, dv;
-      s->eval(x, v, dv);
-      return dv;
-    };
-  }
-  u.range = r.back();
-  u.dim = dim;
-  u.monotone = monotone;
-  u.name = "table";
-  u.parameters = std::move(params);
-  u.spec = spec;
   if (info) {
     info->interpolation_error = spline_err + dev;
     info->max_phi = big;
@@ -229,6 +180,20 @@ Potential make(const std::vector<double>& r, const std::vector<double>& phi, int
     info->uniform = s->uniform();
     info->chebyshev_degree = c ? static_cast<int>(c->degree()) : 0;
   }
+  if (c) return ChebyshevPotential(*c, dim, monotone, std::move(params), spec);
+  UserPotentialSpec u;
+  u.phi = [s](double x) { return s->value(x); };
+  u.dphi = [s](double x) {
+    double v, dv;
+    s->eval(x, v, dv);
+    return dv;
+  };
+  u.range = r.back();
+  u.dim = dim;
+  u.monotone = monotone;
+  u.name = "table";
+  u.parameters = std::move(params);
+  u.spec = spec;
   return UserPotential(std::move(u));
 }
 

@@ -22,6 +22,7 @@
 /// The smooth-particle kernels are written with their support radius h as the range (the
 /// convention of Hoover & Hess 1996: "we set the range of the weighting function equal to unity"),
 /// and normalised to unit integral over D-dimensional space: ∫ φ(|x|) d^D x = 1.
+#include <ktc/chebyshev.hpp>
 #include <ktc/constants.hpp>
 #include <ktc/error.hpp>
 
@@ -29,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -509,6 +511,49 @@ class UserPotential {
   OrbitMaxima orbit_maxima_;
 };
 
+/// A potential given as a Chebyshev series on [0, range] (φ ≡ 0 beyond): what
+/// `ktc::tabulated_potential` makes of a smooth table. Inlined like the closed-form kernels (no
+/// std::function), with a cancellation-free `phi_increment` (ChebyshevSeries::increment).
+class ChebyshevPotential {
+ public:
+  /// `phi` on [0, range]; `monotone` false for a potential with attraction (orbit maxima are then
+  /// found by a scan at construction, as for UserPotential). `spec` is the text Potential::spec()
+  /// returns (empty: name and parameters).
+  ChebyshevPotential(ChebyshevSeries phi, int dim, bool monotone, std::vector<Parameter> parameters,
+                     std::string spec = {});
+  double phi(double r) const { return r < range_ ? s_->phi.value(r) : 0.0; }
+  double dphi(double r) const { return r < range_ ? s_->phi.derivative(r) : 0.0; }
+  double phi_increment(double r0, double dr, long* evals = nullptr) const {
+    if (evals) *evals += 2;
+    if (r0 + dr < range_ && r0 < range_) return s_->phi.increment(r0, dr);
+    return phi(r0 + dr) - phi(r0);
+  }
+  double range() const { return range_; }
+  double core() const { return 0; }
+  double phi0() const { return s_->phi.value(0.0); }
+  int dim() const { return dim_; }
+  bool monotone() const { return monotone_; }
+  OrbitMaxima orbit_maxima() const { return s_->orbit_maxima; }
+  double reference_diameter() const { return range_; }
+  Knots knots() const { return {}; }
+  std::string name() const { return "table"; }
+  std::vector<Parameter> parameters() const { return s_->parameters; }
+  const std::string& spec_text() const { return s_->spec; }
+  const ChebyshevSeries& series() const { return s_->phi; }
+
+ private:
+  struct Shared {
+    ChebyshevSeries phi;
+    std::vector<Parameter> parameters;
+    std::string spec;
+    OrbitMaxima orbit_maxima;
+  };
+  std::shared_ptr<const Shared> s_;
+  double range_;
+  int dim_;
+  bool monotone_;
+};
+
 template <class P, class = void>
 struct has_phi_increment : std::false_type {};
 template <class P>
@@ -534,7 +579,7 @@ class Potential {
  public:
   using Variant = std::variant<Lucy, HooverPosch, CubicSpline, QuinticSpline, WendlandC2, WendlandC4,
                                WendlandC6, TruncatedGaussian, HardSphere, InversePower, LennardJones,
-                               UserPotential>;
+                               ChebyshevPotential, UserPotential>;
   template <class P, class = std::enable_if_t<std::is_constructible_v<Variant, P>>>
   Potential(P p) : v_(std::move(p)) {}  // NOLINT: implicit by design
 

@@ -85,10 +85,12 @@ def potential(spec="lucy", **params):
 
 def tabulated_potential(r, phi, dim=2):
     """A potential from a table of φ(r), r from 0 to the range (φ = 0 there), interpolated in C++
-    by a cubic spline (no Python call per evaluation). The result works wherever a potential does
-    and carries ``interpolation_error`` (absolute, in φ's units: what results computed with it can
-    be trusted to beyond their own errors) and ``info`` (also ``max_phi``, ``points``,
-    ``uniform``). The same table from a file for the apps: ``--potential table:file=PATH,dim=D``."""
+    (no Python call per evaluation): a clamped cubic spline, evaluated as the lowest-degree
+    Chebyshev series within four times the spline's error (``chebyshev_degree`` in ``info``; 0 when
+    the data are too rough and the spline itself is used). The result works wherever a potential
+    does and carries ``interpolation_error`` (absolute, in φ's units: what results computed with it
+    can be trusted to beyond their own errors) and ``info`` (also ``max_phi``, ``points``,
+    ``uniform``, ``chebyshev_degree``). The same table from a file for the apps: ``--potential table:file=PATH,dim=D``."""
     pot, info = _ktc.tabulated_potential(_np.ascontiguousarray(r, dtype=_np.float64).ravel(),
                                          _np.ascontiguousarray(phi, dtype=_np.float64).ravel(), int(dim))
     return TabulatedPotential(pot, info)
