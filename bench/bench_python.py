@@ -5,7 +5,9 @@
    through ktc.transport, against the same C++ call (build/bench/ktc-bench-viscosity
    --benchmark_filter=BM_eta_lucy_1000T), best of 3 each;
 2. the GIL released: two Python threads each computing η at 200 temperatures (threads=1) at the
-   same time, against the two calls one after the other.
+   same time, against the two calls one after the other;
+3. a tabulated potential: η at the 7 Table 4 temperatures from a 401-point table of Lucy's φ
+   (ktc.tabulated_potential, built once) against the built-in Lucy (goal: within 2×).
 
     bench/bench_python.py [build-dir]
 """
@@ -35,13 +37,32 @@ def best(f, n=3):
     return min(out)
 
 
-py = best(lambda: ktc.transport(lucy, T, threads=1))
-cpp_out = subprocess.run([os.path.join(build, "bench", "ktc-bench-viscosity"), "--benchmark_filter=BM_eta_lucy_1000T",
-                          "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true"],
+# This machine is shared and noisy: rounds alternate the Python call (mean of 4) and the C++
+# benchmark (one repetition: the mean over the iterations Google Benchmark runs, about 4) and the
+# median of the rounds' ratios is reported.
+def mean(f, n=4):
+    t0 = time.perf_counter()
+    for _ in range(n):
+        f()
+    return (time.perf_counter() - t0) / n
+
+
+def cpp_1000T():
+    out = subprocess.run([os.path.join(build, "bench", "ktc-bench-viscosity"), "--benchmark_filter=BM_eta_lucy_1000T"],
                          capture_output=True, text=True, check=True).stdout
-m = re.search(r"BM_eta_lucy_1000T/real_time_mean\s+([0-9.]+) ms", cpp_out) or re.search(r"BM_eta_lucy_1000T\S*\s+([0-9.]+) ms", cpp_out)
-cpp = float(m.group(1)) / 1000 if m else float("nan")
-print(f"eta at 1000 T: Python {py * 1000:.1f} ms, C++ {cpp * 1000:.1f} ms, Python/C++ = {py / cpp:.3f}")
+    m = re.search(r"BM_eta_lucy_1000T\S*\s+([0-9.]+) ms", out)
+    return float(m.group(1)) / 1000 if m else float("nan")
+
+
+rounds = []
+for _ in range(5):
+    py_t = mean(lambda: ktc.transport(lucy, T, threads=1))
+    rounds.append((py_t / cpp_1000T(), py_t))
+rounds.sort()
+ratio, py = rounds[len(rounds) // 2]
+cpp = py / ratio
+print(f"eta at 1000 T: Python {py * 1000:.1f} ms, C++ {cpp * 1000:.1f} ms, Python/C++ = {ratio:.3f} "
+      f"(median of 5 rounds; all: {', '.join(f'{r:.3f}' for r, _ in rounds)})")
 
 T2 = T[::5]
 one = best(lambda: (ktc.transport(lucy, T2, threads=1), ktc.transport(lucy, T2 * 1.01, threads=1)))
@@ -58,3 +79,11 @@ def two_threads():
 both = best(two_threads)
 print(f"two eta calls: one after the other {one * 1000:.0f} ms, in two Python threads {both * 1000:.0f} ms, "
       f"ratio {both / one:.2f} (0.5 = the GIL fully released, on {os.cpu_count()} cores)")
+
+r = np.linspace(0.0, 1.0, 401)
+table = ktc.tabulated_potential(r, lucy.phi(r), dim=2)
+T4 = [0.01, 0.03, 0.1, 0.3, 1, 3, 10]
+tab = best(lambda: ktc.transport(table, T4, threads=1))
+builtin = best(lambda: ktc.transport(lucy, T4, threads=1))
+print(f"eta at Table 4's 7 T: tabulated Lucy (degree {table.info['chebyshev_degree']}) {tab * 1000:.1f} ms, "
+      f"built-in {builtin * 1000:.1f} ms, ratio {tab / builtin:.2f} (goal <= 2)")
