@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   ktc::app::CommonOptions co;
   co.rtol = 1e-6;
   ktc::app::add_common_options(cli, co, "chi table tolerance in radians (default 1e-6; cells above it use the exact chi)",
-                               "particle mass (default 1; k = 1)");
+                               "particle mass (default 1; with --units si in kg)");
+  ktc::app::add_units_option(cli, co);
   std::string t_list, rate_list, format = "table";
   long particles = -1, collisions = -1, equilibration = -1;
   int blocks = 16;
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(format);
     const bool shear = sh->parsed();
+    if (co.units == "si" && t_list.empty()) throw ktc::app::BadInput("--units si needs --T (Table 4's temperatures are reduced)");
     const std::vector<double> Ts = t_list.empty() ? kTable4T : ktc::app::parse_list(t_list, "--T");
     for (double T : Ts)
       if (!(T > 0)) throw ktc::app::BadInput("--T: temperatures must be > 0");
@@ -89,18 +91,20 @@ int main(int argc, char** argv) {
       for (double T : Ts) rows.emplace_back(T, 0.0);
     }
 
-    // One χ table for every row: E from 1e-4 kT_min to 40 kT_max (exact χ outside).
+    // One χ table for every row (exact χ outside its energies).
     const auto [t_lo, t_hi] = std::minmax_element(Ts.begin(), Ts.end());
     ktc::ChiTableOptions to;
     to.tol = co.rtol;
     to.threads = co.threads;
-    const ktc::ChiTable table(pot, 1e-4 * *t_lo, 40 * *t_hi, to);
+    const ktc::ChiTable table = ktc::bird_chi_table(pot, *t_lo, *t_hi, co.boltzmann(), to);
 
     ktc::app::Table t;
     t.meta = {{"potential", pot.spec()},
               {"method", shear ? "homogeneous shear" : "equilibrium collision chain"},
               {"particles", std::to_string(particles)},
               {"seed", std::to_string(seed)},
+              {"mass", ktc::format_value(co.mass)},
+              {"units", ktc::app::units_description(co, pot.dim())},
               {"chi_table_error_bound", ktc::format_value(table.error_bound())},
               {"chi_table_exact_cells", ktc::format_value(table.exact_cell_fraction())}};
     std::vector<std::vector<ktc::app::Cell>> out(rows.size());
@@ -115,6 +119,7 @@ int main(int argc, char** argv) {
       bo.blocks = blocks;
       bo.seed = seed + k;
       bo.mass = co.mass;
+      bo.boltzmann = co.boltzmann();
       if (shear) {
         ktc::ShearOptions so;
         so.bird = bo;

@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
 
     ktc::app::Table t;
     if (with_paper && co.units == "si") throw ktc::app::BadInput("--units si needs --rho with --T or --E (the paper's tables are reduced)");
-    t.meta = {{"potential", pot.spec()}, {"units", ktc::app::units_description(co)}, {"integrator", integrator}, {"dt", ktc::format_value(dt)},
+    t.meta = {{"potential", pot.spec()}, {"units", ktc::app::units_description(co, pot.dim())}, {"integrator", integrator}, {"dt", ktc::format_value(dt)},
               {"steps", std::to_string(steps)}, {"seed", std::to_string(seed)}};
     t.columns = {"rho", "N", "ensemble", "E_pot", "E_pot_stderr", "E_kin", "PV_pot", "PV_pot_stderr", "PV_kin",
                  "T", "E_total", "E_kin_stderr", "energy_drift", "steps", "status"};

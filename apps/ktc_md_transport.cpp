@@ -120,7 +120,7 @@ ktc::MdState md_state(const StateOptions& o, const StatePoint& sp) {
 
 std::vector<std::pair<std::string, std::string>> meta(const ktc::Potential& p, const StateOptions& o, const std::string& method) {
   return {{"potential", p.spec()}, {"method", method}, {"engine", o.engine}, {"dt", ktc::format_value(o.dt)},
-          {"steps", std::to_string(o.steps)}, {"seed", std::to_string(o.seed)}, {"units", ktc::app::units_description(o.co)}};
+          {"steps", std::to_string(o.steps)}, {"seed", std::to_string(o.seed)}, {"units", ktc::app::units_description(o.co, p.dim())}};
 }
 
 // ---- green-kubo ----------------------------------------------------------------------------

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     }
 
     ktc::app::Table t;
-    t.meta = {{"potential", pot.spec()}, {"units", ktc::app::units_description(co)}};
+    t.meta = {{"potential", pot.spec()}, {"units", ktc::app::units_description(co, pot.dim())}};
     t.columns = {"T", "B2", "B2_err", "B3", "B3_err", "dB2_dT", "dB3_dT", "status", "evaluations"};
     if (!rhos.empty())
       for (const char* c : {"rho", "PV_pot_2", "PV_pot_3", "PV_pot_3_err", "E_pot_2", "E_pot_3", "E_pot_3_err"})

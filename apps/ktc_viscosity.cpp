@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     budget.observe([&](long used) { progress.work(used, budget.limit()); }, 2'000'000);
     opt.budget = &budget;
     t.meta.emplace_back("mass", ktc::format_value(co.mass));
-    t.meta.emplace_back("units", ktc::app::units_description(co));
+    t.meta.emplace_back("units", ktc::app::units_description(co, pot.dim()));
     if (omega) {
       const double sigma = ktc::reference_diameter(pot);
       t.columns = {"T", "omega11", "omega11_err", "omega22", "omega22_err", "omega11_star", "omega22_star", "status"};

@@ -159,3 +159,16 @@ TEST_CASE("homogeneous shear: shear thinning at the paper's T = 0.01 rate, bad i
   o.step = -1;
   CHECK_THROWS_AS(bird_shear(t, 0.01, 0.2, o), InvalidArgument);
 }
+
+TEST_CASE("bird_chi_table: energies 1e-4 kT_min ... 40 kT_max in the caller's units", "[bird]") {
+  const Potential hp = parse_potential("hp:sigma=3.4e-10,eps=1.6e-21");
+  ChiTableOptions o;
+  o.energy_nodes = 64, o.b_nodes = 32;
+  const double k = 1.380649e-23;
+  const ChiTable t = bird_chi_table(hp, 100, 300, k, o);
+  CHECK(t.E_min() == Approx(1e-4 * k * 100).epsilon(1e-15));
+  CHECK(t.E_max() == Approx(40 * k * 300).epsilon(1e-15));
+  CHECK_THROWS_AS(bird_chi_table(hp, 300, 100, k, o), InvalidArgument);
+  CHECK_THROWS_AS(bird_chi_table(hp, 0, 100, k, o), InvalidArgument);
+  CHECK_THROWS_AS(bird_chi_table(hp, 1, 2, -1, o), InvalidArgument);
+}

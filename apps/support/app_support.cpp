@@ -228,9 +228,11 @@ void add_units_option(CLI::App& cli, CommonOptions& o) {
                  "--T in K; eta in Pa s, kappa in W/(m K))");
 }
 
-std::string units_description(const CommonOptions& o) {
-  if (o.units == "si") return "SI: T in K, lengths in m, energies in J, mass in kg, k_B = 1.380649e-23 J/K; eta in Pa s, kappa in W/(m K)";
-  return "reduced: m = k_B = 1, lengths in the range h (or sigma) of the potential";
+std::string units_description(const CommonOptions& o, int dim) {
+  if (o.units != "si") return "reduced: m = k_B = 1, lengths in the range h (or sigma) of the potential";
+  const std::string common = "SI: T in K, lengths in m, energies in J, mass in kg, k_B = 1.380649e-23 J/K; ";
+  if (dim == 2) return common + "2D: eta in kg/s (Pa s m), kappa in W/K, D in m^2/s, nD in 1/s, B2 in m^2, B3 in m^4, rho in 1/m^2";
+  return common + "eta in Pa s, kappa in W/(m K), D in m^2/s, nD in 1/(m s), B2 in m^3, B3 in m^6, rho in 1/m^3";
 }
 
 void add_budget_option(CLI::App& cli, CommonOptions& o) {

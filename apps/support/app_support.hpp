@@ -63,8 +63,9 @@ void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol
 /// Registers --units reduced|si: with si, k_B = 1.380649e-23 J/K, T in kelvin, and the potential
 /// (σ in m, ε in J) and --m (kg) must be given in SI; the table's header and JSON say which.
 void add_units_option(CLI::App& cli, CommonOptions& o);
-/// The units line of the header and the JSON meta for the chosen units.
-std::string units_description(const CommonOptions& o);
+/// The units line of the header and the JSON meta for the chosen units, in dimension `dim`
+/// (2D transport coefficients carry one length less: η in kg/s, κ in W/K).
+std::string units_description(const CommonOptions& o, int dim);
 /// Registers --max-evaluations (the work budget of the Chapman–Enskog chain, ktc/budget.hpp).
 void add_budget_option(CLI::App& cli, CommonOptions& o);
 /// Records the run's tolerance ("rtol 1e-10") for the JSON meta (resolve_common_options does it).

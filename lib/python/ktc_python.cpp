@@ -191,6 +191,7 @@ struct MdSettings {
     const long eq = o["equilibration"].cast<long>();
     base.equilibration = eq >= 0 ? eq : base.steps / 10;
     base.seed = o["seed"].cast<std::uint64_t>(), base.mass = o["m"].cast<double>(), base.skin = o["skin"].cast<double>();
+    base.boltzmann = o["k_B"].cast<double>();
     base.elongation = o["elongation"].cast<double>();
     if (!get("runs").is_none()) runs = get("runs").cast<int>();
     if (!get("blocks").is_none()) blocks = get("blocks").cast<int>();
@@ -211,23 +212,24 @@ struct MdSettings {
 };
 
 /// The χ table of ktc-bird for these temperatures: energies 1e-4 min T … 40 max T.
-std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::vector<double>& t, int threads) {
+std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::vector<double>& t, double boltzmann, int threads) {
   const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
   ktc::ChiTableOptions to;
   to.threads = threads;
   py::gil_scoped_release release;
-  return std::make_unique<ktc::ChiTable>(p, 1e-4 * *lo, 40 * *hi, to);
+  return std::make_unique<ktc::ChiTable>(ktc::bird_chi_table(p, *lo, *hi, boltzmann, to));
 }
 
 py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particles, long collisions, std::uint64_t seed,
-                          double mass, int threads) {
+                          double mass, double boltzmann, int threads) {
   const std::vector<double> t = to_vector(T);
   if (t.empty()) return to_dict(Columns{});
-  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, threads);
+  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, threads);
   return to_dict(for_each_element(t.size(), threads, {"eta", "eta_err", "kappa", "kappa_err", "collision_rate", "status"},
                                   [&](std::size_t i, Columns& c) {
                                     ktc::BirdOptions b;
                                     b.particles = particles, b.collisions = collisions, b.seed = seed + i, b.mass = mass;
+                                    b.boltzmann = boltzmann;
                                     const ktc::BirdEquilibrium r = ktc::bird_equilibrium(*table, t[i], b);
                                     c["eta"][i] = r.eta, c["eta_err"][i] = r.eta_stderr, c["kappa"][i] = r.kappa;
                                     c["kappa_err"][i] = r.kappa_stderr, c["collision_rate"][i] = r.collision_rate;
@@ -236,15 +238,15 @@ py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particle
 }
 
 py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, long particles, long collisions,
-                    double step, std::uint64_t seed, double mass, int threads) {
+                    double step, std::uint64_t seed, double mass, double boltzmann, int threads) {
   const std::vector<double> t = to_vector(T), g = to_vector(rate);
   if (t.empty()) return to_dict(Columns{});
-  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, threads);
+  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, threads);
   return to_dict(for_each_element(t.size(), threads, {"eta", "eta_err", "pxy_over_p", "normal_stress", "relaxation_collisions", "status"},
                                   [&](std::size_t i, Columns& c) {
                                     ktc::ShearOptions so;  // Bird's (ktc/bird.hpp)
                                     so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = seed + i;
-                                    so.bird.mass = mass, so.step = step;
+                                    so.bird.mass = mass, so.bird.boltzmann = boltzmann, so.step = step;
                                     const ktc::BirdShear r = ktc::bird_shear(*table, t[i], g[i], so);
                                     c["eta"][i] = r.eta, c["eta_err"][i] = r.eta_stderr, c["pxy_over_p"][i] = r.pxy_over_p;
                                     c["normal_stress"][i] = r.normal_stress, c["relaxation_collisions"][i] = r.relaxation_collisions;
@@ -262,6 +264,7 @@ py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const
                                     ktc::MdOptions m;
                                     m.particles = s.particles, m.density = s.density, m.temperature = s.temperature, m.dt = s.dt;
                                     m.steps = s.steps, m.equilibration = s.equilibration, m.seed = s.seed, m.mass = s.mass;
+                                    m.boltzmann = s.boltzmann;
                                     m.integrator = integrator == "verlet" ? ktc::Integrator::verlet : ktc::Integrator::rk4;
                                     const ktc::MdResult r = ktc::molecular_dynamics(p, m);
                                     c["E_pot"][i] = r.E_pot, c["E_pot_err"][i] = r.E_pot_stderr, c["E_kin"][i] = r.E_kin;
@@ -380,9 +383,9 @@ PYBIND11_MODULE(_ktc, m) {
     return elementwise(T, [&](double t) { return ktc::eta_interpolation(t, h, 0.24, 0.94, mass); });
   }, py::arg("T"), py::arg("h") = 1.0, py::arg("m") = 1.0);
   m.def("bird_equilibrium", &bird_equilibrium, py::arg("pot"), py::arg("T"), py::arg("particles"), py::arg("collisions"),
-        py::arg("seed"), py::arg("mass"), py::arg("threads"));
+        py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("threads"));
   m.def("bird_shear", &bird_shear, py::arg("pot"), py::arg("T"), py::arg("rate"), py::arg("particles"), py::arg("collisions"),
-        py::arg("step"), py::arg("seed"), py::arg("mass"), py::arg("threads"));
+        py::arg("step"), py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("threads"));
   m.def("refit", [](const Array& T, const Array& eta, double h) {
     const ktc::ViscosityRefit f = ktc::refit_eta_interpolation(to_vector(T), to_vector(eta), h);
     py::dict d;

@@ -166,6 +166,15 @@ void validate(const char* fn, double T, const BirdOptions& o) {
 
 }  // namespace
 
+ChiTable bird_chi_table(const Potential& p, double T_min, double T_max, double boltzmann, const ChiTableOptions& opt) {
+  static const char* fn = "bird_chi_table";
+  require_positive(fn, "T_min", T_min);
+  require_positive(fn, "boltzmann", boltzmann);
+  require_finite(fn, "T_max", T_max);
+  if (!(T_max >= T_min)) throw InvalidArgument(fn, "T_max", format_value(T_max), "must be >= T_min");
+  return ChiTable(p, 1e-4 * boltzmann * T_min, 40 * boltzmann * T_max, opt);
+}
+
 double bird_collision_rate(int dim, double range, double T, double mass, double boltzmann) {
   static const char* fn = "bird_collision_rate";
   require_dimension(fn, dim);

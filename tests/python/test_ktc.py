@@ -201,8 +201,34 @@ def test_md_apps_in_si_units_are_the_reduced_runs_at_the_same_kT():
     a = app("ktc-eos", "--rho", 4, "--T", 1, "--N", 64, "--steps", 200)[0]
     b = app("ktc-eos", "--units", "si", "--rho", 4, "--T", T, "--N", 64, "--steps", 200)[0]
     assert float(a["PV_pot"]) == float(b["PV_pot"])
+    e = ktc.md_eos(ktc.potential("lucy"), 4, 1 / ktc.k_B, N=64, steps=200, k_B=ktc.k_B)
+    assert e.PV_pot.tolist() == float(a["PV_pot"])
     a = app("ktc-md-transport", "green-kubo", "--N", 64, "--steps", 1000, "--t-max", 0.5, "--blocks", 4)[0]
     b = app("ktc-md-transport", "green-kubo", "--units", "si", "--T", T, "--N", 64, "--steps", 1000, "--t-max", 0.5,
             "--blocks", 4)[0]
     assert float(b["eta"]) == pytest.approx(float(a["eta"]), rel=1e-12)
     assert float(b["kappa"]) == pytest.approx(float(a["kappa"]) * ktc.k_B, rel=1e-12)
+    g = ktc.green_kubo(ktc.potential("lucy"), 4, 1 / ktc.k_B, N=64, steps=1000, t_max=0.5, blocks=4, k_B=ktc.k_B)
+    assert g.eta.tolist() == float(b["eta"]) and g.kappa.tolist() == float(b["kappa"])
+
+
+def test_bird_in_si_units_scales_to_the_reduced_run():
+    # Hoover–Posch 2D with σ, ε of argon's size at 300 K against the reduced run at kT/ε: η*
+    # scales by √(mε)/σ (2D), κ* by k_B√(ε/m)/σ. The two chains see different roundings, so they
+    # agree statistically; the χ table must span the SI energies (else every χ would be exact).
+    sigma, eps, m, T = 3.4e-10, 1.6e-21, 39.948 * ktc.u, 300.0
+    opts = ("--N", 2000, "--collisions", 200000, "--threads", 1)
+    si = app("ktc-bird", "equilibrium", "--units", "si", "--potential", f"hp:sigma={sigma!r},eps={eps!r}", "--m", repr(m),
+             "--T", T, *opts)[0]
+    red = app("ktc-bird", "equilibrium", "--potential", "hp:sigma=1,eps=1", "--T", repr(T * ktc.k_B / eps), *opts)[0]
+    eta_scale, kappa_scale = (m * eps) ** 0.5 / sigma, ktc.k_B * (eps / m) ** 0.5 / sigma
+    for key, scale in (("eta", eta_scale), ("kappa", kappa_scale)):
+        a, ea = float(si[key]) / scale, float(si[key + "_stderr"]) / scale
+        b, eb = float(red[key]), float(red[key + "_stderr"])
+        assert abs(a - b) < 4 * (ea ** 2 + eb ** 2) ** 0.5, key
+    assert int(si["exact_chi"]) < 1e-3 * int(si["collisions"])
+    py = ktc.bird_equilibrium(ktc.potential(f"hp:sigma={sigma!r},eps={eps!r}"), T, particles=2000, collisions=200000,
+                              m=m, k_B=ktc.k_B, threads=1)
+    assert py.eta.tolist() == float(si["eta"]) and py.kappa.tolist() == float(si["kappa"])
+    with pytest.raises(subprocess.CalledProcessError):
+        app("ktc-bird", "equilibrium", "--units", "si")  # Table 4's temperatures are reduced

@@ -95,6 +95,13 @@ struct BirdShear {
 /// bad input.
 BirdShear bird_shear(const ChiTable& table, double T, double rate, const ShearOptions& opt = {});
 
+/// The χ table for Bird's estimators at temperatures in [T_min, T_max]: collision energies
+/// 1e-4 kT_min … 40 kT_max (k = `boltzmann`; fewer than 2e-16 of the collisions of a Maxwell gas
+/// have more than 40 kT, and the exact χ serves whatever falls outside). The one choice of
+/// ktc-bird and ktc.bird_*. Throws InvalidArgument for 0 < T_min ≤ T_max violated.
+ChiTable bird_chi_table(const Potential& p, double T_min, double T_max, double boltzmann = 1,
+                        const ChiTableOptions& opt = {});
+
 /// Γ₁/n = σ_tot ⟨g⟩ for range h: 2h (πkT/m)^{1/2} in 2D, 4πh²(kT/πm)^{1/2} in 3D.
 double bird_collision_rate(int dim, double range, double T, double mass = 1, double boltzmann = 1);
 

@@ -170,28 +170,28 @@ def limits(pot):
 
 # ---- stochastic methods: one independent run per element (seed + element index) ------------
 
-def _md_options(N, steps, dt, equilibration, seed, m, skin, elongation, **extra):
+def _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, **extra):
     o = {"N": int(N), "steps": int(steps), "dt": float(dt), "equilibration": int(equilibration), "seed": int(seed),
-         "m": float(m), "skin": float(skin), "elongation": float(elongation)}
+         "m": float(m), "k_B": float(k_B), "skin": float(skin), "elongation": float(elongation)}
     o.update(extra)
     return o
 
 
-def bird_equilibrium(pot, T, particles=100000, collisions=1000000, seed=1, m=1.0, threads=None):
+def bird_equilibrium(pot, T, particles=100000, collisions=1000000, seed=1, m=1.0, k_B=1.0, threads=None):
     """Bird's equilibrium collision chain (ktc-bird equilibrium): ``.eta, .eta_err, .kappa,
     .kappa_err, .collision_rate, .status`` — the first Chapman–Enskog approximation by Monte Carlo.
     Element i uses ``seed + i``."""
     shape, (t,) = _broadcast(T)
     return Result(_ktc.bird_equilibrium(_pot(pot), t, int(particles), int(collisions), int(seed), float(m),
-                                        threads or _DEFAULT_THREADS), shape, "bird_equilibrium")
+                                        float(k_B), threads or _DEFAULT_THREADS), shape, "bird_equilibrium")
 
 
-def bird_shear(pot, T, rate, particles=2000, collisions=10_000_000, step=0.5, seed=1, m=1.0, threads=None):
+def bird_shear(pot, T, rate, particles=2000, collisions=10_000_000, step=0.5, seed=1, m=1.0, k_B=1.0, threads=None):
     """Bird's homogeneous shear at 2ε̇/Γ₁ = rate (ktc-bird shear): ``.eta, .eta_err, .pxy_over_p,
     .normal_stress, .relaxation_collisions, .status`` (T, rate broadcast; element i uses seed + i)."""
     shape, (t, g) = _broadcast(T, rate)
     return Result(_ktc.bird_shear(_pot(pot), t, g, int(particles), int(collisions), float(step), int(seed), float(m),
-                                  threads or _DEFAULT_THREADS), shape, "bird_shear")
+                                  float(k_B), threads or _DEFAULT_THREADS), shape, "bird_shear")
 
 
 def refit(T, eta, h=1.0):
@@ -200,42 +200,43 @@ def refit(T, eta, h=1.0):
     return _ktc.refit(_np.ravel(_np.asarray(T, dtype=_np.float64)), _np.ravel(_np.asarray(eta, dtype=_np.float64)), float(h))
 
 
-def md_eos(pot, rho, T, N=256, steps=5000, dt=0.02, equilibration=-1, integrator="rk4", seed=1, m=1.0, threads=None):
+def md_eos(pot, rho, T, N=256, steps=5000, dt=0.02, equilibration=-1, integrator="rk4", seed=1, m=1.0, k_B=1.0,
+           threads=None):
     """The equation of state by isokinetic MD (ktc-eos): ``.E_pot, .E_pot_err, .E_kin, .PV_pot,
     .PV_pot_err, .PV_kin, .T, .energy_drift, .status`` (rho, T broadcast)."""
     shape, (d, t) = _broadcast(rho, T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, 0.3, 1.0, integrator=str(integrator))
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, 0.3, 1.0, integrator=str(integrator))
     return Result(_ktc.md_eos(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "md_eos")
 
 
 def green_kubo(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=-1, runs=2, blocks=8, t_max=4.0, t_cut=0.0,
-               diffusion=True, seed=1, m=1.0, skin=0.3, threads=None):
+               diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, threads=None):
     """η, κ, D of the dense fluid by Green–Kubo (ktc-md-transport green-kubo): ``.eta, .eta_err,
     .kappa, .kappa_err, .D, .D_err, .D_msd, .D_msd_err, .t_cut_eta, .t_cut_kappa, .T_measured,
     .PV_pot, .energy_drift, .status``. State points one after the other, the runs of each on
     ``threads``. See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
     shape, (d, t) = _broadcast(rho, T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, skin, 1.0, runs=int(runs), blocks=int(blocks),
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=int(runs), blocks=int(blocks),
                     t_max=float(t_max), t_cut=float(t_cut), diffusion=bool(diffusion))
     return Result(_ktc.green_kubo(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "green_kubo")
 
 
 def sllod_shear(pot, rho, T, rate, N=1024, steps=20000, dt=0.01, equilibration=-1, blocks=16, thermostat="gaussian",
-                seed=1, m=1.0, skin=0.3, threads=None):
+                seed=1, m=1.0, k_B=1.0, skin=0.3, threads=None):
     """η(γ̇), N1, N2 by SLLOD with Lees–Edwards boundaries (ktc-md-transport shear): ``.eta,
     .eta_err, .P_xy, .P_xy_err, .N1, .N1_err, .N2, .N2_err, .T_measured, .PV_pot, .status``
     (rho, T, rate broadcast)."""
     shape, (d, t, g) = _broadcast(rho, T, rate)
-    o = _md_options(N, steps, dt, equilibration, seed, m, skin, 1.0, blocks=int(blocks), thermostat=str(thermostat))
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, blocks=int(blocks), thermostat=str(thermostat))
     return Result(_ktc.sllod_shear(_pot(pot), d, t, g, o, threads or _DEFAULT_THREADS), shape, "sllod_shear")
 
 
 def heat_flow(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=-1, elongation=4.0, slabs=32, swap_every=20,
-              blocks=8, seed=1, m=1.0, skin=0.3, threads=None):
+              blocks=8, seed=1, m=1.0, k_B=1.0, skin=0.3, threads=None):
     """κ by Müller-Plathe's heat flow (ktc-md-transport heat): ``.kappa, .kappa_err, .flux,
     .flux_err, .gradient, .gradient_err, .T_hot, .T_cold, .T_measured, .status``."""
     shape, (d, t) = _broadcast(rho, T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, skin, elongation, slabs=int(slabs), swap_every=int(swap_every),
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, slabs=int(slabs), swap_every=int(swap_every),
                     blocks=int(blocks))
     return Result(_ktc.heat_flow(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "heat_flow")
 
