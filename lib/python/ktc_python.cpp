@@ -212,19 +212,20 @@ struct MdSettings {
 };
 
 /// The χ table of ktc-bird for these temperatures: energies 1e-4 min T … 40 max T.
-std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::vector<double>& t, double boltzmann, int threads) {
+std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::vector<double>& t, double boltzmann, double tol,
+                                          int threads) {
   const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
   ktc::ChiTableOptions to;
-  to.threads = threads;
+  to.threads = threads, to.tol = tol;
   py::gil_scoped_release release;
   return std::make_unique<ktc::ChiTable>(ktc::bird_chi_table(p, *lo, *hi, boltzmann, to));
 }
 
 py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particles, long collisions, std::uint64_t seed,
-                          double mass, double boltzmann, int threads) {
+                          double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T);
   if (t.empty()) return to_dict(Columns{});
-  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, threads);
+  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
   return to_dict(for_each_element(t.size(), threads, {"eta", "eta_err", "kappa", "kappa_err", "collision_rate", "status"},
                                   [&](std::size_t i, Columns& c) {
                                     ktc::BirdOptions b;
@@ -238,10 +239,10 @@ py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particle
 }
 
 py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, long particles, long collisions,
-                    double step, std::uint64_t seed, double mass, double boltzmann, int threads) {
+                    double step, std::uint64_t seed, double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T), g = to_vector(rate);
   if (t.empty()) return to_dict(Columns{});
-  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, threads);
+  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
   return to_dict(for_each_element(t.size(), threads, {"eta", "eta_err", "pxy_over_p", "normal_stress", "relaxation_collisions", "status"},
                                   [&](std::size_t i, Columns& c) {
                                     ktc::ShearOptions so;  // Bird's (ktc/bird.hpp)
@@ -383,9 +384,9 @@ PYBIND11_MODULE(_ktc, m) {
     return elementwise(T, [&](double t) { return ktc::eta_interpolation(t, h, 0.24, 0.94, mass); });
   }, py::arg("T"), py::arg("h") = 1.0, py::arg("m") = 1.0);
   m.def("bird_equilibrium", &bird_equilibrium, py::arg("pot"), py::arg("T"), py::arg("particles"), py::arg("collisions"),
-        py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("threads"));
+        py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("rtol"), py::arg("threads"));
   m.def("bird_shear", &bird_shear, py::arg("pot"), py::arg("T"), py::arg("rate"), py::arg("particles"), py::arg("collisions"),
-        py::arg("step"), py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("threads"));
+        py::arg("step"), py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("rtol"), py::arg("threads"));
   m.def("refit", [](const Array& T, const Array& eta, double h) {
     const ktc::ViscosityRefit f = ktc::refit_eta_interpolation(to_vector(T), to_vector(eta), h);
     py::dict d;

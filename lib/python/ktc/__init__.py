@@ -177,21 +177,24 @@ def _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, **e
     return o
 
 
-def bird_equilibrium(pot, T, particles=100000, collisions=1000000, seed=1, m=1.0, k_B=1.0, threads=None):
+def bird_equilibrium(pot, T, particles=100000, collisions=1000000, seed=1, m=1.0, k_B=1.0, rtol=1e-6, threads=None):
     """Bird's equilibrium collision chain (ktc-bird equilibrium): ``.eta, .eta_err, .kappa,
     .kappa_err, .collision_rate, .status`` — the first Chapman–Enskog approximation by Monte Carlo.
-    Element i uses ``seed + i``."""
+    Element i uses ``seed + i``; ``rtol`` is the χ table's tolerance in radians (ktc-bird's --rtol:
+    cells above it use the exact χ)."""
     shape, (t,) = _broadcast(T)
     return Result(_ktc.bird_equilibrium(_pot(pot), t, int(particles), int(collisions), int(seed), float(m),
-                                        float(k_B), threads or _DEFAULT_THREADS), shape, "bird_equilibrium")
+                                        float(k_B), float(rtol), threads or _DEFAULT_THREADS), shape, "bird_equilibrium")
 
 
-def bird_shear(pot, T, rate, particles=2000, collisions=10_000_000, step=0.5, seed=1, m=1.0, k_B=1.0, threads=None):
+def bird_shear(pot, T, rate, particles=2000, collisions=10_000_000, step=0.5, seed=1, m=1.0, k_B=1.0, rtol=1e-6,
+               threads=None):
     """Bird's homogeneous shear at 2ε̇/Γ₁ = rate (ktc-bird shear): ``.eta, .eta_err, .pxy_over_p,
-    .normal_stress, .relaxation_collisions, .status`` (T, rate broadcast; element i uses seed + i)."""
+    .normal_stress, .relaxation_collisions, .status`` (T, rate broadcast; element i uses seed + i;
+    ``rtol`` as for :func:`bird_equilibrium`)."""
     shape, (t, g) = _broadcast(T, rate)
     return Result(_ktc.bird_shear(_pot(pot), t, g, int(particles), int(collisions), float(step), int(seed), float(m),
-                                  float(k_B), threads or _DEFAULT_THREADS), shape, "bird_shear")
+                                  float(k_B), float(rtol), threads or _DEFAULT_THREADS), shape, "bird_shear")
 
 
 def refit(T, eta, h=1.0):
