@@ -30,6 +30,10 @@ target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2 GSL::gsl Eigen3:
 target_include_directories(ktc_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_definitions(ktc_tests PRIVATE KTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 ktc_set_warnings(ktc_tests)
+# Catch2 v2's single header, precompiled once (main.cpp defines CATCH_CONFIG_MAIN before it, so
+# it compiles the header itself).
+target_precompile_headers(ktc_tests PRIVATE <catch2/catch.hpp> <cmath> <string> <vector>)
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # The [long] tests are the statistical agreements of independent MD methods (Green–Kubo against
 # SLLOD, against heat flow, native against LAMMPS): seconds each in Release, a minute each under
 # the sanitizers, whose job (memory and UB) the shorter MD tests already exercise on the same code.
@@ -39,23 +43,27 @@ else()
   catch_discover_tests(ktc_tests)
 endif()
 
-# Each public header compiles on its own: one translation unit per header.
-set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering cross_section collision
-    chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport chi_table bird md
-    md_engine md_state correlator green_kubo shear enskog heat_flow lammps
-    tabulated_potential chebyshev)
-set(_header_tus)
-foreach(h IN LISTS KTC_PUBLIC_HEADERS)
-  set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_${h}.cpp)
-  file(WRITE ${_tu}.in "#include <ktc/${h}.hpp>\n#include <ktc/${h}.hpp>\n")
-  configure_file(${_tu}.in ${_tu} COPYONLY)
-  list(APPEND _header_tus ${_tu})
-endforeach()
-add_library(ktc_header_check OBJECT ${_header_tus})
-target_link_libraries(ktc_header_check PRIVATE ktc::ktc)
-ktc_set_warnings(ktc_header_check)
-add_test(NAME headers_compile_alone
-         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ktc_header_check)
+# Each public header compiles on its own: one translation unit per header (in the Release build;
+# the sanitizer build would only repeat it).
+if(NOT KTC_SANITIZE)
+  # Each public header compiles on its own: one translation unit per header.
+  set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering cross_section collision
+      chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport chi_table bird md
+      md_engine md_state correlator green_kubo shear enskog heat_flow lammps
+      tabulated_potential chebyshev budget cross_section_source)
+  set(_header_tus)
+  foreach(h IN LISTS KTC_PUBLIC_HEADERS)
+    set(_tu ${CMAKE_CURRENT_BINARY_DIR}/header_${h}.cpp)
+    file(WRITE ${_tu}.in "#include <ktc/${h}.hpp>\n#include <ktc/${h}.hpp>\n")
+    configure_file(${_tu}.in ${_tu} COPYONLY)
+    list(APPEND _header_tus ${_tu})
+  endforeach()
+  add_library(ktc_header_check OBJECT ${_header_tus})
+  target_link_libraries(ktc_header_check PRIVATE ktc::ktc)
+  ktc_set_warnings(ktc_header_check)
+  add_test(NAME headers_compile_alone
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ktc_header_check)
+endif()
 
 # The apps: bad input exits 2 with a one-line message; good input exits 0.
 if(KTC_BUILD_APPS)

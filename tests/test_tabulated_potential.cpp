@@ -68,7 +68,7 @@ TEST_CASE("tabulated potential: a non-polynomial kernel within its stated error,
   CHECK(info.chebyshev_degree > 0);
   const Transport a = first_order_transport(t, 1.0), b = first_order_transport(g, 1.0);
   CHECK(std::abs(a.eta / b.eta - 1) < 20 * info.interpolation_error / info.max_phi + 1e-9);
-  CHECK(a.evaluations < 1.5 * b.evaluations);  // smooth (no knots to chase) and a cancellation-free increment
+  CHECK(static_cast<double>(a.evaluations) < 1.5 * static_cast<double>(b.evaluations));  // smooth (no knots to chase) and a cancellation-free increment
 }
 
 TEST_CASE("tabulated potential: from a file, through the spec parser", "[tabulated]") {
