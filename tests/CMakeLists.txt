@@ -164,15 +164,19 @@ if(KTC_BUILD_APPS)
   ktc_app_test(app_scatter_h 0 ${S} --h 2 --E 0.25 --b 1 --m 3)
   ktc_app_test(app_scatter_bad_m 2 ${S} --m 0)
 
-  # The paper reproduction in reduced form (scripts/paper.py --quick), then its checks.
-  add_test(NAME paper_quick
-           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/paper.py --quick --threads 2
-                   --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/paper_quick)
-  set_tests_properties(paper_quick PROPERTIES FIXTURES_SETUP paper)
-  add_test(NAME paper_check
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paper.py ${CMAKE_BINARY_DIR}/paper_quick
-                   ${CMAKE_BINARY_DIR})
-  set_tests_properties(paper_check PROPERTIES FIXTURES_REQUIRED paper)
+  # The paper reproduction in reduced form (scripts/paper.py --quick), then its checks (in the
+  # Release build: under the sanitizers it would only rerun the apps the tests above exercise).
+  if(NOT KTC_SANITIZE)
+    add_test(NAME paper_quick
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/paper.py --quick --threads 2
+                     --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/paper_quick)
+    set_tests_properties(paper_quick PROPERTIES FIXTURES_SETUP paper)
+    add_test(NAME paper_check
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paper.py ${CMAKE_BINARY_DIR}/paper_quick
+                     ${CMAKE_BINARY_DIR})
+    set_tests_properties(paper_check PROPERTIES FIXTURES_REQUIRED paper)
+    set_tests_properties(paper_quick PROPERTIES COST 500)
+  endif()
   set(VI $<TARGET_FILE:ktc-virial>)
   ktc_app_test(app_virial_default 0 ${VI})
   ktc_app_test(app_virial_rho 0 ${VI} --rho 1,4,7,10 --format csv)
@@ -195,7 +199,8 @@ if(KTC_PYTHON AND KTC_BUILD_APPS)
   add_test(NAME python_package
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_package PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KTC_BUILD_DIR=${CMAKE_BINARY_DIR}")
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KTC_BUILD_DIR=${CMAKE_BINARY_DIR}"
+                       COST 1000)  # the longest single test: scheduled first, not last
 endif()
 
 # A downstream project finds the installed package with find_package(ktc) and links ktc::ktc.

@@ -63,7 +63,9 @@ TEST_CASE("corresponding states for the equation of state (MD) and Bird's chain"
       CHECK(rh.PV_pot == Approx(from_unit_range(Quantity::energy, dim, h, r1.PV_pot)).epsilon(1e-8));
       CHECK(rh.PV_pot / T == Approx(r1.PV_pot / T1).epsilon(1e-8));
 
-      const ChiTable th(Lucy(dim, h), 1e-4 * T, 40 * T), t1(Lucy(dim, 1.0), 1e-4 * T1, 40 * T1);
+      ChiTableOptions to;  // a coarse table: the mapping, not the table's accuracy, is under test
+      to.energy_nodes = 128, to.b_nodes = 64;
+      const ChiTable th(Lucy(dim, h), 1e-4 * T, 40 * T, to), t1(Lucy(dim, 1.0), 1e-4 * T1, 40 * T1, to);
       BirdOptions o;
       o.particles = 1000;
       o.collisions = 20000;
