@@ -2,7 +2,7 @@
 // order N (default 1, the paper's), with error estimates, by quadrature over the collision cross
 // sections; one row per temperature. Columns (docs/design.md): T,eta,eta_err,kappa,kappa_err,eta_fit,
 // eta_over_fit, then nD,nD_err,status,cross_sections,chi_evaluations,evaluations,eta_order,
-// kappa_order. Several temperatures share one cross-section table (its work is reported in every
+// kappa_order,nD_order. Several temperatures share one cross-section table (its work is reported in every
 // row); one temperature uses the direct path. --order converged picks, per coefficient, the order
 // from which successive values agree to --order-tol. --sequence prints every order with the
 // Boltzmann, BGK and Fokker–Planck ratios (m/k)κ/η; --limits prints the cold and hot limit
@@ -94,8 +94,7 @@ int main(int argc, char** argv) {
                "in log eta) and print a, c instead");
   cli.footer(ktc::potential_help() +
              "\nColumns: T,eta,eta_err,kappa,kappa_err,eta_fit,eta_over_fit,nD,nD_err,status,cross_sections,"
-             "chi_evaluations,evaluations,eta_order,kappa_order (eta and kappa at that Sonine order; nD is first "
-             "order).\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
+             "chi_evaluations,evaluations,eta_order,kappa_order,nD_order (eta, kappa and nD at that Sonine order).\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
              "(Lucy 2D only, else nan). nD = number density x self-diffusion coefficient.\n"
              "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status).");
   return ktc::app::run("ktc-viscosity", cli, argc, argv, [&]() {
@@ -157,30 +156,32 @@ int main(int argc, char** argv) {
       bool ok = true;
       if (sequence) {
         t.columns = {"T", "order", "eta", "eta_err", "eta_over_first", "eta_condition", "kappa", "kappa_err",
-                     "kappa_over_first", "kappa_condition", "mk_kappa_over_eta", "bgk", "fokker_planck", "status"};
+                     "kappa_over_first", "kappa_condition", "nD", "nD_err", "nD_over_first", "nD_condition",
+                     "mk_kappa_over_eta", "bgk", "fokker_planck", "status"};
         t.meta[1].second = "1 … " + std::to_string(n_max);
         for (const auto& r : res) {
           ok = ok && r.status == ktc::Status::ok;
           for (int N = 1; N <= n_max; ++N) {
             const auto i = static_cast<std::size_t>(N - 1);
             t.rows.push_back({r.T, static_cast<long>(N), r.eta.at(N), r.eta.error[i], r.eta.ratio(N), r.eta.condition[i],
-                              r.kappa.at(N), r.kappa.error[i], r.kappa.ratio(N), r.kappa.condition[i],
-                              r.eucken_ratio(N, co.mass, co.boltzmann()), ktc::bgk_eucken_ratio(pot.dim()),
+                              r.kappa.at(N), r.kappa.error[i], r.kappa.ratio(N), r.kappa.condition[i], r.nD.at(N),
+                              r.nD.error[i], r.nD.ratio(N), r.nD.condition[i], r.eucken_ratio(N, co.mass, co.boltzmann()), ktc::bgk_eucken_ratio(pot.dim()),
                               ktc::fokker_planck_eucken_ratio(pot.dim()), std::string(ktc::to_string(r.status))});
           }
         }
       } else {
         t.columns = {"T", "eta", "eta_err", "kappa", "kappa_err", "eta_fit", "eta_over_fit", "nD", "nD_err",
-                     "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order"};
+                     "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order", "nD_order"};
         for (const auto& r : res) {
           const ktc::SonineValue e = ktc::sonine_value(r.eta, order), k = ktc::sonine_value(r.kappa, order);
+          const ktc::SonineValue d = ktc::sonine_value(r.nD, order);
           ktc::Status st = r.status;
-          if (!e.converged || !k.converged) st = ktc::worst(st, ktc::Status::max_iterations);
+          if (!e.converged || !k.converged || !d.converged) st = ktc::worst(st, ktc::Status::max_iterations);
           ok = ok && st == ktc::Status::ok;
           const double fit = co.units == "si" ? std::numeric_limits<double>::quiet_NaN() : paper_fit(pot, r.T, co.mass);
-          t.rows.push_back({r.T, e.value, e.error, k.value, k.error, fit, e.value / fit, r.first.diffusion,
-                            r.first.diffusion_error, std::string(ktc::to_string(st)), r.cross_sections,
-                            r.chi_evaluations, r.evaluations, static_cast<long>(e.order), static_cast<long>(k.order)});
+          t.rows.push_back({r.T, e.value, e.error, k.value, k.error, fit, e.value / fit, d.value, d.error,
+                            std::string(ktc::to_string(st)), r.cross_sections, r.chi_evaluations, r.evaluations,
+                            static_cast<long>(e.order), static_cast<long>(k.order), static_cast<long>(d.order)});
         }
       }
       return ktc::app::finish("ktc-viscosity", t, fmt, ok,
@@ -200,13 +201,13 @@ int main(int argc, char** argv) {
                               "the fit or some eta did not reach the tolerance");
     }
     t.columns = {"T", "eta", "eta_err", "kappa", "kappa_err", "eta_fit", "eta_over_fit", "nD", "nD_err",
-                 "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order"};
+                 "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order", "nD_order"};
     for (std::size_t i = 0; i < Ts.size(); ++i) {
       const auto& r = res[i];
       const double fit = co.units == "si" ? std::numeric_limits<double>::quiet_NaN() : paper_fit(pot, Ts[i], co.mass);
       t.rows.push_back({Ts[i], r.eta, r.eta_error, r.kappa, r.kappa_error, fit, r.eta / fit, r.diffusion,
                         r.diffusion_error, std::string(ktc::to_string(r.status)), r.cross_sections,
-                        r.chi_evaluations, r.evaluations, 1L, 1L});
+                        r.chi_evaluations, r.evaluations, 1L, 1L, 1L});
     }
     return ktc::app::finish("ktc-viscosity", t, fmt, all_ok);
   });

@@ -17,7 +17,7 @@ stage "Release tests"
 ctest --test-dir build -j"$jobs" --output-on-failure
 stage "sanitizer build"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DKTC_SANITIZE=ON -DKTC_BUILD_BENCH=OFF -DKTC_BUILD_TOOLS=OFF \
-      -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+      -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1"  # -g1: line tables for the sanitizers' stack traces, half the compile time of -g
 cmake --build build-asan -j"$jobs"
 stage "sanitizer tests"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan -j"$jobs" --output-on-failure

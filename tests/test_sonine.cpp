@@ -42,13 +42,13 @@ void gauss_hermite(int n, std::vector<double>& x, std::vector<double>& w) {
 
 using Vec = std::array<double, 3>;
 
-/// F_p(W) for viscosity (the D×D traceless tensor times L_p^{(D/2+1)}) or conductivity (the vector
-/// times L_p^{(D/2)}), flattened.
+/// F_p(W) for viscosity (the D×D traceless tensor times L_p^{(D/2+1)}) or conductivity and
+/// self-diffusion (the vector times L_p^{(D/2)}), flattened.
 std::vector<double> sonine_function(SonineKind kind, int dim, int p, const Vec& W) {
   double w2 = 0;
   for (int i = 0; i < dim; ++i) w2 += W[static_cast<std::size_t>(i)] * W[static_cast<std::size_t>(i)];
   std::vector<double> f;
-  if (kind == SonineKind::conductivity) {
+  if (kind != SonineKind::viscosity) {
     const double L = laguerre(p, 0.5 * dim, w2);
     for (int i = 0; i < dim; ++i) f.push_back(L * W[static_cast<std::size_t>(i)]);
   } else {
@@ -78,12 +78,13 @@ double brute_force_kernel(SonineKind kind, int dim, int p, int q, double gamma, 
           for (std::size_t i = 0; i < 3; ++i) v[i] = (u[i] + sign * off[i]) / std::sqrt(2.0);
           return v;
         };
-        auto delta = [&](int k) {
+        auto delta = [&](int k) {  // F₁' + F₂' − F₁ − F₂; the labelled particle's F₁' − F₁ for diffusion
+          const bool self = kind == SonineKind::diffusion;
           std::vector<double> d = sonine_function(kind, dim, k, vel(gp, 1));
           const auto f2 = sonine_function(kind, dim, k, vel(gp, -1));
           const auto f3 = sonine_function(kind, dim, k, vel(g, 1));
           const auto f4 = sonine_function(kind, dim, k, vel(g, -1));
-          for (std::size_t i = 0; i < d.size(); ++i) d[i] += f2[i] - f3[i] - f4[i];
+          for (std::size_t i = 0; i < d.size(); ++i) d[i] += self ? -f3[i] : f2[i] - f3[i] - f4[i];
           return d;
         };
         const auto dp = delta(p), dq = delta(q);
@@ -130,15 +131,39 @@ TEST_CASE("Sonine brackets, 3D: the second approximation equals Chapman & Cowlin
   CHECK(b.smax() == 4);
 }
 
+TEST_CASE("self-diffusion, 3D: the second approximation equals Chapman & Cowling's (Kihara's) formula", "[sonine][analytic]") {
+  // [D]_2/[D]_1 = 1/(1 − Δ), Δ = (6C* − 5)²/(55 − 12B* + 16A*) (Hirschfelder, Curtiss & Bird
+  // §8.2; Δ = d01²/(d00 d11) for the labelled particle's brackets), with A* = Ω*(2,2)/Ω*(1,1),
+  // B* = (5Ω*(1,2) − 4Ω*(1,3))/Ω*(1,1), C* = Ω*(1,2)/Ω*(1,1) and Ω* = Ω/Ω_hard-sphere. Checked
+  // for random Ω* (any potential's): the identity is exact.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  const SonineBrackets& d = sonine_brackets(3, SonineKind::diffusion, 2);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::array<std::array<double, 8>, 8> r{};
+    for (auto& row : r)
+      for (auto& v : row) v = u(rng);
+    auto omega = [&](int l, int s) {
+      return hard_sphere_omega(3, l, s, 1.0, 1.0) * r[static_cast<std::size_t>(l)][static_cast<std::size_t>(s)];
+    };
+    const double A = r[2][2] / r[1][1], B = (5 * r[1][2] - 4 * r[1][3]) / r[1][1], C = r[1][2] / r[1][1];
+    const double delta = std::pow(6 * C - 5, 2) / (55 - 12 * B + 16 * A);
+    const long double d00 = d.evaluate_with(0, 0, omega), d01 = d.evaluate_with(0, 1, omega),
+                      d11 = d.evaluate_with(1, 1, omega);
+    CHECK(static_cast<double>(d01 * d01 / (d00 * d11)) == Approx(delta).epsilon(1e-12));
+    CHECK(static_cast<double>(d00) == Approx(omega(1, 1)).epsilon(1e-14));  // normalised to Ω^(1,1)
+  }
+}
+
 TEST_CASE("Sonine brackets equal a brute-force Gauss-Hermite average of the collisional change, 2D and 3D",
           "[sonine][independent]") {
   // An independent evaluation of the defining integral for a cross section concentrated at one
   // (γ, χ): explicit velocity vectors, explicit Laguerre polynomials, a product rule over u.
   // The ratio to the library's coefficient sum must be one constant (the normalisation).
   for (int dim : {2, 3})
-    for (SonineKind kind : {SonineKind::viscosity, SonineKind::conductivity}) {
+    for (SonineKind kind : {SonineKind::viscosity, SonineKind::conductivity, SonineKind::diffusion}) {
       const SonineBrackets& br = sonine_brackets(dim, kind, 4);
-      const int shift = kind == SonineKind::viscosity ? 0 : 1;  // Laguerre index of bracket index 0
+      const int shift = kind == SonineKind::conductivity ? 1 : 0;  // Laguerre index of bracket index 0
       const double ref = brute_force_kernel(kind, dim, shift, shift, 1.0, 1.0) / library_kernel(br, 0, 0, 1.0, 1.0);
       for (double gamma : {0.4, 1.3, 2.2})
         for (double chi : {0.3, 1.7, 3.0})
@@ -161,7 +186,7 @@ TEST_CASE("Maxwell molecules: every off-diagonal bracket vanishes for any angula
   std::array<double, 32> A{};
   for (auto& v : A) v = u(rng);
   for (int dim : {2, 3})
-    for (SonineKind kind : {SonineKind::viscosity, SonineKind::conductivity}) {
+    for (SonineKind kind : {SonineKind::viscosity, SonineKind::conductivity, SonineKind::diffusion}) {
       const int N = 12;
       const SonineBrackets& br = sonine_brackets(dim, kind, N);
       auto omega = [&](int l, int s) { return std::tgamma(s + 0.5 * dim) * A[static_cast<std::size_t>(l)]; };
@@ -196,6 +221,15 @@ TEST_CASE("hard spheres, 3D: Sonine sequence to the classical converged factors"
   CHECK(r.kappa.converged_order > 0);
   // κ from its own (conductivity) bracket at first order, against the closed form (75k/64σ²)(kT/πm)^{1/2}.
   CHECK(r.kappa.at(1) == Approx(75.0 / (64 * 0.8 * 0.8) * std::sqrt(1.7 / pi)).epsilon(1e-13));
+  // Self-diffusion: nD₁ = (3/8σ²)(kT/πm)^{1/2}; the second approximation 1/(1 − 1/59) = 59/58
+  // (Chapman & Cowling's formula with A* = B* = C* = 1, tested above); the sequence increases and
+  // converges (to 1.018954, between the η and κ factors).
+  CHECK(r.nD.at(1) == Approx(3.0 / (8 * 0.8 * 0.8) * std::sqrt(1.7 / pi)).epsilon(1e-13));
+  CHECK(r.nD.ratio(2) == Approx(59.0 / 58).epsilon(1e-12));
+  for (int n = 2; n <= N; ++n) CHECK(r.nD.at(n) > r.nD.at(n - 1));
+  CHECK(r.nD.converged_order > 0);
+  CHECK(r.nD.ratio(N) > r.eta.ratio(N));
+  CHECK(r.nD.ratio(N) < r.kappa.ratio(N));
 }
 
 TEST_CASE("hard disks, 2D: converged factors against Gass (1971)", "[sonine][literature]") {
@@ -214,6 +248,10 @@ TEST_CASE("hard disks, 2D: converged factors against Gass (1971)", "[sonine][lit
   // κ from its own bracket at first order, against Gass's (2k/σ)(kT/πm)^{1/2} (σ = T = m = 1).
   CHECK(r.kappa.at(1) == Approx(2 * std::sqrt(1 / pi)).epsilon(1e-13));
   for (int n = 2; n <= N; ++n) CHECK(r.eta.at(n) > r.eta.at(n - 1));
+  // Self-diffusion: nD₁ = (1/2σ)(kT/πm)^{1/2} (the 2D closed form), increasing to its converged value.
+  CHECK(r.nD.at(1) == Approx(0.5 * std::sqrt(1 / pi)).epsilon(1e-13));
+  for (int n = 2; n <= N; ++n) CHECK(r.nD.at(n) > r.nD.at(n - 1));
+  CHECK(r.nD.converged_order > 0);
 }
 
 TEST_CASE("Maxwell molecules through the whole chain: every order equals the first", "[sonine][chain]") {
@@ -227,6 +265,7 @@ TEST_CASE("Maxwell molecules through the whole chain: every order equals the fir
     for (int n = 2; n <= 8; ++n) {
       CHECK(std::abs(r.eta.ratio(n) - 1) < 1e-10);
       CHECK(std::abs(r.kappa.ratio(n) - 1) < 1e-10);
+      CHECK(std::abs(r.nD.ratio(n) - 1) < 1e-10);
     }
     CHECK(r.eta.converged_order == 2);
   }

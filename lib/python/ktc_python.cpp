@@ -106,7 +106,8 @@ py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, double rto
 
 Columns transport_columns(std::size_t n) {
   Columns c;
-  for (const auto& k : {"T", "eta", "eta_err", "kappa", "kappa_err", "nD", "nD_err", "status", "eta_order", "kappa_order", "evaluations"})
+  for (const auto& k : {"T", "eta", "eta_err", "kappa", "kappa_err", "nD", "nD_err", "status", "eta_order", "kappa_order", "nD_order",
+                        "evaluations"})
     c[k].assign(n, 0.0);
   return c;
 }
@@ -123,7 +124,7 @@ Columns first_order(const ktc::Potential& p, const std::vector<double>& t, const
   for (std::size_t i = 0; i < r.size(); ++i) {
     c["T"][i] = r[i].T, c["eta"][i] = r[i].eta, c["eta_err"][i] = r[i].eta_error, c["kappa"][i] = r[i].kappa;
     c["kappa_err"][i] = r[i].kappa_error, c["nD"][i] = r[i].diffusion, c["nD_err"][i] = r[i].diffusion_error;
-    c["status"][i] = status_code(r[i].status), c["eta_order"][i] = c["kappa_order"][i] = 1;
+    c["status"][i] = status_code(r[i].status), c["eta_order"][i] = c["kappa_order"][i] = c["nD_order"][i] = 1;
     c["evaluations"][i] = static_cast<double>(r[i].evaluations);
   }
   return c;
@@ -143,15 +144,17 @@ Columns sonine(const ktc::Potential& p, const std::vector<double>& t, int order,
   for (std::size_t i = 0; i < r.size(); ++i) {
     const ktc::SonineValue e = ktc::sonine_value(r[i].eta, order), k = ktc::sonine_value(r[i].kappa, order);
     ktc::Status st = r[i].status;
-    if (!e.converged || !k.converged) st = ktc::worst(st, ktc::Status::max_iterations);
+    const ktc::SonineValue d = ktc::sonine_value(r[i].nD, order);
+    if (!e.converged || !k.converged || !d.converged) st = ktc::worst(st, ktc::Status::max_iterations);
     c["T"][i] = r[i].T, c["eta"][i] = e.value, c["eta_err"][i] = e.error, c["kappa"][i] = k.value, c["kappa_err"][i] = k.error;
-    c["nD"][i] = r[i].first.diffusion, c["nD_err"][i] = r[i].first.diffusion_error, c["status"][i] = status_code(st);
-    c["eta_order"][i] = e.order, c["kappa_order"][i] = k.order, c["evaluations"][i] = static_cast<double>(r[i].evaluations);
+    c["nD"][i] = d.value, c["nD_err"][i] = d.error, c["status"][i] = status_code(st);
+    c["eta_order"][i] = e.order, c["kappa_order"][i] = k.order, c["nD_order"][i] = d.order;
+    c["evaluations"][i] = static_cast<double>(r[i].evaluations);
   }
   return c;
 }
 
-/// η, κ at `order` (0: converged) and n·D (first order) at every T; many temperatures share one
+/// η, κ and n·D at `order` (0: converged) at every T; many temperatures share one
 /// cross-section table, one T takes the direct path (as ktc-viscosity).
 py::dict transport(const ktc::Potential& p, const Array& T, int order, double rtol, double tol, double mass, double boltzmann,
                    long max_evaluations, int threads) {

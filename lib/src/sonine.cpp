@@ -88,7 +88,7 @@ class Generator {
  public:
   Generator(int dim, SonineKind kind, int order) : dim_(dim), kind_(kind), order_(order) {
     alpha_ = 0.5L * dim + (kind == SonineKind::viscosity ? 1 : 0);
-    first_ = kind == SonineKind::viscosity ? 0 : 1;
+    first_ = kind == SonineKind::conductivity ? 1 : 0;
     pmax_ = first_ + order - 1;
     nE_ = 2 * pmax_ + 2;
     abE_ = pmax_ + 2;
@@ -151,11 +151,11 @@ class Generator {
     return out;
   }
 
-  /// R(n, a, b) = ⟨h^n (γX)^a (γY)^b T⟩, T = C (conductivity) or C² − AB/D (viscosity), with
+  /// R(n, a, b) = ⟨h^n (γX)^a (γY)^b T⟩, T = C (conductivity, diffusion) or C² − AB/D (viscosity), with
   /// A = h + γX, B = h + γY, C = h + d + (γX + γY)/2, d = −x(1 − t)/2.
   Poly make_R(int n, int a, int b) const {
     Poly r;
-    if (kind_ == SonineKind::conductivity) {
+    if (kind_ != SonineKind::viscosity) {
       r.add(E(n + 1, a, b), 1);
       r.add_times_d(E(n, a, b), 1);
       r.add(E(n, a + 1, b), 0.5L);
@@ -194,6 +194,11 @@ SonineBrackets::SonineBrackets(int dim, SonineKind kind, int order) : dim_(dim),
     throw InvalidArgument(fn, "order", format_value(order), "must be in [1, " + std::to_string(max_order) + "]");
   const Generator g(dim, kind, order);
   terms_.resize(static_cast<std::size_t>(order * order));
+  // The full bracket keeps the even k ≥ 2 of 8 P_{s,k}; the labelled particle's every k ≥ 1 of
+  // 2 P_{s,k} (see the file comment). The first approximation's term is (2, 2), resp. (1, 1).
+  const bool self = kind == SonineKind::diffusion;
+  const int l0 = self ? 1 : 2, dl = self ? 1 : 2;
+  const Real factor = self ? 2 : 8;
   // Rounding residues of exact zeros are dropped against the largest term at Ω ~ Γ(s + (D+1)/2).
   auto weight = [dim](int s) { return std::tgamma(static_cast<Real>(s) + 0.5L * (dim + 1)); };
   Real norm = 0;
@@ -202,18 +207,18 @@ SonineBrackets::SonineBrackets(int dim, SonineKind kind, int order) : dim_(dim),
       const Poly P = g.P(g.first() + p, g.first() + q);
       Real biggest = 0;
       for (int s = 0; s < P.nx; ++s)
-        for (int l = 2; l < P.nt; l += 2) biggest = std::max(biggest, std::fabs(P.at(s, l)) * weight(s));
+        for (int l = l0; l < P.nt; l += dl) biggest = std::max(biggest, std::fabs(P.at(s, l)) * weight(s));
       std::vector<BracketTerm> t;
       for (int s = 0; s < P.nx; ++s)
-        for (int l = 2; l < P.nt; l += 2) {
-          const Real c = 8 * P.at(s, l);
+        for (int l = l0; l < P.nt; l += dl) {
+          const Real c = factor * P.at(s, l);
           if (std::fabs(P.at(s, l)) * weight(s) <= 1e-15L * biggest) continue;
           t.push_back({l, s, c});
         }
       if (p == 0 && q == 0) {
-        // b_00 (a_11) is a multiple of Ω^(2,2): normalise it to exactly Ω^(2,2).
+        // b_00 (a_11) is a multiple of Ω^(2,2), d_00 of Ω^(1,1): normalise it to exactly that Ω.
         for (const BracketTerm& u : t)
-          if (u.l == 2 && u.s == 2) norm = u.coefficient;
+          if (u.l == l0 && u.s == l0) norm = u.coefficient;
       }
       terms_[static_cast<std::size_t>(p * order + q)] = t;
     }

@@ -20,7 +20,8 @@ void check_order(const char* fn, int order, int highest) {
     throw InvalidArgument(fn, "order", format_value(order), "must be in [1, " + std::to_string(highest) + "]");
 }
 
-/// The Sonine sequence of one coefficient: `first` is its first-order value times Ω^(2,2).
+/// The Sonine sequence of one coefficient: `scale` is its first-order value times the Ω its
+/// bracket 00 is normalised to (Ω^(2,2) for η and κ, Ω^(1,1) for nD).
 SonineSequence solve_sequence(const SonineBrackets& br, const CollisionIntegrals& om, int order, double scale,
                               double tol, Status& status) {
   MatrixL B(order, order), dB(order, order);
@@ -85,14 +86,16 @@ std::vector<OmegaIndex> sonine_omega_indices(int dim, int order) {
 
 int sonine_lmax(int dim, int order) {
   check_order("sonine_lmax", order, SonineBrackets::max_order);
-  return std::max(sonine_brackets(dim, SonineKind::viscosity, order).lmax(),
-                  sonine_brackets(dim, SonineKind::conductivity, order).lmax());
+  return std::max({sonine_brackets(dim, SonineKind::viscosity, order).lmax(),
+                   sonine_brackets(dim, SonineKind::conductivity, order).lmax(),
+                   sonine_brackets(dim, SonineKind::diffusion, order).lmax()});
 }
 
 int sonine_smax(int dim, int order) {
   check_order("sonine_smax", order, SonineBrackets::max_order);
-  return std::max(sonine_brackets(dim, SonineKind::viscosity, order).smax(),
-                  sonine_brackets(dim, SonineKind::conductivity, order).smax());
+  return std::max({sonine_brackets(dim, SonineKind::viscosity, order).smax(),
+                   sonine_brackets(dim, SonineKind::conductivity, order).smax(),
+                   sonine_brackets(dim, SonineKind::diffusion, order).smax()});
 }
 
 SonineTransport sonine_transport(const CollisionIntegrals& om, int order, double tol, const CollisionOptions& opt) {
@@ -116,6 +119,8 @@ SonineTransport sonine_transport(const CollisionIntegrals& om, int order, double
                            out.status);
   out.kappa = solve_sequence(sonine_brackets(om.dim, SonineKind::conductivity, order), om, order,
                              first.kappa * o22, tol, out.status);
+  out.nD = solve_sequence(sonine_brackets(om.dim, SonineKind::diffusion, order), om, order, first.diffusion * om.omega(1, 1),
+                          tol, out.status);
   out.cross_sections = om.cross_sections;
   out.chi_evaluations = om.chi_evaluations;
   out.evaluations = om.evaluations;

@@ -35,6 +35,9 @@ def test_table4_eta_kappa_equal_the_app_to_the_last_digit():
     rows = app("ktc-viscosity", "--T", "0.5,1", "--order", "converged", "--threads", 2)
     assert c.eta.tolist() == [float(x["eta"]) for x in rows]
     assert c.eta_order.tolist() == [int(x["eta_order"]) for x in rows]
+    assert c.nD.tolist() == [float(x["nD"]) for x in rows] and c.nD_err.tolist() == [float(x["nD_err"]) for x in rows]
+    assert c.nD_order.tolist() == [int(x["nD_order"]) for x in rows]
+    assert c.nD[1] > r.nD[3] and c.nD_order[1] >= 2  # at T = 1: converged above the first order (a variational bound)
 
 
 def test_lennard_jones_omega22_star_against_the_app():

@@ -1,13 +1,16 @@
 #pragma once
 /// \file sonine_transport.hpp
-/// Chapman–Enskog viscosity and heat conductivity at Sonine order N = 1 … order, in D = 2 and 3.
+/// Chapman–Enskog viscosity, heat conductivity and self-diffusion at Sonine order N = 1 … order,
+/// in D = 2 and 3.
 ///
-/// With the bracket matrices b (viscosity, Sonine index α = D/2 + 1) and a (conductivity, α = D/2)
-/// of ktc/sonine.hpp, normalised so that b_00 = a_00 = Ω^(2,2), the order-N values are
+/// With the bracket matrices b (viscosity, Sonine index α = D/2 + 1), a (conductivity, α = D/2)
+/// and d (self-diffusion, α = D/2, the labelled particle's bracket) of ktc/sonine.hpp, normalised
+/// so that b_00 = a_00 = Ω^(2,2) and d_00 = Ω^(1,1), the order-N values are
 ///
 ///     η_N = η_1 Ω^(2,2) [b_N^{−1}]_00,     κ_N = κ_1 Ω^(2,2) [a_N^{−1}]_00,
+///     (nD)_N = (nD)_1 Ω^(1,1) [d_N^{−1}]_00,
 ///
-/// b_N, a_N the leading N×N blocks and η_1, κ_1 the first approximation of ktc/chapman_enskog.hpp
+/// b_N, a_N, d_N the leading N×N blocks and η_1, κ_1, (nD)_1 the first approximation of ktc/chapman_enskog.hpp
 /// (3D: Chapman & Cowling ch. 7 and 9; 2D: the same variational solution with the 2D Sonine index).
 /// The matrices are factored in long double (Cholesky; a bracket matrix that is not positive
 /// definite is reported as status degenerate, never inverted). Per order the result carries
@@ -15,6 +18,9 @@
 ///     plus the rounding of the cancelling sums (ε_ld Σ|c Ω|);
 ///   - the condition number of the diagonally scaled matrix (how far the Sonine basis is from
 ///     degenerate);
+/// (nD's brackets use the odd-l Ω^(l,s), which the γ-pass computes with every other l but does not
+/// refine for: η and κ cost what they did, and nD_N carries the propagated, larger error of those
+/// Ω — about 1e-5 relative for Lucy at order 11, against 1e-8 changes when they are controlled too);
 /// and the sequence is tested for convergence: the converged order is the smallest N ≥ 2 from which
 /// every step up to the highest order computed satisfies |x_M − x_{M−1}| ≤ tol·|x_M| (one small
 /// step is not enough: soft potentials show near-stalls, e.g. Lucy at T = 10 between N = 3 and 4).
@@ -43,7 +49,7 @@ struct SonineSequence {
 struct SonineTransport {
   double T = 0;
   int dim = 0;
-  SonineSequence eta, kappa;
+  SonineSequence eta, kappa, nD;
   Transport first;  ///< the first approximation from the same Ω (η, κ, and n·D from Ω^(1,1))
   long cross_sections = 0, chi_evaluations = 0, evaluations = 0;
   Status status = Status::ok;
@@ -68,7 +74,7 @@ SonineValue sonine_value(const SonineSequence& s, int order = 0);
 int sonine_lmax(int dim, int order);
 int sonine_smax(int dim, int order);
 
-/// η_N, κ_N for N = 1 … order from collision integrals that hold l ≤ sonine_lmax, s ≤ sonine_smax
+/// η_N, κ_N, (nD)_N for N = 1 … order from collision integrals that hold l ≤ sonine_lmax, s ≤ sonine_smax
 /// (for instance hard_sphere_collision_integrals, any order ≤ SonineBrackets::max_order).
 /// `tol` is the convergence test's tolerance. Throws InvalidArgument for a bad order or omega
 /// without the needed (l, s).

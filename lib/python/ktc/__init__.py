@@ -143,9 +143,10 @@ def omega(pot, T, l=2, s=2, rtol=1e-10, m=1.0, k_B=1.0, max_evaluations=2_000_00
 
 
 def transport(pot, T, order=1, rtol=1e-10, tol=1e-6, m=1.0, k_B=1.0, max_evaluations=2_000_000_000, threads=None):
-    """Chapman–Enskog η(T), κ(T) at Sonine ``order`` (1 … 11, or ``"converged"``) and the
-    first-order n·D(T): ``.T, .eta, .eta_err, .kappa, .kappa_err, .nD, .nD_err, .status, .ok,
-    .eta_order, .kappa_order, .evaluations``. Many temperatures share one cross-section table."""
+    """Chapman–Enskog η(T), κ(T) and n·D(T) (number density × self-diffusion) at Sonine ``order``
+    (1 … 11, or ``"converged"``: per coefficient): ``.T, .eta, .eta_err, .kappa, .kappa_err, .nD,
+    .nD_err, .status, .ok, .eta_order, .kappa_order, .nD_order, .evaluations``. Many temperatures
+    share one cross-section table."""
     order = 0 if order in ("converged", 0) else int(order)
     shape, (t,) = _broadcast(T)
     return Result(_ktc.transport(_pot(pot), t, order, rtol, tol, m, k_B, int(max_evaluations), threads or _DEFAULT_THREADS),
