@@ -321,18 +321,19 @@ int enskog_main(const StateOptions& o, const EnskogCli& c, const CLI::App& sub) 
     ktc::CollisionOptions copt;
     copt.rel_tol = o.co.rtol, copt.mass = o.co.mass, copt.boltzmann = o.co.boltzmann();
     const ktc::SonineTransport st = ktc::sonine_transport(pot, sp.T, ktc::max_sonine_order, 1e-6, copt);
-    const ktc::SonineValue e0 = ktc::sonine_value(st.eta), k0 = ktc::sonine_value(st.kappa);
-    const double D0 = st.first.diffusion / sp.rho;
+    const ktc::SonineValue e0 = ktc::sonine_value(st.eta), k0 = ktc::sonine_value(st.kappa), d0 = ktc::sonine_value(st.nD);
+    const double D0 = d0.value / sp.rho;
     const auto [ratio, ratio_err] = thermal_pressure_ratio(pot, md_state(o, sp), c.dT);
     const ktc::EquivalentHardBody h = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio);
     // The thermal-pressure error carried through the hard body (half the spread at ±1σ).
     const ktc::EquivalentHardBody hi = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio + ratio_err),
                                   lo = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio - ratio_err);
     auto err = [](double a, double b, double x0, double dx0, double ratio0) { return 0.5 * std::abs(a - b) * x0 + dx0 * ratio0; };
-    ok[k] = h.status == ktc::Status::ok && e0.converged && k0.converged;
+    ok[k] = h.status == ktc::Status::ok && e0.converged && k0.converged && d0.converged;
     rows[k] = {sp.rho, sp.T, o.particles, e0.value * h.ratios.eta, err(hi.ratios.eta, lo.ratios.eta, e0.value, e0.error, h.ratios.eta),
                k0.value * h.ratios.kappa, err(hi.ratios.kappa, lo.ratios.kappa, k0.value, k0.error, h.ratios.kappa),
-               D0 * h.ratios.D, 0.5 * std::abs(hi.ratios.D - lo.ratios.D) * D0, e0.value, k0.value, D0, h.sigma, h.packing, h.chi,
+               D0 * h.ratios.D, err(hi.ratios.D, lo.ratios.D, D0, d0.error / sp.rho, h.ratios.D), e0.value, k0.value, D0,
+               h.sigma, h.packing, h.chi,
                ratio, ratio_err, std::string(ktc::to_string(h.status == ktc::Status::ok ? st.status : h.status))};
     progress.row_done();
   });

@@ -368,12 +368,13 @@ def dense_fluid(args, plt):
     md.append("\n### The dilute link: η(ρ), κ(ρ), ρD(ρ) at kT = 1\n")
     md.append(f"As ρ → 0 the MD values must reach the converged Chapman–Enskog η = {fmt(e0, 5)}, κ = {fmt(k0, 5)} "
               f"(`ktc-viscosity --order converged`) — two independent parts of ktc checking each other. "
-              f"ρD is compared with the first Chapman–Enskog approximation nD₁ (the only order ktc computes for D).\n")
-    nd1 = float(dilute[1]["nD"])
-    md.append(md_table(["ρ", "η (MD)", "η/η₀", "κ (MD)", "κ/κ₀", "ρD (VACF)", "ρD/nD₁", "η Enskog", "κ Enskog", "t_cut η, κ"],
+              f"ρD is compared with the converged Chapman–Enskog nD₀ = {fmt(float(dilute[1]['nD']), 5)} "
+              f"(Sonine order {dilute[1]['nD_order']}).\n")
+    nd0 = float(dilute[1]["nD"])
+    md.append(md_table(["ρ", "η (MD)", "η/η₀", "κ (MD)", "κ/κ₀", "ρD (VACF)", "ρD/nD₀", "η Enskog", "κ Enskog", "t_cut η, κ"],
                        [[fmt(r["rho"], 3), pm(r, "eta"), fmt(float(r["eta"]) / e0, 3), pm(r, "kappa"),
                          fmt(float(r["kappa"]) / k0, 3), fmt(float(r["rho"]) * float(r["D"]), 4),
-                         fmt(float(r["rho"]) * float(r["D"]) / nd1, 3), fmt(e["eta"], 4), fmt(e["kappa"], 4),
+                         fmt(float(r["rho"]) * float(r["D"]) / nd0, 3), fmt(e["eta"], 4), fmt(e["kappa"], 4),
                          f"{fmt(r['t_cut_eta'], 3)}, {fmt(r['t_cut_kappa'], 3)}"] for r, e in zip(line, ens1)]))
     z = [r for r in shear if r["kind"] == "zero-rate-fit"]
     md.append("\nSLLOD at ρ = 4, kT = 1 (N = 256): " + ", ".join(f"γ̇ = {fmt(r['rate'], 2)}: η = {pm(r, 'eta')}"
