@@ -9,9 +9,7 @@
 
 namespace ktc {
 
-namespace {
-
-void validate_heat(const HeatFlowOptions& o) {
+void validate_heat_flow(const HeatFlowOptions& o) {
   const char* fn = "heat_flow";
   validate(fn, o.state);
   if (o.slabs < 12 || o.slabs % 2) throw InvalidArgument(fn, "opt.slabs", format_value(o.slabs), "must be even and ≥ 12");
@@ -23,12 +21,54 @@ void validate_heat(const HeatFlowOptions& o) {
                           "must give every block (four fifths of the steps / blocks) at least one exchange");
 }
 
-/// One block's sums: the energy moved and, per layer, Σ m v² and the particle count.
-struct Block {
-  double moved = 0;
-  std::vector<double> mv2, count;
-  explicit Block(int slabs) : mv2(static_cast<std::size_t>(slabs), 0.0), count(mv2) {}
-};
+namespace {
+
+/// |dT/dx| of one block: the least-squares slope of T against the distance from the cold layer,
+/// over the layers at least two away from both exchange layers, both halves together.
+double block_gradient(const HeatBlock& b, double L, double dk) {
+  const std::size_t S = b.mv2.size();
+  const double w = L / static_cast<double>(S), xc = 0.5 * w;
+  double n = 0, su = 0, sT = 0, suu = 0, suT = 0;
+  for (std::size_t l = 2; l + 2 <= S; ++l) {
+    if (l + 2 > S / 2 && l < S / 2 + 2) continue;
+    const double x = (static_cast<double>(l) + 0.5) * w, u = l < S / 2 ? x - xc : L + xc - x;
+    const double T = b.mv2[l] / (dk * std::max(b.count[l], 1.0));
+    n += 1, su += u, sT += T, suu += u * u, suT += u * T;
+  }
+  return (n * suT - su * sT) / (n * suu - su * su);
+}
+
+}  // namespace
+
+void summarise_heat_blocks(const std::vector<HeatBlock>& blocks, const HeatFlowOptions& opt, int dim, double L,
+                           double area, double t_block, HeatFlowResult& r) {
+  const std::size_t S = static_cast<std::size_t>(opt.slabs);
+  const double dk = dim * opt.state.boltzmann;
+  std::vector<double> J, g;
+  HeatBlock all(opt.slabs);
+  for (const HeatBlock& b : blocks) {
+    J.push_back(b.moved / (2 * area * t_block));
+    g.push_back(block_gradient(b, L, dk));
+    for (std::size_t l = 0; l < S; ++l) all.mv2[l] += b.mv2[l], all.count[l] += b.count[l];
+  }
+  const detail::BlockStats js = detail::block_stats(J, opt.blocks), gs = detail::block_stats(g, opt.blocks);
+  r.density = opt.state.density, r.particles = opt.state.particles;
+  r.flux = js.mean, r.flux_err = js.stderr_, r.gradient = gs.mean, r.gradient_err = gs.stderr_;
+  r.kappa = js.mean / gs.mean;
+  r.kappa_err = std::abs(r.kappa) * std::hypot(js.stderr_ / js.mean, gs.stderr_ / gs.mean);
+  double mv2 = 0, cnt = 0;
+  r.slab_x.clear(), r.slab_T.clear();
+  for (std::size_t l = 0; l < S; ++l) {
+    r.slab_x.push_back((static_cast<double>(l) + 0.5) * L / static_cast<double>(S));
+    r.slab_T.push_back(all.mv2[l] / (dk * std::max(all.count[l], 1.0)));
+    mv2 += all.mv2[l], cnt += all.count[l];
+  }
+  r.temperature = mv2 / (dk * cnt);
+  r.T_cold = r.slab_T.front(), r.T_hot = r.slab_T[S / 2];
+  if (!std::isfinite(r.kappa) || !(gs.mean > 0)) r.status = Status::degenerate;
+}
+
+namespace {
 
 class HeatFlowRun {
  public:
@@ -44,13 +84,13 @@ class HeatFlowRun {
     const double E0 = sim_.sums().potential + sim_.kinetic();
     const long transient = st.steps / 5, nfine = detail::fine_blocks((st.steps - transient) / opt_.swap_every, opt_.blocks);
     const long per = (st.steps - transient) / nfine;
-    std::vector<Block> blocks(static_cast<std::size_t>(nfine), Block(opt_.slabs));
+    std::vector<HeatBlock> blocks(static_cast<std::size_t>(nfine), HeatBlock(opt_.slabs));
     HeatFlowResult r;
     const long total = transient + per * nfine;
     for (long k = 0; k < total; ++k) {
       sim_.step();
       const bool measuring = k >= transient;
-      Block* b = measuring ? &blocks[static_cast<std::size_t>((k - transient) / per)] : nullptr;
+      HeatBlock* b = measuring ? &blocks[static_cast<std::size_t>((k - transient) / per)] : nullptr;
       if ((k + 1) % opt_.swap_every == 0) {
         const double dE = exchange();
         ++r.swaps;
@@ -60,7 +100,8 @@ class HeatFlowRun {
       r.energy_drift = std::max(r.energy_drift, std::abs(sim_.sums().potential + sim_.kinetic() - E0) / std::abs(E0));
     }
     r.steps = st.equilibration + total;
-    finish(blocks, static_cast<double>(per) * st.dt, r);
+    const double L = sim_.sides()[0];
+    summarise_heat_blocks(blocks, opt_, dim_, L, sim_.volume() / L, static_cast<double>(per) * st.dt, r);
     return r;
   }
 
@@ -88,52 +129,13 @@ class HeatFlowRun {
     return 0.5 * opt_.state.mass * (vf - vs);
   }
 
-  void profile(Block& b) const {
+  void profile(HeatBlock& b) const {
     const Particles& s = sim_.particles();
     for (std::size_t k = 0; k < s.size(); ++k) {
       const std::size_t l = slab_of(s.x[3 * k]);
       b.mv2[l] += opt_.state.mass * speed2(&s.v[3 * k]);
       b.count[l] += 1;
     }
-  }
-
-  /// |dT/dx| of one block: the least-squares slope of T against the distance from the cold layer,
-  /// over the layers at least two away from both exchange layers, both halves together.
-  double gradient(const Block& b) const {
-    const double L = sim_.sides()[0], w = L / static_cast<double>(S_), xc = 0.5 * w;
-    double n = 0, su = 0, sT = 0, suu = 0, suT = 0;
-    for (std::size_t l = 2; l + 2 <= S_; ++l) {
-      if (l + 2 > S_ / 2 && l < S_ / 2 + 2) continue;
-      const double x = (static_cast<double>(l) + 0.5) * w, u = l < S_ / 2 ? x - xc : L + xc - x;
-      const double T = b.mv2[l] / (dim_ * opt_.state.boltzmann * std::max(b.count[l], 1.0));
-      n += 1, su += u, sT += T, suu += u * u, suT += u * T;
-    }
-    return (n * suT - su * sT) / (n * suu - su * su);
-  }
-
-  void finish(const std::vector<Block>& blocks, double t_block, HeatFlowResult& r) const {
-    const double L = sim_.sides()[0], A = sim_.volume() / L;
-    std::vector<double> J, g;
-    Block all(opt_.slabs);
-    for (const Block& b : blocks) {
-      J.push_back(b.moved / (2 * A * t_block));
-      g.push_back(gradient(b));
-      for (std::size_t l = 0; l < S_; ++l) all.mv2[l] += b.mv2[l], all.count[l] += b.count[l];
-    }
-    const detail::BlockStats js = detail::block_stats(J, opt_.blocks), gs = detail::block_stats(g, opt_.blocks);
-    r.density = opt_.state.density, r.particles = opt_.state.particles;
-    r.flux = js.mean, r.flux_err = js.stderr_, r.gradient = gs.mean, r.gradient_err = gs.stderr_;
-    r.kappa = js.mean / gs.mean;
-    r.kappa_err = std::abs(r.kappa) * std::hypot(js.stderr_ / js.mean, gs.stderr_ / gs.mean);
-    double mv2 = 0, cnt = 0;
-    for (std::size_t l = 0; l < S_; ++l) {
-      r.slab_x.push_back((static_cast<double>(l) + 0.5) * L / static_cast<double>(S_));
-      r.slab_T.push_back(all.mv2[l] / (dim_ * opt_.state.boltzmann * std::max(all.count[l], 1.0)));
-      mv2 += all.mv2[l], cnt += all.count[l];
-    }
-    r.temperature = mv2 / (dim_ * opt_.state.boltzmann * cnt);
-    r.T_cold = r.slab_T.front(), r.T_hot = r.slab_T[S_ / 2];
-    if (!std::isfinite(r.kappa) || !(gs.mean > 0)) r.status = Status::degenerate;
   }
 
   const HeatFlowOptions& opt_;
@@ -145,7 +147,7 @@ class HeatFlowRun {
 }  // namespace
 
 HeatFlowResult heat_flow(const Potential& p, const HeatFlowOptions& opt) {
-  validate_heat(opt);
+  validate_heat_flow(opt);
   return HeatFlowRun(p, opt).run();
 }
 

@@ -49,4 +49,21 @@ struct HeatFlowResult {
 /// steps for them.
 HeatFlowResult heat_flow(const Potential& p, const HeatFlowOptions& opt);
 
+/// The checks of heat_flow (shared with the LAMMPS engine).
+void validate_heat_flow(const HeatFlowOptions& opt);
+
+/// One block's sums: the energy moved from the cold to the hot layer and, per layer, Σ m v² and
+/// the particle count (summed over the block's samples).
+struct HeatBlock {
+  double moved = 0;
+  std::vector<double> mv2, count;
+  explicit HeatBlock(int slabs) : mv2(static_cast<std::size_t>(slabs), 0.0), count(mv2) {}
+};
+
+/// Flux, gradient, κ and the profile from the blocks (box length L across the layers, cross-section
+/// `area`, block duration t_block): the one place both engines (native and LAMMPS) turn blocks
+/// into a result.
+void summarise_heat_blocks(const std::vector<HeatBlock>& blocks, const HeatFlowOptions& opt, int dim, double L,
+                           double area, double t_block, HeatFlowResult& r);
+
 }  // namespace ktc
