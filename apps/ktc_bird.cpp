@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
              "\nColumns: equilibrium T,eta,eta_stderr,collisions,kappa,kappa_stderr,exact_chi,status;\n"
              "shear T,rate,eta,eta_stderr,collisions,pxy_over_p,normal_stress,relaxation_collisions,"
              "block_relaxation_times,exact_chi,status.\n"
-             "Exit status: 0 ok, 2 bad input, 3 a row is unreliable (see status).");
+             "Exit status: 0 ok, 2 bad input, 3 a row is unreliable (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-bird", cli, argc, argv, [&]() {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(format);

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   cli.footer(ktc::potential_help() +
              "\nColumns: rho,N,ensemble,E_pot,E_pot_stderr,E_kin,PV_pot,PV_pot_stderr,PV_kin,T,E_total,E_kin_stderr,"
              "energy_drift,steps,status[,paper_E_pot,paper_E_kin,paper_PV_pot][,PV_pot_2,PV_pot_3,PV_pot_3_err].\n"
-             "Exit status: 0 ok, 2 bad input, 3 a run failed (see status).");
+             "Exit status: 0 ok, 2 bad input, 3 a run failed (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-eos", cli, argc, argv, [&]() {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(format);

@@ -6,7 +6,7 @@
 //   enskog      Enskog theory with the equivalent hard body from the thermal pressure (MD) and the
 //               converged dilute Chapman–Enskog values.
 // Every row is one state point (every --rho at every --T); columns begin rho,T,N,eta,eta_err.
-// green-kubo and shear also run in LAMMPS (--engine lammps; ktc/lammps.hpp), same columns.
+// green-kubo, shear and heat also run in LAMMPS (--engine lammps; ktc/lammps.hpp), same columns.
 #include "app_support.hpp"
 
 #include <ktc/enskog.hpp>
@@ -43,7 +43,7 @@ struct StateOptions {
   int ranks = 1;
 };
 
-/// --engine lammps|native and the LAMMPS options (green-kubo, shear).
+/// --engine lammps|native and the LAMMPS options (green-kubo, shear, heat).
 void add_engine_options(CLI::App& sub, StateOptions& o) {
   sub.add_option("--engine", o.engine, "native (default) | lammps: run the same state and method in LAMMPS (lmp)");
   sub.add_option("--ranks", o.ranks, "MPI ranks for --engine lammps (mpirun -np; default 1)");
@@ -256,6 +256,8 @@ int heat_main(StateOptions o, const HeatCli& c, const CLI::App& sub) {
   const auto fmt = ktc::app::parse_format(o.format);
   if (sub.count("--elongation") == 0) o.elongation = 4;
   const std::vector<StatePoint> points = state_points(o);
+  ktc::LammpsOptions lo;
+  const bool lammps = use_lammps(o, lo);
   ktc::app::Table t;
   t.meta = meta(pot, o, "heat (Muller-Plathe)");
   t.meta.push_back({"elongation", ktc::format_value(o.elongation)});
@@ -271,7 +273,9 @@ int heat_main(StateOptions o, const HeatCli& c, const CLI::App& sub) {
     h.state = md_state(o, points[k]);
     h.state.progress = counter.hook();
     h.slabs = c.slabs, h.swap_every = c.swap_every, h.blocks = c.blocks;
-    const ktc::HeatFlowResult r = ktc::heat_flow(pot, h);
+    ktc::LammpsOptions lk = lo;
+    if (!lk.workdir.empty()) lk.workdir += "/point" + std::to_string(k);
+    const ktc::HeatFlowResult r = lammps ? ktc::lammps_heat_flow(pot, h, lk) : ktc::heat_flow(pot, h);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     ok[k] = r.status == ktc::Status::ok;
     rows[k] = {points[k].rho, points[k].T, r.particles, nan, nan, r.kappa, r.kappa_err, r.flux, r.flux_err, r.gradient,
@@ -377,11 +381,12 @@ int main(int argc, char** argv) {
   he->add_option("--slabs", hc.slabs, "layers across x (even, >= 12; default 32)");
   he->add_option("--swap-every", hc.swap_every, "steps between velocity exchanges (default 20)");
   he->add_option("--blocks", hc.blocks, "coarsest blocking level of the errors (default 8)");
+  add_engine_options(*he, hs);
   CLI::App* en = cli.add_subcommand("enskog", "Enskog theory with the hard body of the same thermal pressure (MD)");
   add_state_options(*en, es);
   en->add_option("--dT", ec.dT, "relative temperature step of the thermal pressure (default 0.25)");
   es.co.rtol = 1e-8;
-  cli.footer(ktc::potential_help() + "\nExit status: 0 ok, 2 bad input, 3 a run failed (see status).");
+  cli.footer(ktc::potential_help() + "\nExit status: 0 ok, 2 bad input, 3 a run failed (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-md-transport", cli, argc, argv, [&]() {
     if (gk->parsed()) return green_kubo_main(gs, g, *gk);
     if (sh->parsed()) return shear_main(ss, sc, *sh);

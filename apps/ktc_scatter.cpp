@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
                "data of Hoover & Hess Fig. 2: E = 2.5,5,10,20, b = 0:1:51, with column E2_sin2_chi");
   cli.add_flag("--small-angle", small_angle, "add the small-angle limit chi_small_angle");
   cli.footer(ktc::potential_help() +
-             "\nExit status: 0 ok, 2 bad input, 3 some chi did not reach the tolerance (see status).");
+             "\nExit status: 0 ok, 2 bad input, 3 some chi did not reach the tolerance (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-scatter", cli, argc, argv, [&]() {
     if (cli.count("--dim") && dim != 2 && dim != 3) throw ktc::app::BadInput("--dim must be 2 or 3");
     if (!(mass > 0) || !std::isfinite(mass)) throw ktc::app::BadInput("--m must be finite and > 0");

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
              "\nColumns: T,B2,B2_err,B3,B3_err,dB2_dT,dB3_dT,status,evaluations; with --rho also rho,PV_pot_2,"
              "PV_pot_3,PV_pot_3_err,E_pot_2,E_pot_3,E_pot_3_err (per particle: PV_pot = kT(B2 rho + B3 rho^2),\n"
              "E_pot = -kT^2(B2' rho + B3' rho^2/2); _2 is the two-term series, _3 the three-term).\n"
-             "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status).");
+             "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-virial", cli, argc, argv, [&]() {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(format);

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
              "\nColumns: T,eta,eta_err,kappa,kappa_err,eta_fit,eta_over_fit,nD,nD_err,status,cross_sections,"
              "chi_evaluations,evaluations,eta_order,kappa_order,nD_order (eta, kappa and nD at that Sonine order).\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
              "(Lucy 2D only, else nan). nD = number density x self-diffusion coefficient.\n"
-             "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status).");
+             "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-viscosity", cli, argc, argv, [&]() {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(format);

@@ -94,6 +94,8 @@ if(KTC_BUILD_APPS)
   ktc_app_test(app_md_transport_bad_rho 2 ${MT} green-kubo --rho 0)
   ktc_app_test(app_md_transport_lj 2 ${MT} green-kubo --potential lj)
   ktc_app_test(app_md_transport_tmax 2 ${MT} green-kubo --N 64 --steps 100 --t-max 5)
+  # A computation that fails with no result (here "LAMMPS" is /bin/false) exits 4 with the reason.
+  ktc_app_test(app_md_transport_engine_failed 4 ${MT} heat --engine lammps --lmp /bin/false --N 256 --steps 1000 --slabs 16)
   set(S $<TARGET_FILE:ktc-scatter>)
   ktc_app_test(app_scatter_ok 0 ${S} --E 1,2.5 --b 0.1,0.5)
   ktc_app_test(app_scatter_csv 0 ${S} --format csv --E 1 --b 0:0.9:4)

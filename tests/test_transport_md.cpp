@@ -167,6 +167,30 @@ TEST_CASE("lammps engine: the same Green-Kubo eta, kappa and shear eta as the na
   CHECK_THROWS_AS(lammps_table(parse_potential("lj"), 10), InvalidArgument);
 }
 
+TEST_CASE("lammps engine: the same heat-flow kappa as the native engine", "[lammps][long]") {
+  // Müller-Plathe in both: the same layers, swap period and box; LAMMPS' own exchange (fix
+  // thermal/conductivity), thermostat (Nosé–Hoover) and integrator, reduced by the same block
+  // summary. Independent trajectories: agreement within the combined errors.
+  LammpsOptions lo;
+  if (!lammps_available(lo)) {
+    WARN("lmp not found: the LAMMPS heat-flow cross-check is skipped (apt-get install lammps)");
+    return;
+  }
+  const Potential p = parse_potential("lucy:dim=2");
+  HeatFlowOptions h;
+  h.state.particles = 512, h.state.steps = 20000, h.state.equilibration = 2000, h.state.elongation = 4;
+  h.slabs = 16, h.swap_every = 20, h.blocks = 8;
+  const HeatFlowResult a = heat_flow(p, h), b = lammps_heat_flow(p, h, lo);
+  INFO("kappa native " << a.kappa << " ± " << a.kappa_err << ", LAMMPS " << b.kappa << " ± " << b.kappa_err);
+  INFO("flux native " << a.flux << " ± " << a.flux_err << ", LAMMPS " << b.flux << " ± " << b.flux_err);
+  CHECK(b.status == Status::ok);
+  CHECK(std::abs(a.kappa - b.kappa) < 3 * std::hypot(a.kappa_err, b.kappa_err));
+  CHECK(std::abs(a.flux - b.flux) < 3 * std::hypot(a.flux_err, b.flux_err));
+  CHECK(b.temperature == Approx(1).epsilon(0.03));
+  CHECK(b.T_hot > b.T_cold);
+  CHECK(b.slab_T.size() == 16u);
+}
+
 TEST_CASE("corresponding states (Table 1): the range-h fluid's eta, kappa, D and SLLOD eta map onto h = 1", "[green_kubo][sllod][scaling]") {
   // Hoover & Hess's mapping (ktc/scaling.hpp): density h^-D, temperature h^-D, mass h^-D-2, time
   // kept. The scaled run is the same trajectory in a scaled space, so short runs agree to rounding

@@ -201,6 +201,9 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
   } catch (const ktc::InvalidArgument& e) {
     std::cerr << prog << ": error: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const std::exception& e) {  // ktc::Error and the rest: no result to print
+    std::cerr << prog << ": failed: " << e.what() << "\n";
+    return exit_failed;
   }
 }
 

@@ -19,6 +19,7 @@ namespace ktc::app {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_bad_input = 2;
 inline constexpr int exit_not_converged = 3;
+inline constexpr int exit_failed = 4;  ///< a computation failed with no result (e.g. LAMMPS did not run)
 
 /// Thrown for bad command-line input; main() turns it into a one-line message and exit status 2.
 struct BadInput : std::runtime_error {

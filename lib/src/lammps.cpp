@@ -334,4 +334,97 @@ SllodResult lammps_shear(const Potential& p, const SllodOptions& opt, const Lamm
   return r;
 }
 
+namespace {
+
+/// Müller-Plathe in LAMMPS: `fix thermal/conductivity` (the hottest particle of the lowest layer
+/// and the coldest of the middle one swap velocities every `swap` steps, as the native engine),
+/// the layer temperatures by `fix ave/chunk ... temp` (every step, one output per block) and the
+/// energy moved by `fix ave/time` on the fix's cumulative scalar, read at each block's end (its
+/// value at the start of production goes to moved0.dat).
+std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const LammpsOptions& lo, long transient, long per,
+                      long nfine) {
+  const MdState& s = opt.state;
+  std::ostringstream o;
+  o << deck_head(p, s, lo) << "fix nvt all nvt temp " << num(s.temperature) << ' ' << num(s.temperature) << ' '
+    << num(100 * s.dt) << "\n";
+  if (p.dim() == 2) o << "fix 2d all enforce2d\n";
+  o << "run " << s.equilibration << "\nunfix nvt\nvelocity all scale " << num(s.temperature) << "\nfix nve all nve\n";
+  if (p.dim() == 2) o << "unfix 2d\nfix 2d all enforce2d\n";
+  o << "reset_timestep 0\nfix mp all thermal/conductivity " << opt.swap_every << " x " << opt.slabs << " swap 1\n"
+    << "run " << transient << "\nprint \"$(f_mp:%.17g)\" file moved0.dat\n"
+    << "compute layers all chunk/atom bin/1d x lower " << num(1.0 / opt.slabs) << " units reduced\n"
+    << "fix prof all ave/chunk 1 " << per << ' ' << per << " layers temp file profile.dat format \" %.17g\"\n"
+    << "fix moved all ave/time " << per << " 1 " << per << " f_mp file moved.dat format \" %.17g\"\n"
+    << "run " << per * nfine << "\n";
+  return o.str();
+}
+
+/// `fix ave/chunk` output after timestep `after`: per block, the rows (chunk, coordinate, count,
+/// temperature).
+std::vector<std::vector<std::vector<double>>> read_chunks(const fs::path& f, long after) {
+  std::ifstream in(f);
+  if (!in) throw Error("lammps: no layer profile " + f.string());
+  std::vector<std::vector<std::vector<double>>> blocks;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<double> head = numbers(line)[0];
+    if (head.size() != 3) throw Error("lammps: unexpected line in " + f.string() + ": " + line);
+    std::vector<std::vector<double>> rows;
+    for (long r = 0; r < static_cast<long>(head[1]) && std::getline(in, line); ++r) rows.push_back(numbers(line)[0]);
+    if (head[0] > static_cast<double>(after)) blocks.push_back(rows);
+  }
+  return blocks;
+}
+
+double read_number(const fs::path& f) {
+  std::ifstream in(f);
+  double x = nan_value;
+  if (!(in >> x)) throw Error("lammps: no number in " + f.string());
+  return x;
+}
+
+}  // namespace
+
+HeatFlowResult lammps_heat_flow(const Potential& p, const HeatFlowOptions& opt, const LammpsOptions& lo) {
+  validate_heat_flow(opt);
+  const MdState& s = opt.state;
+  // Fix thermal/conductivity's value may be read only on multiples of its period: the transient and
+  // the blocks are whole numbers of exchanges.
+  const long transient = std::max(1L, s.steps / 5 / opt.swap_every) * opt.swap_every;
+  const long swaps = (s.steps - transient) / opt.swap_every, nfine = detail::fine_blocks(swaps, opt.blocks);
+  const long per = swaps / nfine * opt.swap_every;
+  WorkDir dir(lo.workdir, "heat");
+  write_inputs(dir, p, s, lo, false, heat_deck(p, opt, lo, transient, per, nfine));
+  run_lammps(dir, lo);
+  // Production starts at timestep `transient` (reset to 0 before it); LAMMPS may also write a row there.
+  const auto prof = read_chunks(dir / "profile.dat", transient);
+  std::vector<std::vector<double>> moved;
+  for (const auto& row : read_ave_time(dir / "moved.dat"))
+    if (row.size() == 2 && row[0] > static_cast<double>(transient)) moved.push_back(row);
+  if (prof.size() < static_cast<std::size_t>(nfine) || moved.size() < static_cast<std::size_t>(nfine))
+    throw Error("lammps: fewer blocks than expected in " + dir.path().string());
+  const double dk = p.dim() * s.boltzmann;
+  std::vector<HeatBlock> blocks;
+  double before = read_number(dir / "moved0.dat");
+  for (long b = 0; b < nfine; ++b) {
+    const auto& rows = prof[static_cast<std::size_t>(b)];
+    if (rows.size() != static_cast<std::size_t>(opt.slabs))
+      throw Error("lammps: the profile has " + std::to_string(rows.size()) + " layers, not " + std::to_string(opt.slabs));
+    HeatBlock h(opt.slabs);
+    for (std::size_t l = 0; l < rows.size(); ++l) h.count[l] = rows[l][2], h.mv2[l] = rows[l][3] * dk * rows[l][2];
+    const double after = moved[static_cast<std::size_t>(b)][1];
+    h.moved = after - before, before = after;
+    blocks.push_back(h);
+  }
+  double L[3];
+  box_sides(s, p.dim(), L);
+  const double area = p.dim() == 2 ? L[1] : L[1] * L[2];
+  HeatFlowResult r;
+  summarise_heat_blocks(blocks, opt, p.dim(), L[0], area, static_cast<double>(per) * s.dt, r);
+  r.swaps = (transient + per * nfine) / opt.swap_every;
+  r.steps = s.equilibration + transient + per * nfine;
+  r.energy_drift = nan_value;
+  return r;
+}
+
 }  // namespace ktc

@@ -20,9 +20,15 @@
 ///     `fix nvt` thermostatting the peculiar velocities (`compute temp/deform`) and the streaming
 ///     profile imposed at the start — not Debian's `fix nvt/sllod`, which applies the SLLOD
 ///     coupling twice (docs/md_transport.md, trap (a)); −⟨P_xy⟩/γ̇ from block averages (`fix ave/time`).
+///   - Heat flow: Müller-Plathe's exchange by `fix thermal/conductivity` (the same layers and
+///     swap period as ktc::heat_flow, in the same elongated box), equilibrated under `fix nvt`,
+///     then Newton; the layer temperatures (`fix ave/chunk ... temp`) and the energy moved per
+///     block go through ktc::summarise_heat_blocks, so flux, gradient and κ are reduced as the
+///     native engine's. The transient and the blocks are whole numbers of exchanges.
 /// The run's files stay in `workdir` when one is given (a fresh temporary directory otherwise,
 /// removed afterwards). Throws Error when LAMMPS fails (with the end of its log).
 #include <ktc/green_kubo.hpp>
+#include <ktc/heat_flow.hpp>
 #include <ktc/potential.hpp>
 #include <ktc/shear.hpp>
 
@@ -49,5 +55,8 @@ GreenKuboResult lammps_green_kubo(const Potential& p, const GreenKuboOptions& op
 
 /// η(γ̇), N1, N2 by the deforming box (only the Gaussian and Nosé–Hoover thermostats differ).
 SllodResult lammps_shear(const Potential& p, const SllodOptions& opt, const LammpsOptions& lo = {});
+
+/// κ by Müller-Plathe's heat flow (energy drift: NaN; the momentum is conserved by the swaps).
+HeatFlowResult lammps_heat_flow(const Potential& p, const HeatFlowOptions& opt, const LammpsOptions& lo = {});
 
 }  // namespace ktc
