@@ -10,6 +10,7 @@
 #include <ktc/error.hpp>
 #include <ktc/green_kubo.hpp>
 #include <ktc/heat_flow.hpp>
+#include <ktc/lammps.hpp>
 #include <ktc/md.hpp>
 #include <ktc/parallel.hpp>
 #include <ktc/potential_spec.hpp>
@@ -186,7 +187,8 @@ struct MdSettings {
   long swap_every = 20;
   double t_max = 4, t_cut = 0;
   bool diffusion = true;
-  std::string thermostat = "gaussian", integrator = "rk4";
+  std::string thermostat = "gaussian", integrator = "rk4", engine = "native";
+  ktc::LammpsOptions lammps;
 
   explicit MdSettings(const py::dict& o) {
     auto get = [&](const char* k) { return o.contains(k) ? py::object(o[k]) : py::none(); };
@@ -205,7 +207,21 @@ struct MdSettings {
     if (!get("diffusion").is_none()) diffusion = get("diffusion").cast<bool>();
     if (!get("thermostat").is_none()) thermostat = get("thermostat").cast<std::string>();
     if (!get("integrator").is_none()) integrator = get("integrator").cast<std::string>();
+    if (!get("engine").is_none()) engine = get("engine").cast<std::string>();
+    if (!get("lmp").is_none()) lammps.executable = get("lmp").cast<std::string>();
+    check_engine();
   }
+  /// engine="lammps": LAMMPS' lj units (k_B = 1) and an lmp that runs, else ValueError.
+  void check_engine() const {
+    if (engine != "native" && engine != "lammps")
+      throw ktc::InvalidArgument("ktc", "engine", "\"" + engine + "\"", "must be native or lammps");
+    if (!use_lammps()) return;
+    if (base.boltzmann != 1)
+      throw ktc::InvalidArgument("ktc", "engine", "lammps", "runs in LAMMPS' lj units: k_B must be 1");
+    if (!ktc::lammps_available(lammps))
+      throw ktc::InvalidArgument("ktc", "lmp", lammps.executable, "not found (apt-get install lammps)");
+  }
+  bool use_lammps() const { return engine == "lammps"; }
   /// The state of element i: its density and temperature, seed + i.
   ktc::MdState at(double rho, double T, std::size_t i) const {
     ktc::MdState s = base;
@@ -286,7 +302,8 @@ py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, c
     ktc::GreenKuboOptions g;
     g.state = o.at(d[i], t[i], i);
     g.runs = o.runs, g.blocks = o.blocks, g.t_max = o.t_max, g.t_cut = o.t_cut, g.diffusion = o.diffusion, g.threads = threads;
-    const ktc::GreenKuboResult r = ktc::green_kubo(p, g);
+    if (o.use_lammps()) g.diffusion = false;
+    const ktc::GreenKuboResult r = o.use_lammps() ? ktc::lammps_green_kubo(p, g, o.lammps) : ktc::green_kubo(p, g);
     const double v[] = {r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, r.D.value, r.D.error, r.D_msd.value,
                         r.D_msd.error, r.eta.t_cut, r.kappa.t_cut, r.temperature, r.PV_pot, r.energy_drift, status_code(r.status)};
     for (std::size_t k = 0; k < names.size(); ++k) c[names[k]][i] = v[k];
@@ -297,13 +314,15 @@ py::dict sllod_shear(const ktc::Potential& p, const Array& rho, const Array& T, 
   const std::vector<double> d = to_vector(rho), t = to_vector(T), g = to_vector(rate);
   const MdSettings o(opt);
   const std::string th = o.thermostat;
+  if (o.use_lammps() && th != "gaussian")
+    throw ktc::InvalidArgument("ktc", "thermostat", th, "applies to the native engine (LAMMPS thermostats by Nose-Hoover)");
   const std::vector<std::string> names{"eta", "eta_err", "P_xy", "P_xy_err", "N1", "N1_err", "N2", "N2_err", "T_measured", "PV_pot", "status"};
   return to_dict(for_each_element(d.size(), threads, names, [&](std::size_t i, Columns& c) {
     ktc::SllodOptions so;
     so.state = o.at(d[i], t[i], i);
     so.rate = g[i], so.blocks = o.blocks;
     so.thermostat = th == "rescale" ? ktc::Thermostat::rescale : (th == "none" ? ktc::Thermostat::none : ktc::Thermostat::gaussian);
-    const ktc::SllodResult r = ktc::sllod_shear(p, so);
+    const ktc::SllodResult r = o.use_lammps() ? ktc::lammps_shear(p, so, o.lammps) : ktc::sllod_shear(p, so);
     const double v[] = {r.eta, r.eta_err, r.P_xy, r.P_xy_err, r.N1, r.N1_err, r.N2, r.N2_err, r.temperature, r.PV_pot, status_code(r.status)};
     for (std::size_t k = 0; k < names.size(); ++k) c[names[k]][i] = v[k];
   }));
@@ -317,7 +336,7 @@ py::dict heat_flow(const ktc::Potential& p, const Array& rho, const Array& T, co
     ktc::HeatFlowOptions h;
     h.state = o.at(d[i], t[i], i);
     h.slabs = o.slabs, h.swap_every = o.swap_every, h.blocks = o.blocks;
-    const ktc::HeatFlowResult r = ktc::heat_flow(p, h);
+    const ktc::HeatFlowResult r = o.use_lammps() ? ktc::lammps_heat_flow(p, h, o.lammps) : ktc::heat_flow(p, h);
     const double v[] = {r.kappa, r.kappa_err, r.flux, r.flux_err, r.gradient, r.gradient_err, r.T_hot, r.T_cold, r.temperature, status_code(r.status)};
     for (std::size_t k = 0; k < names.size(); ++k) c[names[k]][i] = v[k];
   }));

@@ -238,3 +238,19 @@ def test_bird_in_si_units_scales_to_the_reduced_run():
     assert py.eta.tolist() == float(si["eta"]) and py.kappa.tolist() == float(si["kappa"])
     with pytest.raises(subprocess.CalledProcessError):
         app("ktc-bird", "equilibrium", "--units", "si")  # Table 4's temperatures are reduced
+
+
+@pytest.mark.skipif(subprocess.run(["sh", "-c", "command -v lmp"], capture_output=True).returncode != 0,
+                    reason="lmp not found (apt-get install lammps)")
+def test_md_entry_points_run_in_lammps_with_the_apps_digits():
+    lucy = ktc.potential("lucy")
+    rows = app("ktc-md-transport", "heat", "--engine", "lammps", "--N", 256, "--steps", 2000, "--slabs", 16,
+               "--swap-every", 20, "--blocks", 4, "--threads", 1)
+    h = ktc.heat_flow(lucy, 4, 1, N=256, steps=2000, slabs=16, swap_every=20, blocks=4, engine="lammps", threads=1)
+    assert h.kappa.tolist() == float(rows[0]["kappa"]) and h.T_hot > h.T_cold
+    g = ktc.green_kubo(lucy, 4, 1, N=64, steps=2000, t_max=0.5, blocks=4, runs=1, engine="lammps", threads=1)
+    assert np.isfinite(g.eta) and np.isnan(g.D)
+    with pytest.raises(ValueError, match="k_B must be 1"):
+        ktc.heat_flow(lucy, 4, 1 / ktc.k_B, N=256, steps=2000, k_B=ktc.k_B, engine="lammps")
+    with pytest.raises(ValueError, match="native or lammps"):
+        ktc.heat_flow(lucy, 4, 1, N=256, steps=2000, engine="gromacs")

@@ -214,34 +214,37 @@ def md_eos(pot, rho, T, N=256, steps=5000, dt=0.02, equilibration=-1, integrator
 
 
 def green_kubo(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=-1, runs=2, blocks=8, t_max=4.0, t_cut=0.0,
-               diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, threads=None):
+               diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
     """η, κ, D of the dense fluid by Green–Kubo (ktc-md-transport green-kubo): ``.eta, .eta_err,
     .kappa, .kappa_err, .D, .D_err, .D_msd, .D_msd_err, .t_cut_eta, .t_cut_kappa, .T_measured,
     .PV_pot, .energy_drift, .status``. State points one after the other, the runs of each on
-    ``threads``. See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
+    ``threads``. ``engine="lammps"`` runs each run in LAMMPS (``lmp``; reduced units, D not
+    computed: NaN). See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
     shape, (d, t) = _broadcast(rho, T)
     o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=int(runs), blocks=int(blocks),
-                    t_max=float(t_max), t_cut=float(t_cut), diffusion=bool(diffusion))
+                    t_max=float(t_max), t_cut=float(t_cut), diffusion=bool(diffusion), engine=str(engine), lmp=str(lmp))
     return Result(_ktc.green_kubo(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "green_kubo")
 
 
 def sllod_shear(pot, rho, T, rate, N=1024, steps=20000, dt=0.01, equilibration=-1, blocks=16, thermostat="gaussian",
-                seed=1, m=1.0, k_B=1.0, skin=0.3, threads=None):
+                seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
     """η(γ̇), N1, N2 by SLLOD with Lees–Edwards boundaries (ktc-md-transport shear): ``.eta,
     .eta_err, .P_xy, .P_xy_err, .N1, .N1_err, .N2, .N2_err, .T_measured, .PV_pot, .status``
-    (rho, T, rate broadcast)."""
+    (rho, T, rate broadcast). ``engine="lammps"``: LAMMPS' deforming box (docs/md_transport.md)."""
     shape, (d, t, g) = _broadcast(rho, T, rate)
-    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, blocks=int(blocks), thermostat=str(thermostat))
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, blocks=int(blocks), thermostat=str(thermostat),
+                    engine=str(engine), lmp=str(lmp))
     return Result(_ktc.sllod_shear(_pot(pot), d, t, g, o, threads or _DEFAULT_THREADS), shape, "sllod_shear")
 
 
 def heat_flow(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=-1, elongation=4.0, slabs=32, swap_every=20,
-              blocks=8, seed=1, m=1.0, k_B=1.0, skin=0.3, threads=None):
+              blocks=8, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
     """κ by Müller-Plathe's heat flow (ktc-md-transport heat): ``.kappa, .kappa_err, .flux,
-    .flux_err, .gradient, .gradient_err, .T_hot, .T_cold, .T_measured, .status``."""
+    .flux_err, .gradient, .gradient_err, .T_hot, .T_cold, .T_measured, .status``.
+    ``engine="lammps"``: LAMMPS' fix thermal/conductivity."""
     shape, (d, t) = _broadcast(rho, T)
     o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, slabs=int(slabs), swap_every=int(swap_every),
-                    blocks=int(blocks))
+                    blocks=int(blocks), engine=str(engine), lmp=str(lmp))
     return Result(_ktc.heat_flow(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "heat_flow")
 
 
