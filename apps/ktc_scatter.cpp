@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   std::string spec = "lucy", e_list = "0.5,1,1.5,2.5,5", b_list = "0:0.9:10", format = "table";
   double tol = 1e-13, h = 0, mass = 1;
   int dim = 0;
-  bool fig2 = false, small_angle = false;
+  bool fig2 = false, small_angle = false, quiet = false;
   cli.add_option("--potential", spec, "potential SPEC name[:key=value,...] (default lucy)");
   cli.add_option("--dim", dim, "space dimension 2 or 3 (default: the potential's, 2 for lucy)");
   cli.add_option("--h", h, "range of the kernel (same as the spec's h=; E and b are then in the units of that system)");
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--fig2", fig2,
                "data of Hoover & Hess Fig. 2: E = 2.5,5,10,20, b = 0:1:51, with column E2_sin2_chi");
   cli.add_flag("--small-angle", small_angle, "add the small-angle limit chi_small_angle");
+  cli.add_flag("--quiet", quiet, "accepted as by every app (ktc-scatter draws no progress line)");
   cli.footer(ktc::potential_help() +
              "\nExit status: 0 ok, 2 bad input, 3 some chi did not reach the tolerance (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-scatter", cli, argc, argv, [&]() {
