@@ -26,20 +26,6 @@ double paper_fit(const ktc::Potential& p, double T, double m) {
   return ktc::eta_interpolation(T, p.range(), 0.24, 0.94, m);
 }
 
-/// One temperature: the direct nested quadrature. Several: one shared cross-section table, built
-/// with `threads` workers.
-std::vector<ktc::Transport> compute(const ktc::Potential& pot, const std::vector<double>& Ts,
-                                    const ktc::CollisionOptions& opt, int threads) {
-  if (Ts.size() == 1) return {ktc::first_order_transport(pot, Ts[0], opt)};
-  return ktc::first_order_transport(pot, Ts, opt, threads);
-}
-
-std::vector<ktc::SonineTransport> compute_sonine(const ktc::Potential& pot, const std::vector<double>& Ts, int order,
-                                                 double tol, const ktc::CollisionOptions& opt, int threads) {
-  if (Ts.size() == 1) return {ktc::sonine_transport(pot, Ts[0], order, tol, opt)};
-  return ktc::sonine_transport(pot, Ts, order, tol, opt, threads);
-}
-
 /// --order: an integer 1 … max_sonine_order, or 0 / "converged" (returned as 0).
 int parse_order(const std::string& text) {
   if (text == "converged" || text == "0") return 0;
@@ -152,7 +138,7 @@ int main(int argc, char** argv) {
     }
     if (sequence || order != 1) {
       const int n_max = sequence || order == 0 ? max_order : order;
-      const auto res = compute_sonine(pot, Ts, n_max, order_tol, opt, co.threads);
+      const auto res = ktc::sonine_transport(pot, Ts, n_max, order_tol, opt, co.threads);  // one T: direct path
       bool ok = true;
       if (sequence) {
         t.columns = {"T", "order", "eta", "eta_err", "eta_over_first", "eta_condition", "kappa", "kappa_err",
@@ -187,7 +173,7 @@ int main(int argc, char** argv) {
       return ktc::app::finish("ktc-viscosity", t, fmt, ok,
                               "some rows did not reach the tolerance or did not converge in order (see the status column)");
     }
-    const auto res = compute(pot, Ts, opt, co.threads);
+    const auto res = ktc::first_order_transport(pot, Ts, opt, co.threads);  // one T: direct path
     bool all_ok = true;
     for (const auto& r : res) all_ok = all_ok && r.status == ktc::Status::ok;
     if (refit) {

@@ -138,12 +138,20 @@ TEST_CASE("heat flow kappa equals green-kubo kappa, Lucy 3D at rho = 4, kT = 1",
   CHECK(hf.kappa_err < 0.15 * hf.kappa);
 }
 
+namespace {
+
+/// The LAMMPS cross-checks run where lmp is installed and say so where it is not.
+bool lammps_or_warn(const LammpsOptions& lo) {
+  if (lammps_available(lo)) return true;
+  WARN("lmp not found: the LAMMPS cross-check is skipped (apt-get install lammps)");
+  return false;
+}
+
+}  // namespace
+
 TEST_CASE("lammps engine: the same Green-Kubo eta, kappa and shear eta as the native engine", "[lammps][long]") {
-  LammpsOptions lo;
-  if (!lammps_available(lo)) {
-    WARN("lmp not found: the LAMMPS cross-check is skipped (apt-get install lammps)");
-    return;
-  }
+  const LammpsOptions lo;
+  if (!lammps_or_warn(lo)) return;
   const Potential p = parse_potential("lucy:dim=2");
   GreenKuboOptions g;
   g.state.particles = 256, g.state.steps = 24000, g.state.equilibration = 1000;
@@ -171,11 +179,8 @@ TEST_CASE("lammps engine: the same heat-flow kappa as the native engine", "[lamm
   // Müller-Plathe in both: the same layers, swap period and box; LAMMPS' own exchange (fix
   // thermal/conductivity), thermostat (Nosé–Hoover) and integrator, reduced by the same block
   // summary. Independent trajectories: agreement within the combined errors.
-  LammpsOptions lo;
-  if (!lammps_available(lo)) {
-    WARN("lmp not found: the LAMMPS heat-flow cross-check is skipped (apt-get install lammps)");
-    return;
-  }
+  const LammpsOptions lo;
+  if (!lammps_or_warn(lo)) return;
   const Potential p = parse_potential("lucy:dim=2");
   HeatFlowOptions h;
   h.state.particles = 512, h.state.steps = 20000, h.state.equilibration = 2000, h.state.elongation = 4;

@@ -50,6 +50,7 @@ py::dict to_dict(const Columns& c) {
 }
 
 /// body(i, row) for every element, the GIL released, on `threads` workers; every column sized n.
+/// Bodies write through c.at(name)[i]: map::at is safe to call concurrently, map::operator[] is not.
 Columns for_each_element(std::size_t n, int threads, const std::vector<std::string>& names,
                          const std::function<void(std::size_t, Columns&)>& body) {
   Columns c;
@@ -69,9 +70,9 @@ py::dict deflection(const ktc::Potential& p, const Array& E, const Array& b, dou
   return to_dict(for_each_element(e.size(), threads, {"chi", "chi_err", "r0", "status", "evaluations"},
                                   [&](std::size_t i, Columns& c) {
                                     const ktc::Deflection d = ktc::deflection(p, e[i], bb[i], o);
-                                    c["chi"][i] = d.chi, c["chi_err"][i] = d.error, c["r0"][i] = d.r0;
-                                    c["status"][i] = status_code(d.status);
-                                    c["evaluations"][i] = static_cast<double>(d.evaluations);
+                                    c.at("chi")[i] = d.chi, c.at("chi_err")[i] = d.error, c.at("r0")[i] = d.r0;
+                                    c.at("status")[i] = status_code(d.status);
+                                    c.at("evaluations")[i] = static_cast<double>(d.evaluations);
                                   }));
 }
 
@@ -81,8 +82,8 @@ py::dict cross_section(const ktc::Potential& p, const Array& E, int l, double rt
   o.rel_tol = rtol;
   return to_dict(for_each_element(e.size(), threads, {"Q", "Q_err", "status"}, [&](std::size_t i, Columns& c) {
     const ktc::CrossSections q = ktc::cross_sections(p, e[i], l, o);
-    c["Q"][i] = q.Q[static_cast<std::size_t>(l)], c["Q_err"][i] = q.error[static_cast<std::size_t>(l)];
-    c["status"][i] = status_code(q.status);
+    c.at("Q")[i] = q.Q[static_cast<std::size_t>(l)], c.at("Q_err")[i] = q.error[static_cast<std::size_t>(l)];
+    c.at("status")[i] = status_code(q.status);
   }));
 }
 
@@ -100,8 +101,8 @@ py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, double rto
   return to_dict(for_each_element(t.size(), threads, {"omega", "omega_err", "omega_star", "status"}, [&](std::size_t i, Columns& c) {
     const ktc::CollisionIntegrals om = ktc::collision_integrals(p, t[i], l, s, o, {{l, s}});
     const double hard = ktc::hard_sphere_omega(p.dim(), l, s, t[i], sigma, mass, boltzmann);
-    c["omega"][i] = om.omega(l, s), c["omega_err"][i] = om.omega_error(l, s), c["omega_star"][i] = om.omega(l, s) / hard;
-    c["status"][i] = status_code(om.status);
+    c.at("omega")[i] = om.omega(l, s), c.at("omega_err")[i] = om.omega_error(l, s), c.at("omega_star")[i] = om.omega(l, s) / hard;
+    c.at("status")[i] = status_code(om.status);
   }));
 }
 
@@ -118,15 +119,14 @@ Columns first_order(const ktc::Potential& p, const std::vector<double>& t, const
   std::vector<ktc::Transport> r;
   {
     py::gil_scoped_release release;
-    if (t.size() == 1) r.push_back(ktc::first_order_transport(p, t[0], o));
-    else if (!t.empty()) r = ktc::first_order_transport(p, t, o, threads);
+    if (!t.empty()) r = ktc::first_order_transport(p, t, o, threads);  // one T: the direct path
   }
   Columns c = transport_columns(t.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
-    c["T"][i] = r[i].T, c["eta"][i] = r[i].eta, c["eta_err"][i] = r[i].eta_error, c["kappa"][i] = r[i].kappa;
-    c["kappa_err"][i] = r[i].kappa_error, c["nD"][i] = r[i].diffusion, c["nD_err"][i] = r[i].diffusion_error;
-    c["status"][i] = status_code(r[i].status), c["eta_order"][i] = c["kappa_order"][i] = c["nD_order"][i] = 1;
-    c["evaluations"][i] = static_cast<double>(r[i].evaluations);
+    c.at("T")[i] = r[i].T, c.at("eta")[i] = r[i].eta, c.at("eta_err")[i] = r[i].eta_error, c.at("kappa")[i] = r[i].kappa;
+    c.at("kappa_err")[i] = r[i].kappa_error, c.at("nD")[i] = r[i].diffusion, c.at("nD_err")[i] = r[i].diffusion_error;
+    c.at("status")[i] = status_code(r[i].status), c.at("eta_order")[i] = c.at("kappa_order")[i] = c.at("nD_order")[i] = 1;
+    c.at("evaluations")[i] = static_cast<double>(r[i].evaluations);
   }
   return c;
 }
@@ -138,8 +138,7 @@ Columns sonine(const ktc::Potential& p, const std::vector<double>& t, int order,
   std::vector<ktc::SonineTransport> r;
   {
     py::gil_scoped_release release;
-    if (t.size() == 1) r.push_back(ktc::sonine_transport(p, t[0], top, tol, o));
-    else if (!t.empty()) r = ktc::sonine_transport(p, t, top, tol, o, threads);
+    if (!t.empty()) r = ktc::sonine_transport(p, t, top, tol, o, threads);
   }
   Columns c = transport_columns(t.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
@@ -147,10 +146,10 @@ Columns sonine(const ktc::Potential& p, const std::vector<double>& t, int order,
     ktc::Status st = r[i].status;
     const ktc::SonineValue d = ktc::sonine_value(r[i].nD, order);
     if (!e.converged || !k.converged || !d.converged) st = ktc::worst(st, ktc::Status::max_iterations);
-    c["T"][i] = r[i].T, c["eta"][i] = e.value, c["eta_err"][i] = e.error, c["kappa"][i] = k.value, c["kappa_err"][i] = k.error;
-    c["nD"][i] = d.value, c["nD_err"][i] = d.error, c["status"][i] = status_code(st);
-    c["eta_order"][i] = e.order, c["kappa_order"][i] = k.order, c["nD_order"][i] = d.order;
-    c["evaluations"][i] = static_cast<double>(r[i].evaluations);
+    c.at("T")[i] = r[i].T, c.at("eta")[i] = e.value, c.at("eta_err")[i] = e.error, c.at("kappa")[i] = k.value, c.at("kappa_err")[i] = k.error;
+    c.at("nD")[i] = d.value, c.at("nD_err")[i] = d.error, c.at("status")[i] = status_code(st);
+    c.at("eta_order")[i] = e.order, c.at("kappa_order")[i] = k.order, c.at("nD_order")[i] = d.order;
+    c.at("evaluations")[i] = static_cast<double>(r[i].evaluations);
   }
   return c;
 }
@@ -171,9 +170,9 @@ py::dict virial(const ktc::Potential& p, const Array& T, double rtol, double bol
   return to_dict(for_each_element(t.size(), threads, {"B2", "B2_err", "B3", "B3_err", "dB2_dT", "dB3_dT", "status"},
                                   [&](std::size_t i, Columns& c) {
                                     const ktc::VirialCoefficient b2 = ktc::second_virial(p, t[i], o), b3 = ktc::third_virial(p, t[i], o);
-                                    c["B2"][i] = b2.value, c["B2_err"][i] = b2.error, c["B3"][i] = b3.value, c["B3_err"][i] = b3.error;
-                                    c["dB2_dT"][i] = b2.dT, c["dB3_dT"][i] = b3.dT;
-                                    c["status"][i] = status_code(ktc::worst(b2.status, b3.status));
+                                    c.at("B2")[i] = b2.value, c.at("B2_err")[i] = b2.error, c.at("B3")[i] = b3.value, c.at("B3_err")[i] = b3.error;
+                                    c.at("dB2_dT")[i] = b2.dT, c.at("dB3_dT")[i] = b3.dT;
+                                    c.at("status")[i] = status_code(ktc::worst(b2.status, b3.status));
                                   }));
 }
 
@@ -251,9 +250,9 @@ py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particle
                                     b.particles = particles, b.collisions = collisions, b.seed = seed + i, b.mass = mass;
                                     b.boltzmann = boltzmann;
                                     const ktc::BirdEquilibrium r = ktc::bird_equilibrium(*table, t[i], b);
-                                    c["eta"][i] = r.eta, c["eta_err"][i] = r.eta_stderr, c["kappa"][i] = r.kappa;
-                                    c["kappa_err"][i] = r.kappa_stderr, c["collision_rate"][i] = r.collision_rate;
-                                    c["status"][i] = status_code(r.status);
+                                    c.at("eta")[i] = r.eta, c.at("eta_err")[i] = r.eta_stderr, c.at("kappa")[i] = r.kappa;
+                                    c.at("kappa_err")[i] = r.kappa_stderr, c.at("collision_rate")[i] = r.collision_rate;
+                                    c.at("status")[i] = status_code(r.status);
                                   }));
 }
 
@@ -268,9 +267,9 @@ py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, 
                                     so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = seed + i;
                                     so.bird.mass = mass, so.bird.boltzmann = boltzmann, so.step = step;
                                     const ktc::BirdShear r = ktc::bird_shear(*table, t[i], g[i], so);
-                                    c["eta"][i] = r.eta, c["eta_err"][i] = r.eta_stderr, c["pxy_over_p"][i] = r.pxy_over_p;
-                                    c["normal_stress"][i] = r.normal_stress, c["relaxation_collisions"][i] = r.relaxation_collisions;
-                                    c["status"][i] = status_code(r.status);
+                                    c.at("eta")[i] = r.eta, c.at("eta_err")[i] = r.eta_stderr, c.at("pxy_over_p")[i] = r.pxy_over_p;
+                                    c.at("normal_stress")[i] = r.normal_stress, c.at("relaxation_collisions")[i] = r.relaxation_collisions;
+                                    c.at("status")[i] = status_code(r.status);
                                   }));
 }
 
@@ -287,9 +286,9 @@ py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const
                                     m.boltzmann = s.boltzmann;
                                     m.integrator = integrator == "verlet" ? ktc::Integrator::verlet : ktc::Integrator::rk4;
                                     const ktc::MdResult r = ktc::molecular_dynamics(p, m);
-                                    c["E_pot"][i] = r.E_pot, c["E_pot_err"][i] = r.E_pot_stderr, c["E_kin"][i] = r.E_kin;
-                                    c["PV_pot"][i] = r.PV_pot, c["PV_pot_err"][i] = r.PV_pot_stderr, c["PV_kin"][i] = r.PV_kin;
-                                    c["T"][i] = r.temperature, c["energy_drift"][i] = r.energy_drift, c["status"][i] = status_code(r.status);
+                                    c.at("E_pot")[i] = r.E_pot, c.at("E_pot_err")[i] = r.E_pot_stderr, c.at("E_kin")[i] = r.E_kin;
+                                    c.at("PV_pot")[i] = r.PV_pot, c.at("PV_pot_err")[i] = r.PV_pot_stderr, c.at("PV_kin")[i] = r.PV_kin;
+                                    c.at("T")[i] = r.temperature, c.at("energy_drift")[i] = r.energy_drift, c.at("status")[i] = status_code(r.status);
                                   }));
 }
 
@@ -306,7 +305,7 @@ py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, c
     const ktc::GreenKuboResult r = o.use_lammps() ? ktc::lammps_green_kubo(p, g, o.lammps) : ktc::green_kubo(p, g);
     const double v[] = {r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, r.D.value, r.D.error, r.D_msd.value,
                         r.D_msd.error, r.eta.t_cut, r.kappa.t_cut, r.temperature, r.PV_pot, r.energy_drift, status_code(r.status)};
-    for (std::size_t k = 0; k < names.size(); ++k) c[names[k]][i] = v[k];
+    for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
   }));
 }
 
@@ -324,7 +323,7 @@ py::dict sllod_shear(const ktc::Potential& p, const Array& rho, const Array& T, 
     so.thermostat = th == "rescale" ? ktc::Thermostat::rescale : (th == "none" ? ktc::Thermostat::none : ktc::Thermostat::gaussian);
     const ktc::SllodResult r = o.use_lammps() ? ktc::lammps_shear(p, so, o.lammps) : ktc::sllod_shear(p, so);
     const double v[] = {r.eta, r.eta_err, r.P_xy, r.P_xy_err, r.N1, r.N1_err, r.N2, r.N2_err, r.temperature, r.PV_pot, status_code(r.status)};
-    for (std::size_t k = 0; k < names.size(); ++k) c[names[k]][i] = v[k];
+    for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
   }));
 }
 
@@ -338,7 +337,7 @@ py::dict heat_flow(const ktc::Potential& p, const Array& rho, const Array& T, co
     h.slabs = o.slabs, h.swap_every = o.swap_every, h.blocks = o.blocks;
     const ktc::HeatFlowResult r = o.use_lammps() ? ktc::lammps_heat_flow(p, h, o.lammps) : ktc::heat_flow(p, h);
     const double v[] = {r.kappa, r.kappa_err, r.flux, r.flux_err, r.gradient, r.gradient_err, r.T_hot, r.T_cold, r.temperature, status_code(r.status)};
-    for (std::size_t k = 0; k < names.size(); ++k) c[names[k]][i] = v[k];
+    for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
   }));
 }
 

@@ -269,6 +269,8 @@ CrossSectionTable tabulate_cross_sections(const Potential& p, const std::vector<
 std::vector<CollisionIntegrals> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax, int smax,
                                                     const CollisionOptions& opt,
                                                     const std::vector<OmegaIndex>& controlled, int threads) {
+  // One temperature needs no table: the direct path (the same digits as the single-T overload).
+  if (T.size() == 1) return {collision_integrals(p, T[0], lmax, smax, opt, controlled)};
   WorkBudget own(opt.max_evaluations);
   const CrossSectionTable table =
       tabulate_cross_sections(p, T, lmax, smax, opt, controlled, threads, opt.budget ? opt.budget : &own);

@@ -28,12 +28,12 @@ class ChebyshevSeries {
   /// Coefficients c_0 … c_N (at least one) on [0, R], R > 0.
   ChebyshevSeries(std::vector<double> c, double R) : c_(std::move(c)), R_(R), scale_(2 / R) {
     const std::size_t n = c_.size();
-    d_.assign(n, 0.0);  // the derivative's coefficients: d_{k−1} = d_{k+1} + 2k c_k, d_0 halved, × dx/dr
-    for (std::size_t k = n; k-- > 1;) d_[k - 1] = (k + 1 < n ? d_[k + 1] : 0.0) + 2.0 * static_cast<double>(k) * c_[k];
-    if (n > 0) d_[0] *= 0.5;
-    for (double& x : d_) x *= scale_;
+    std::vector<double> d(n, 0.0);  // the derivative's coefficients: d_{k−1} = d_{k+1} + 2k c_k, d_0 halved, × dx/dr
+    for (std::size_t k = n; k-- > 1;) d[k - 1] = (k + 1 < n ? d[k + 1] : 0.0) + 2.0 * static_cast<double>(k) * c_[k];
+    if (n > 0) d[0] *= 0.5;
+    for (double& x : d) x *= scale_;
     split(c_, ce_, co_);
-    split(d_, de_, do_);
+    split(d, de_, do_);
   }
   double value(double r) const { return paired_clenshaw(ce_, co_, scale_ * r - 1); }
   double derivative(double r) const { return paired_clenshaw(de_, do_, scale_ * r - 1); }
@@ -78,7 +78,7 @@ class ChebyshevSeries {
     if (e.empty()) return 0.0;
     return (y * b1 - b2 + e[0]) + x * (y * g1 - g2 + o[0]);
   }
-  std::vector<double> c_, d_, ce_, co_, de_, do_;
+  std::vector<double> c_, ce_, co_, de_, do_;  // c_ kept for coefficients(); the rest evaluate
   double R_ = 1, scale_ = 2;
 };
 

@@ -92,7 +92,8 @@ CrossSectionTable tabulate_cross_sections(const Potential& p, const std::vector<
                                           const CollisionOptions& opt, const std::vector<OmegaIndex>& controlled,
                                           int threads, WorkBudget* budget);
 
-/// The same at many temperatures through one table (tabulate_cross_sections): the cross sections
+/// The same at many temperatures through one table (tabulate_cross_sections; a single temperature
+/// takes the direct path instead, as the overload above): the cross sections
 /// are paid for once, each temperature then costs a γ-quadrature over table look-ups; then the
 /// temperatures are processed by `threads` workers. The result does not depend on their number.
 /// Every element reports the table's total work in its counters and the table's status folded
