@@ -24,6 +24,8 @@ add_executable(ktc_tests
   test_transport_md.cpp
   test_tabulated_potential.cpp
   test_chebyshev.cpp
+  test_interrupt.cpp
+  test_lammps_faults.cpp
 )
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2 GSL::gsl Eigen3::Eigen)
 # test_md_integrator.cpp is a white-box test of the private integrator (lib/src/md_integrator.hpp).
@@ -49,7 +51,7 @@ if(NOT KTC_SANITIZE)
   # Each public header compiles on its own: one translation unit per header.
   set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec scattering cross_section collision
       chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport chi_table bird md
-      md_engine md_state correlator green_kubo shear enskog heat_flow lammps
+      md_engine md_state correlator green_kubo shear enskog heat_flow lammps interrupt
       tabulated_potential chebyshev budget cross_section_source)
   set(_header_tus)
   foreach(h IN LISTS KTC_PUBLIC_HEADERS)
@@ -195,6 +197,24 @@ if(KTC_BUILD_APPS)
   ktc_app_test(app_viscosity_bad_m 2 ${V} --m 0)
   ktc_app_test(app_viscosity_bad_h 2 ${V} --h -1)
   ktc_app_test(app_viscosity_h_not_a_kernel 2 ${V} --potential lj --h 2)
+endif()
+
+# The fault and bad-input suite (tests/faults, docs/faults.md): one driver over a case file per
+# app, run in both builds (the sanitizer build is where a crash is found). One ctest test per file,
+# so that they run in parallel.
+if(KTC_BUILD_APPS)
+  set(KTC_FAULT_APPS)
+  foreach(app ktc-scatter ktc-viscosity ktc-virial ktc-bird ktc-eos ktc-md-transport)
+    list(APPEND KTC_FAULT_APPS --app ${app}=$<TARGET_FILE:${app}>)
+  endforeach()
+  set(KTC_FAULT_CASES scatter viscosity virial bird eos md_transport tables lammps io signals)
+  foreach(c IN LISTS KTC_FAULT_CASES)
+    add_test(NAME faults_${c}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/faults/run_faults.py ${KTC_FAULT_APPS}
+                     --report ${CMAKE_BINARY_DIR}/faults_report.jsonl ${CMAKE_CURRENT_SOURCE_DIR}/faults/${c}.json)
+    set_tests_properties(faults_${c} PROPERTIES COST 300 TIMEOUT 900
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  endforeach()
 endif()
 
 # The Python package (lib/python): pytest against the apps of this build tree (docs/python.md).

@@ -1,4 +1,5 @@
 #include "ktc/error.hpp"
+#include "ktc/interrupt.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -50,8 +51,31 @@ const char* to_string(Status s) noexcept {
     case Status::orbiting: return "orbiting";
     case Status::degenerate: return "degenerate";
     case Status::missed_root: return "missed_root";
+    case Status::inaccurate: return "inaccurate";
+    case Status::unstable: return "unstable";
+    case Status::interrupted: return "interrupted";
   }
   return "unknown";
+}
+
+Status status_from_string(const std::string& name) {
+  for (int k = 0; k <= static_cast<int>(Status::last); ++k)
+    if (name == to_string(static_cast<Status>(k))) return static_cast<Status>(k);
+  throw InvalidArgument("status_from_string", "name", name, "not a status");
+}
+
+Status check_error(Status s, double value, double error, double factor) {
+  if (!std::isfinite(value) || !std::isfinite(error)) return worst(s, Status::inaccurate);
+  if (error > factor * std::abs(value)) return worst(s, Status::inaccurate);
+  return s;
+}
+
+Interrupted::Interrupted(int signal)
+    : Error(signal > 0 ? "interrupted by signal " + std::to_string(signal) : std::string("interrupted")), signal_(signal) {}
+
+void throw_if_interrupted() {
+  const int s = detail::interrupt_flag().load(std::memory_order_relaxed);
+  if (s >= 0) throw Interrupted(s);
 }
 
 }  // namespace ktc

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace ktc {
 
@@ -23,6 +25,7 @@ struct RunOutput {
   std::vector<double> temperature, pv_pot;
   double drift = 0;
   long steps = 0, forces = 0, pairs = 0, builds = 0;
+  std::string unstable;  ///< the UnstableRun's message when the run left its sane range
 };
 
 /// The traceless symmetric part of Π as channels whose products sum to Π̄ : Π̄.
@@ -46,6 +49,17 @@ class GreenKuboRun {
         max_lag_(static_cast<std::size_t>(std::ceil(opt.t_max / opt.state.dt))) {}
 
   RunOutput run() {
+    try {
+      simulate();
+    } catch (const UnstableRun& e) {
+      out_.unstable = e.what();
+      out_.steps = e.step();
+    }
+    return out_;
+  }
+
+ private:
+  void simulate() {
     for (long k = 0; k < st_.equilibration; ++k) sim_.step();
     sim_.set_thermostat(Thermostat::none);
     sim_.set_kinetic_to_target();
@@ -57,10 +71,8 @@ class GreenKuboRun {
     out_.forces = sim_.force_evaluations();
     out_.pairs = sim_.pair_evaluations();
     out_.builds = sim_.engine().builds();
-    return out_;
   }
 
- private:
   static MdState with_seed(MdState s, int run) {
     s.seed += static_cast<std::uint64_t>(run);
     return s;
@@ -200,9 +212,22 @@ TransportEstimate msd_diffusion(const std::vector<double>& t, const Series& msd,
   return e;
 }
 
-void validate_gk(const GreenKuboOptions& o) {
+/// What a run that left its sane range reports: no values, status unstable, the step.
+GreenKuboResult unstable_result(const GreenKuboOptions& opt, const RunOutput& o) {
+  GreenKuboResult r;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.density = opt.state.density, r.particles = opt.state.particles, r.temperature = nan;
+  r.PV_pot = r.PV_pot_err = r.energy_drift = nan;
+  for (TransportEstimate* e : {&r.eta, &r.kappa, &r.D, &r.D_msd}) e->value = e->error = e->t_cut = nan;
+  r.steps = o.steps;
+  r.status = Status::unstable;
+  r.reason = "unstable: " + o.unstable;
+  return r;
+}
+
+void validate_gk(const GreenKuboOptions& o, const Potential& p) {
   const char* fn = "green_kubo";
-  validate(fn, o.state);
+  validate_run(fn, o.state, p);
   if (o.runs < 1) throw InvalidArgument(fn, "opt.runs", format_value(o.runs), "must be ≥ 1");
   if (o.blocks < 1) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 1");
   if (o.runs * o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "runs × blocks must be ≥ 2 for an error");
@@ -216,11 +241,13 @@ void validate_gk(const GreenKuboOptions& o) {
 }  // namespace
 
 GreenKuboResult green_kubo(const Potential& p, const GreenKuboOptions& opt) {
-  validate_gk(opt);
+  validate_gk(opt, p);
   std::vector<RunOutput> runs(static_cast<std::size_t>(opt.runs));
   parallel_for(runs.size(), opt.threads, [&](std::size_t r) { runs[r] = GreenKuboRun(p, opt, static_cast<int>(r)).run(); });
   Series eta, kappa, vacf, msd;
   GreenKuboResult res;
+  for (const RunOutput& o : runs)
+    if (!o.unstable.empty()) return unstable_result(opt, o);
   std::vector<double> T, pv;
   for (const RunOutput& o : runs) {
     eta.insert(eta.end(), o.eta.begin(), o.eta.end());

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace ktc {
 
@@ -13,6 +15,9 @@ void validate_heat_flow(const HeatFlowOptions& o) {
   const char* fn = "heat_flow";
   validate(fn, o.state);
   if (o.slabs < 12 || o.slabs % 2) throw InvalidArgument(fn, "opt.slabs", format_value(o.slabs), "must be even and ≥ 12");
+  if (o.slabs > o.state.particles / min_particles_per_slab)
+    throw InvalidArgument(fn, "opt.slabs", format_value(o.slabs),
+                          "leaves fewer than " + std::to_string(min_particles_per_slab) + " particles per layer on average");
   if (o.swap_every < 1) throw InvalidArgument(fn, "opt.swap_every", format_value(static_cast<double>(o.swap_every)), "must be ≥ 1");
   if (o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 2");
   const long measured = o.state.steps - o.state.steps / 5;
@@ -148,7 +153,18 @@ class HeatFlowRun {
 
 HeatFlowResult heat_flow(const Potential& p, const HeatFlowOptions& opt) {
   validate_heat_flow(opt);
-  return HeatFlowRun(p, opt).run();
+  validate_run("heat_flow", opt.state, p);
+  try {
+    return HeatFlowRun(p, opt).run();
+  } catch (const UnstableRun& e) {
+    HeatFlowResult r;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    r.density = opt.state.density, r.particles = opt.state.particles;
+    r.temperature = r.kappa = r.kappa_err = r.flux = r.flux_err = r.gradient = r.gradient_err = nan;
+    r.T_hot = r.T_cold = r.energy_drift = nan;
+    r.steps = e.step(), r.status = Status::unstable, r.reason = std::string("unstable: ") + e.what();
+    return r;
+  }
 }
 
 }  // namespace ktc

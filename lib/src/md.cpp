@@ -4,8 +4,11 @@
 #include "lattice.hpp"
 #include "random.hpp"
 
+#include <ktc/interrupt.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace ktc {
@@ -14,6 +17,8 @@ const char* to_string(Integrator i) noexcept { return i == Integrator::rk4 ? "rk
 const char* to_string(Ensemble e) noexcept { return e == Ensemble::isokinetic ? "isokinetic" : "isoenergetic"; }
 
 namespace {
+
+constexpr long detail_health_interval = 16;  // steps between the checks that poll interrupts
 
 inline double wrap(double a, double L) {
   a -= L * std::floor(a / L);
@@ -25,6 +30,8 @@ inline std::vector<long> cell_keys(const std::vector<double>& x, int dim, double
   const std::size_t n = x.size() / 3;
   const double cw = L / nc;
   std::vector<long> key(n);
+  for (double c : x)  // a position that is not finite must never become a cell index
+    if (!std::isfinite(c)) throw UnstableRun("a particle position is not finite", -1);
   for (std::size_t i = 0; i < n; ++i) {
     const long cx = std::min<long>(nc - 1, static_cast<long>(wrap(x[3 * i], L) / cw));
     const long cy = std::min<long>(nc - 1, static_cast<long>(wrap(x[3 * i + 1], L) / cw));
@@ -126,7 +133,10 @@ class NeighbourList {
   /// Wraps x into the box, sorts the particles by cell (x and v are permuted alike, so memory
   /// follows space), and rebuilds.
   void build(std::vector<double>& x, std::vector<double>& v) {
-    for (double& c : x) c = wrap(c, L_);
+    for (double& c : x) {
+      c = wrap(c, L_);
+      if (!(c >= 0 && c < L_)) throw UnstableRun("a particle position is not finite", -1);
+    }
     if (dim_ == 2)
       for (std::size_t k = 2; k < x.size(); k += 3) x[k] = 0;
     const std::size_t n = x.size() / 3;
@@ -258,6 +268,16 @@ void validate_md(const char* fn, const MdOptions& opt) {
   if (opt.equilibration < 0) throw InvalidArgument(fn, "opt.equilibration", format_value(static_cast<double>(opt.equilibration)), "must be ≥ 0");
 }
 
+/// The options as the transport MD's state, for the checks every MD run shares (md_state.hpp):
+/// step counts, particles, memory, the time step at temperature `kT_over_k`.
+MdState as_state(const MdOptions& opt, double temperature) {
+  MdState s;
+  s.particles = opt.particles, s.density = opt.density, s.temperature = temperature, s.dt = opt.dt;
+  s.steps = opt.steps, s.equilibration = opt.equilibration, s.seed = opt.seed;
+  s.mass = opt.mass, s.boltzmann = opt.boltzmann, s.skin = opt.skin;
+  return s;
+}
+
 /// One MD run: the state, the force evaluation (neighbour list or cells), the integrators, the
 /// thermostat and the block averages.
 class MdRun {
@@ -271,23 +291,57 @@ class MdRun {
   MdResult run() {
     check_box("molecular_dynamics", p_, L_);
     start();
+    // The time step against the potential at the starting temperature (isoenergetic: the
+    // lattice's kinetic share of E).
+    validate_time_step("molecular_dynamics", as_state(opt_, 2 * kinetic() / (dim_ * Nd_ * opt_.boltzmann)), p_);
+    try {
+      return integrate();
+    } catch (const UnstableRun& e) {
+      MdResult out = result(e.step());
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (double* q : {&out.E_pot, &out.E_pot_stderr, &out.E_kin, &out.E_kin_stderr, &out.PV_pot, &out.PV_pot_stderr,
+                        &out.PV_kin, &out.PV_kin_stderr, &out.temperature, &out.momentum})
+        *q = nan;
+      out.status = Status::unstable, out.reason = std::string("unstable: ") + e.what();
+      return out;
+    }
+  }
+
+ private:
+  MdResult integrate() {
     const long nfine = detail::fine_blocks(opt_.steps, opt_.blocks);
     per_block_ = opt_.steps / nfine;
     const long total = opt_.equilibration + per_block_ * nfine;
     b_phi_.assign(static_cast<std::size_t>(nfine), 0.0), b_kin_ = b_phi_, b_vir_ = b_phi_;
     for (long step = 0; step < total; ++step) {
-      refresh_list();
-      if (opt_.integrator == Integrator::verlet) verlet_step();
-      else rk4_step();
+      try {
+        refresh_list();
+        if (opt_.integrator == Integrator::verlet) verlet_step();
+        else rk4_step();
+      } catch (const UnstableRun& e) {  // thrown where the step is not known
+        throw UnstableRun(e.reason(), step + 1);
+      }
       const double K = kinetic();
       drift_ = std::max(drift_, std::abs(sums_.potential + K - E0_) / std::abs(E0_));
+      check_health(step, K);
       if (opt_.rescale && !rescale()) break;
       if (step >= opt_.equilibration) accumulate(step);
     }
     return result(total);
   }
 
- private:
+  /// Throws UnstableRun when the energy is not finite or, in free isoenergetic dynamics, has
+  /// drifted beyond the bound of MdState (5 % of max(|E0|, K0)); polls interrupts.
+  void check_health(long step, double K) {
+    const double E = sums_.potential + K;
+    if (!std::isfinite(E) || !std::isfinite(sums_.virial)) throw UnstableRun("the energy or the virial is not finite", step + 1);
+    if (step % detail_health_interval != 0) return;
+    throw_if_interrupted();
+    const bool conserved = !opt_.rescale && opt_.ensemble == Ensemble::isoenergetic;
+    if (conserved && std::abs(E - E0_) > MdState{}.max_energy_drift * std::max(std::abs(E0_), K0_))
+      throw UnstableRun("the energy drifted beyond its bound", step + 1);
+  }
+
   double kinetic() const {
     double s = 0;
     for (double u : v_) s += u * u;
@@ -323,6 +377,7 @@ class MdRun {
                                 format_value(sums_.potential / Nd_) + ")");
     set_kinetic(target_kinetic(sums_.potential));
     E0_ = sums_.potential + kinetic();
+    K0_ = kinetic();
   }
 
   /// The list must hold for every position this step evaluates forces at (Verlet: x itself;
@@ -434,7 +489,7 @@ class MdRun {
   NeighbourList list_;
   std::vector<double> x_, v_, f_, b_phi_, b_kin_, b_vir_;
   ForceSums sums_;
-  double E0_ = 0, drift_ = 0;
+  double E0_ = 0, K0_ = 0, drift_ = 0;
   long per_block_ = 1, force_evals_ = 0, pair_evals_ = 0;
   Status status_ = Status::ok;
 };
@@ -442,7 +497,11 @@ class MdRun {
 }  // namespace
 
 MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
-  validate_md("molecular_dynamics", opt);
+  const char* fn = "molecular_dynamics";
+  validate_md(fn, opt);
+  const MdState st = as_state(opt, opt.ensemble == Ensemble::isokinetic ? opt.temperature : 1.0);
+  validate(fn, st);
+  validate_memory(fn, st, p);
   return MdRun(p, opt).run();
 }
 

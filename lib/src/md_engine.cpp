@@ -2,6 +2,7 @@
 #include <ktc/md_engine.hpp>
 
 #include <ktc/error.hpp>
+#include <ktc/md_state.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -113,8 +114,13 @@ void PairEngine::rebuild(Particles& s) {
       const double m = std::floor(s.x[k + c] / L_[c]);
       s.x[k + c] -= m * L_[c], s.unwrap[k + c] += m * L_[c];
     }
-    for (std::size_t c = 0; c < 3; ++c)  // rounding can leave a coordinate at L
+    for (std::size_t c = 0; c < 3; ++c) {  // rounding can leave a coordinate at L
       if (s.x[k + c] >= L_[c]) s.x[k + c] = 0;
+      // A position that is not finite (or so large that wrapping lost it) must never become a
+      // cell index: the run has left its sane range.
+      if (!(s.x[k + c] >= 0 && s.x[k + c] < std::max(L_[c], 1.0)) || !std::isfinite(s.unwrap[k + c]))
+        throw UnstableRun("a particle position is not finite", -1);
+    }
   }
   const Cells g = cells(n);
   if (g.n[0] >= 3 && g.n[1] >= 3 && (dim_ == 2 || g.n[2] >= 3)) build_cells(s, g);

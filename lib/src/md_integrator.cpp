@@ -4,6 +4,8 @@
 #include "lattice.hpp"
 #include "random.hpp"
 
+#include <ktc/interrupt.hpp>
+
 #include <cmath>
 
 namespace ktc::detail {
@@ -116,10 +118,36 @@ void Simulation::step() {
   const double dt = st_.dt;
   kick(0.5 * dt);
   drift(dt);
-  recompute();
+  try {
+    recompute();
+  } catch (const UnstableRun& e) {  // the engine does not know the step
+    throw UnstableRun(e.reason(), steps_ + 1);
+  }
   kick(0.5 * dt);
   if (thermostat_ == Thermostat::rescale) set_kinetic_to_target();
-  if (++steps_ % 1000 == 0 && st_.progress) st_.progress(1000);
+  ++steps_;
+  check_health();
+  if (steps_ % 1000 == 0 && st_.progress) st_.progress(1000);
+}
+
+void Simulation::check_health() {
+  const PairSums& q = sums_;
+  if (!std::isfinite(q.potential + q.virial[0] + q.virial[1] + q.virial[2]))
+    throw UnstableRun("the potential energy or the virial is not finite", steps_);
+  if (steps_ % health_interval != 0) return;
+  throw_if_interrupted();
+  const double K = kinetic();
+  if (!std::isfinite(K)) throw UnstableRun("the kinetic energy is not finite", steps_);
+  if (thermostat_ != Thermostat::none || rate_ != 0) return;  // SLLOD without a thermostat heats up by design
+  const double E = q.potential + K;
+  if (!e0_known_) {
+    e0_ = E, e0_known_ = true;
+    return;
+  }
+  if (std::abs(E - e0_) > st_.max_energy_drift * std::max(std::abs(e0_), target_kinetic()))
+    throw UnstableRun("the energy drifted by " + format_value((E - e0_) / std::max(std::abs(e0_), target_kinetic())) +
+                          " (relative), beyond the bound " + format_value(st_.max_energy_drift),
+                      steps_);
 }
 
 void Simulation::pressure_tensor(double out[6]) const {

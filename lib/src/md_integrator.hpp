@@ -13,6 +13,10 @@
 
 namespace ktc::detail {
 
+/// Steps between the O(N) checks of a run's health (kinetic energy, NVE drift, interrupts): the
+/// O(1) check of the potential energy runs every step.
+inline constexpr long health_interval = 16;
+
 class Simulation {
  public:
   Simulation(const Potential& p, const MdState& s, double rate = 0, Thermostat t = Thermostat::gaussian);
@@ -20,7 +24,10 @@ class Simulation {
   void step();
   /// Per-particle sums are computed with the forces from now on (for the heat flux).
   void want_atoms(bool on) { atoms_on_ = on; }
-  void set_thermostat(Thermostat t) { thermostat_ = t; }
+  void set_thermostat(Thermostat t) {
+    thermostat_ = t;
+    e0_known_ = false;  // the NVE reference energy is taken at the first step after the switch
+  }
   /// Resets the kinetic energy to (D/2) N kT.
   void set_kinetic_to_target();
 
@@ -47,6 +54,10 @@ class Simulation {
   void restart();
 
  private:
+  /// Throws UnstableRun when the energy is not finite or, without a thermostat, has drifted
+  /// beyond MdState::max_energy_drift since the thermostat was switched off; polls interrupts.
+  void check_health();
+
   void kick(double h);
   void gaussian_kick(double h);
   void drift(double h);
@@ -64,6 +75,8 @@ class Simulation {
   AtomSums atoms_;
   bool atoms_on_ = false;
   long force_evals_ = 0, pair_evals_ = 0, steps_ = 0;
+  double e0_ = 0;
+  bool e0_known_ = false;
 };
 
 }  // namespace ktc::detail

@@ -1,7 +1,11 @@
 // Validation of the transport-MD state: see ktc/md_state.hpp.
 #include <ktc/md_state.hpp>
 
+#include <ktc/constants.hpp>
 #include <ktc/error.hpp>
+#include <ktc/potential.hpp>
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -23,6 +27,61 @@ void validate(const char* fn, const MdState& s) {
   require_positive(fn, "state.elongation", s.elongation);
   if (s.equilibration < 0)
     throw InvalidArgument(fn, "state.equilibration", format_value(static_cast<double>(s.equilibration)), "must be ≥ 0");
+  require_positive(fn, "state.max_energy_drift", s.max_energy_drift);
+  if (s.particles > max_md_particles)
+    throw InvalidArgument(fn, "state.particles", std::to_string(s.particles),
+                          "more than the " + std::to_string(max_md_particles) + " an MD run takes");
+  if (s.steps > max_md_steps - s.equilibration)
+    throw InvalidArgument(fn, "state.steps", std::to_string(s.steps),
+                          "equilibration + steps exceed " + std::to_string(max_md_steps));
+}
+
+namespace {
+/// max |φ″| over [core, range) by central differences of φ′ on a uniform grid.
+double max_curvature(const Potential& p) {
+  const double a = p.core(), b = p.range(), h = (b - a) * 1e-6;
+  constexpr int n = 2000;
+  double c = 0;
+  for (int k = 0; k < n; ++k) {
+    const double r = a + (b - a) * (k + 0.5) / n;
+    c = std::max(c, std::abs(p.dphi(r + h) - p.dphi(r - h)) / (2 * h));
+  }
+  return c;
+}
+}  // namespace
+
+void validate_time_step(const char* fn, const MdState& s, const Potential& p) {
+  if (!std::isfinite(p.range())) return;  // the engines refuse such a potential themselves
+  const double crossing = p.range() / std::sqrt(s.boltzmann * s.temperature / s.mass);
+  const double curvature = max_curvature(p), bend = curvature > 0 ? std::sqrt(s.mass / curvature) : crossing;
+  const double tau = std::min(crossing, bend);
+  if (!(s.dt <= max_step_fraction * tau))
+    throw InvalidArgument(fn, "state.dt", format_value(s.dt),
+                          "too large for the potential at this temperature: the fastest time scale is " + format_value(tau) +
+                              " (range/(kT/m)^1/2 = " + format_value(crossing) + ", (m/max|phi''|)^1/2 = " +
+                              format_value(bend) + "); at most " + format_value(max_step_fraction * tau));
+}
+
+double md_memory_estimate(const MdState& s, const Potential& p) {
+  const int dim = p.dim();
+  const double n = static_cast<double>(s.particles), rc = p.range() * (1 + s.skin);
+  const double ball = dim == 2 ? pi * rc * rc : 4 * pi / 3 * rc * rc * rc;
+  const double per_particle = 6 * 3 * 8 + 4 + 8 + 8;  // x, v, f, unwrap, ref, trial copy; id; key; start
+  const double pairs = 0.5 * n * std::min(n, s.density * ball + 1);  // half list: 4-byte partner + 1-byte image
+  return n * per_particle + 5 * pairs;
+}
+
+void validate_run(const char* fn, const MdState& s, const Potential& p) {
+  validate(fn, s);
+  validate_time_step(fn, s, p);
+  validate_memory(fn, s, p);
+}
+
+void validate_memory(const char* fn, const MdState& s, const Potential& p) {
+  if (std::isfinite(p.range()) && md_memory_estimate(s, p) > max_md_memory)
+    throw InvalidArgument(fn, "state.particles", std::to_string(s.particles),
+                          "the run would need about " + format_value(std::round(md_memory_estimate(s, p) / 1e6)) +
+                              " MB, more than the " + format_value(max_md_memory / 1e6) + " MB limit");
 }
 
 void box_sides(const MdState& s, int dim, double out[3]) {

@@ -11,9 +11,9 @@ namespace ktc {
 
 namespace {
 
-void validate_shear(const SllodOptions& o) {
+void validate_shear(const SllodOptions& o, const Potential& p) {
   const char* fn = "sllod_shear";
-  validate(fn, o.state);
+  validate_run(fn, o.state, p);
   require_finite(fn, "opt.rate", o.rate);
   if (o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 2");
   if (o.state.steps < o.blocks) throw InvalidArgument(fn, "opt.state.steps", format_value(static_cast<double>(o.state.steps)), "must be ≥ blocks");
@@ -47,10 +47,28 @@ double end_momentum(const detail::Simulation& sim, const MdState& st, double T) 
   return st.mass * std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / (N * std::sqrt(st.mass * kT));
 }
 
+SllodResult simulate(const Potential& p, const SllodOptions& opt);
+
 }  // namespace
 
 SllodResult sllod_shear(const Potential& p, const SllodOptions& opt) {
-  validate_shear(opt);
+  validate_shear(opt, p);
+  try {
+    return simulate(p, opt);
+  } catch (const UnstableRun& e) {
+    SllodResult r;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    r.density = opt.state.density, r.rate = opt.rate, r.particles = opt.state.particles;
+    r.eta = r.eta_err = r.P_xy = r.P_xy_err = r.N1 = r.N1_err = r.N2 = r.N2_err = nan;
+    r.temperature = r.PV_pot = r.PV_pot_err = r.momentum = nan;
+    r.steps = e.step(), r.status = Status::unstable, r.reason = std::string("unstable: ") + e.what();
+    return r;
+  }
+}
+
+namespace {
+
+SllodResult simulate(const Potential& p, const SllodOptions& opt) {
   const MdState& st = opt.state;
   detail::Simulation sim(p, st, opt.rate, opt.thermostat);
   for (long k = 0; k < st.equilibration; ++k) sim.step();
@@ -81,6 +99,8 @@ SllodResult sllod_shear(const Potential& p, const SllodOptions& opt) {
     if (!std::isfinite(q)) r.status = Status::degenerate;
   return r;
 }
+
+}  // namespace
 
 ZeroRateFit zero_rate_viscosity(const std::vector<SllodResult>& runs, double exponent) {
   const char* fn = "zero_rate_viscosity";

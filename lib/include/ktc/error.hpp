@@ -50,10 +50,21 @@ enum class Status {
   orbiting,        ///< attractive potential: the trajectory orbits (double turning point); χ diverges
   degenerate,      ///< the quantity is ill defined at this point (e.g. b = 0 with E = φ(0))
   missed_root,     ///< a consistency check found a turning point the root search had missed
+  inaccurate,      ///< the stated error exceeds the value (or the requested tolerance) by orders of magnitude
+  unstable,        ///< a simulation left its sane range (non-finite state, energy drift, temperature off target)
+  interrupted,     ///< stopped by a signal or a caller's request (ktc/interrupt.hpp) before it finished
+  last = interrupted,  ///< the last status (for iteration over all of them)
 };
 
 /// Short lowercase name of a status ("ok", "max_intervals", ...).
 const char* to_string(Status s) noexcept;
+/// The status named `name` (the spelling of to_string); throws InvalidArgument for any other text.
+Status status_from_string(const std::string& name);
+
+/// `s` made at least Status::inaccurate when value or error is not finite or the error exceeds
+/// `factor`·|value| (an error orders of magnitude beyond the value); `s` otherwise. The rule every result applies before it reports ok
+/// (docs/design.md, "Results, errors and status").
+Status check_error(Status s, double value, double error, double factor = 1e3);
 
 /// The worse (more severe) of two statuses; ok is the best.
 constexpr Status worst(Status a, Status b) noexcept { return static_cast<int>(a) >= static_cast<int>(b) ? a : b; }

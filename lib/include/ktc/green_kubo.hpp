@@ -24,6 +24,7 @@
 #include <ktc/md_state.hpp>
 #include <ktc/potential.hpp>
 
+#include <string>
 #include <vector>
 
 namespace ktc {
@@ -59,6 +60,7 @@ struct GreenKuboResult {
   double energy_drift = 0;  ///< max |E(t) − E(0)|/|E(0)| over the NVE blocks
   long steps = 0, force_evaluations = 0, pair_evaluations = 0, list_builds = 0;
   Status status = Status::ok;
+  std::string reason;  ///< why the status is not ok (e.g. "unstable: ... at step 1234"); empty when ok
 };
 
 /// Mean and standard error over blocks of a correlation (one vector per block, on the times t)

@@ -21,13 +21,17 @@
 #include <ktc/md_state.hpp>
 #include <ktc/potential.hpp>
 
+#include <string>
 #include <vector>
 
 namespace ktc {
 
+/// The fewest particles per layer, on average, that a temperature profile is measured from.
+inline constexpr long min_particles_per_slab = 4;
+
 struct HeatFlowOptions {
   MdState state;
-  int slabs = 16;         ///< layers across x (even, ≥ 12)
+  int slabs = 16;         ///< layers across x (even, ≥ 12, at most N / min_particles_per_slab)
   long swap_every = 50;   ///< steps between velocity exchanges
   int blocks = 8;         ///< coarsest blocking level of the errors
 };
@@ -43,10 +47,12 @@ struct HeatFlowResult {
   long swaps = 0, steps = 0;
   double energy_drift = 0;  ///< max |E(t) − E(0)|/|E(0)| over the NVE part
   Status status = Status::ok;
+  std::string reason;  ///< why the status is not ok (e.g. "unstable: ... at step 1234"); empty when ok
 };
 
-/// Throws InvalidArgument for a bad state, slabs odd or < 12, swap_every < 1, blocks < 2 or too few
-/// steps for them.
+/// Throws InvalidArgument for a bad state (validate_run: the time step and the memory too), slabs
+/// odd, < 12 or too many for N, swap_every < 1, blocks < 2 or too few steps for them. A run that
+/// leaves its sane range stops with Status::unstable (md_state.hpp).
 HeatFlowResult heat_flow(const Potential& p, const HeatFlowOptions& opt);
 
 /// The checks of heat_flow (shared with the LAMMPS engine).

@@ -21,9 +21,11 @@
 /// Averages are block averages after the equilibration with standard errors by the blocking
 /// method (as in ktc/bird.hpp). Deterministic for a given seed.
 #include <ktc/error.hpp>
+#include <ktc/md_state.hpp>
 #include <ktc/potential.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ktc {
@@ -63,11 +65,15 @@ struct MdResult {
   double momentum = 0;       ///< |Σ m v| / (N (m kT)^{1/2}) at the end
   long steps = 0, force_evaluations = 0, pair_evaluations = 0, list_builds = 0;
   Status status = Status::ok;
+  std::string reason;  ///< why the status is not ok (e.g. "unstable: ... at step 1234"); empty when ok
 };
 
 /// Runs the simulation. Throws InvalidArgument for a potential without a finite range or with a
-/// hard core, a box narrower than two ranges, bad options, or an isoenergetic energy below the
-/// potential energy of the starting lattice.
+/// hard core, a box narrower than two ranges, bad options (the checks of md_state.hpp's
+/// validate_run too: step counts, memory, the time step against the potential at the starting
+/// temperature), or an isoenergetic energy below the potential energy of the starting lattice. A
+/// run whose positions or energies stop being finite, or (without rescaling, isoenergetic) whose
+/// energy drifts beyond 5 % of max(|E|, K), stops with Status::unstable and the step in `steps`.
 MdResult molecular_dynamics(const Potential& p, const MdOptions& opt);
 
 /// Forces and the sums behind them, for positions x (three components per particle; z = 0 in

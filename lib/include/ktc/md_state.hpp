@@ -4,10 +4,15 @@
 /// fluid") is told about the fluid and the run. Velocity Verlet throughout; the box is periodic,
 /// square (cubic), L = (N/ρ)^{1/D}, or elongated along x. The ranges of the potential sets the unit of length (Lucy's
 /// h), ε its energy, m the mass; times are in units of h (m/ε)^{1/2}.
+#include <ktc/error.hpp>
+
 #include <cstdint>
 #include <functional>
+#include <string>
 
 namespace ktc {
+
+class Potential;
 
 /// Thermostats on the peculiar velocities:
 ///   - gaussian: Gauss's isokinetic constraint, integrated exactly for the force held over each
@@ -29,16 +34,62 @@ struct MdState {
   double mass = 1, boltzmann = 1;
   double skin = 0.3;  ///< neighbour-list skin in units of the range
   double elongation = 1;  ///< Lx/Ly of a rectangular box (Ly = Lz); V = N/ρ either way
+  /// The sane range of an unthermostatted (NVE) stretch: |E(t) − E(0)| at most this fraction of
+  /// max(|E(0)|, (D/2) N kT); beyond it the run stops with Status::unstable (docs/faults.md).
+  double max_energy_drift = 0.05;
   /// Signs of life: called with the number of steps just done, every 1000 steps, from the thread
   /// running them (several runs may call it at once). Empty: nothing.
   std::function<void(long)> progress;
+};
+
+/// Thrown inside an MD run that left its sane range (a position or energy not finite, the energy
+/// drift beyond MdState::max_energy_drift); the methods catch it and report Status::unstable with
+/// the step in their `steps`, never a value with status ok.
+class UnstableRun : public Error {
+ public:
+  /// `step` < 0: not known where it is thrown (the simulation that catches it adds it).
+  UnstableRun(const std::string& reason, long step)
+      : Error(step < 0 ? reason : reason + " at step " + std::to_string(step)), reason_(reason), step_(step) {}
+  const std::string& reason() const noexcept { return reason_; }
+  long step() const noexcept { return step_; }
+
+ private:
+  std::string reason_;
+  long step_;
 };
 
 /// The box sides of the state: Lx = elongation·Ly, Ly = Lz = (N/(ρ·elongation))^{1/D}.
 void box_sides(const MdState& s, int dim, double out[3]);
 
 /// Throws InvalidArgument for N < 2, a non-positive density, temperature, dt, mass or k, negative
-/// equilibration or skin, steps < 1 or a non-positive elongation.
+/// equilibration or skin, steps < 1, a non-positive elongation, a non-positive energy-drift bound,
+/// step counts whose sum overflows, or more particles than `max_md_particles`.
 void validate(const char* function, const MdState& s);
+
+/// The most particles an MD run takes; beyond it InvalidArgument, before anything is allocated.
+inline constexpr long max_md_particles = 100'000'000;
+/// The most memory an MD run may plan to use (bytes; `md_memory_estimate`): 4 GiB.
+inline constexpr double max_md_memory = 4.0 * 1024 * 1024 * 1024;
+/// The most steps (equilibration + production) of one run: 10¹² (hours per thousand particles).
+inline constexpr long max_md_steps = 1'000'000'000'000L;
+
+/// The time step against the potential's fastest time scales at the state, before a run starts:
+/// the thermal crossing time range/(kT/m)^{1/2} and the curvature time (m/max|φ″|)^{1/2} over
+/// [0, range). Throws InvalidArgument when dt exceeds `max_step_fraction` of the shorter (the
+/// integration would not resolve a collision; docs/faults.md, "MD that knows when it failed").
+void validate_time_step(const char* function, const MdState& s, const Potential& p);
+inline constexpr double max_step_fraction = 0.5;
+
+/// Bytes an MD run of this state and potential will hold: the particle arrays (positions,
+/// velocities, forces, unwrapping shifts, list reference, ids, sort keys) and the half pair list
+/// within range + skin at the state's density.
+double md_memory_estimate(const MdState& s, const Potential& p);
+
+/// Throws InvalidArgument when md_memory_estimate exceeds max_md_memory.
+void validate_memory(const char* function, const MdState& s, const Potential& p);
+
+/// Everything checked before a transport-MD run of `p` starts: validate(), the time step
+/// (validate_time_step) and the memory (validate_memory), each an InvalidArgument.
+void validate_run(const char* function, const MdState& s, const Potential& p);
 
 }  // namespace ktc

@@ -21,6 +21,7 @@
 #include <ktc/md_state.hpp>
 #include <ktc/potential.hpp>
 
+#include <string>
 #include <vector>
 
 namespace ktc {
@@ -42,6 +43,7 @@ struct SllodResult {
   double momentum = 0;                ///< |Σ m c| / (N (m kT)^{1/2}) at the end
   long steps = 0, force_evaluations = 0, pair_evaluations = 0, list_builds = 0;
   Status status = Status::ok;
+  std::string reason;  ///< why the status is not ok (e.g. "unstable: ... at step 1234"); empty when ok
 };
 
 /// Throws InvalidArgument for a bad state or blocks < 2 or steps < blocks.

@@ -1,0 +1,230 @@
+#!/usr/bin/env python3
+"""The fault and bad-input suite (docs/faults.md): one driver over the case files in this folder.
+
+Usage: run_faults.py --app NAME=PATH ... [--report FILE] CASEFILE.json ...
+
+A case file names an app, the arguments of a small valid run ("base"), the kind of every option
+("options": generated bad values for each kind, each expected to exit 2), and explicit cases.
+Every case ends in one of the documented outcomes (docs/apps.md, "Exit status"):
+  0  a table on stdout, every status column "ok";
+  2  one line "<app>: error: ..." on stderr and nothing on stdout;
+  3  the table on stdout with a status that is not ok, one warning line on stderr;
+  4  one line "<app>: failed: ..." (or "interrupted") on stderr, the reason.
+"contract" accepts any of them (extreme but valid input); in every case the program must end
+within its time limit, not by a signal, and without a sanitizer report.
+
+A case: {"args": [...], "expect": 0|2|3|4|"contract", "category": "...", "why": "...",
+         "base": false (do not prepend the file's base), "timeout": s,
+         "stdout": "/dev/full" | "closed", "files": {"name": "text"}, "signal": ["TERM", after_s],
+         "status": "unstable" (some row has it), "stderr_has": "...", "stdout_has": "...",
+         "not_stdout_has": "...", "env": {...}, "then": [further args, run after in the same tmp]}
+In args and files, {tmp} is the case's own temporary folder, {faults} this folder.
+"""
+import argparse
+import csv
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# Bad values by option kind: each must be refused (exit 2) wherever that kind appears.
+BAD = {
+    "count": ["", "abc", "-1", "0", "1.5", "nan", "inf", "99999999999999999999", "0x10", "1e400"],
+    "nonneg_count": ["", "abc", "-5", "1.5", "nan", "99999999999999999999"],
+    "positive": ["", "abc", "0", "-1", "nan", "inf", "-inf", "1e400", "1,2"],
+    "nonneg": ["", "abc", "-1", "nan", "inf", "1e400"],
+    "unit_interval": ["", "abc", "0", "1", "-0.5", "2", "nan", "inf"],
+    "positive_list": ["", ",", "1,,2", "nan", "-1", "0", "inf", "1e400", "1:2:0", "log:0:1:3", "1:2:1.5",
+                      "1:2:1e9", "abc", "1;2"],
+    "nonneg_list": ["", ",", "nan", "-1", "inf", "abc", "1:2:0"],
+    "threads": ["", "0", "-1", "1.5", "abc", "100000"],
+    "seed": ["", "-1", "abc", "1.5", "99999999999999999999999"],
+    "format": ["", "xml", "TABLE", "csv,json"],
+    "units": ["", "cgs", "SI"],
+    "potential": ["", ":", "nosuch", "lucy:", "lucy:h", "lucy:h=", "lucy:h=1,h=2", "lucy:h=nan", "lucy:h=-1",
+                  "lucy:h=1e400", "lucy:=1", "lucy:h=1;dim=2", "lucy:dim=2.5", "lucy:dim=4", "lucy:foo=1",
+                  "table:file=/nonexistent", "table:file=/dev/zero", "table:file=/dev/null", "table:file="],
+}
+
+
+class Failure(Exception):
+    pass
+
+
+def expand(x, tmp):
+    return x.replace("{tmp}", tmp).replace("{faults}", HERE)
+
+
+def status_cells(out):
+    """The values of every "status" column in a table, csv or json output (None: no such column)."""
+    out = out.strip()
+    if not out:
+        return None
+    if out.startswith("{"):
+        try:
+            rows = json.loads(out)["rows"]
+        except (ValueError, KeyError) as e:
+            raise Failure(f"stdout is not the JSON the app promises: {e}")
+        return [r["status"] for r in rows if "status" in r] or None
+    lines = [ln for ln in out.splitlines() if ln and not ln.startswith("#")]
+    if "," in lines[0]:
+        rows = list(csv.DictReader(io.StringIO("\n".join(lines))))
+        return [r["status"] for r in rows if "status" in r and r["status"] is not None] or None
+    head = lines[0].split()
+    if "status" not in head:
+        return None
+    j = head.index("status")
+    return [ln.split()[j] for ln in lines[1:] if len(ln.split()) > j]
+
+
+def one_line(err):
+    e = err.strip()
+    return e != "" and "\n" not in e
+
+
+def check(case, rc, out, err, app):
+    expect = case.get("expect", "contract")
+    for marker in ("AddressSanitizer", "LeakSanitizer", "runtime error:", "Segmentation fault", "terminate called"):
+        if marker in err:
+            raise Failure(f"sanitizer or crash report ({marker}):\n{err[-3000:]}")
+    if rc < 0:
+        raise Failure(f"killed by signal {-rc}")
+    if rc not in (0, 2, 3, 4):
+        raise Failure(f"exit status {rc} is not one of the documented 0, 2, 3, 4")
+    if expect != "contract" and rc != expect:
+        raise Failure(f"exit status {rc}, expected {expect}")
+    statuses = status_cells(out) if rc in (0, 3) and case.get("stdout") is None else None
+    if rc == 0:
+        if statuses is not None and any(s != "ok" for s in statuses):
+            raise Failure(f"exit 0 with a status that is not ok: {statuses}")
+        if case.get("stdout") is None and not out.strip():
+            raise Failure("exit 0 with nothing on stdout")
+    elif rc == 2:
+        if not one_line(err) or "error" not in err:
+            raise Failure(f"exit 2 without a one-line error on stderr: {err!r}")
+        if out.strip():
+            raise Failure(f"exit 2 with output on stdout: {out[:300]!r}")
+    elif rc == 3:
+        if case.get("stdout") is None:
+            if not out.strip():
+                raise Failure("exit 3 without the table on stdout")
+            if statuses is not None and all(s == "ok" for s in statuses):
+                raise Failure(f"exit 3 but every status is ok: {statuses}")
+        if not one_line(err):
+            raise Failure(f"exit 3 without a one-line warning on stderr: {err!r}")
+    elif rc == 4:
+        if not one_line(err):
+            raise Failure(f"exit 4 without a one-line reason on stderr: {err!r}")
+    if "status" in case and (statuses is None or case["status"] not in statuses):
+        raise Failure(f"no row with status {case['status']}: {statuses}")
+    for key, where, text in (("stderr_has", err, "stderr"), ("stdout_has", out, "stdout")):
+        if key in case and case[key] not in where:
+            raise Failure(f"{text} lacks {case[key]!r}: {where[-500:]!r}")
+    if "not_stdout_has" in case and case["not_stdout_has"] in out:
+        raise Failure(f"stdout has {case['not_stdout_has']!r}")
+
+
+def run_once(cmd, case, tmp, timeout):
+    env = dict(os.environ, **{k: expand(v, tmp) for k, v in case.get("env", {}).items()})
+    stdout_mode = case.get("stdout")
+    if stdout_mode == "/dev/full":
+        stdout = open("/dev/full", "w")
+    elif stdout_mode == "closed":
+        stdout = None
+    else:
+        stdout = subprocess.PIPE
+    kwargs = dict(stdout=stdout, stderr=subprocess.PIPE, cwd=tmp, env=env, text=True, start_new_session=True)
+    if stdout_mode == "closed":  # the child starts with file descriptor 1 closed
+        kwargs["stdout"] = subprocess.DEVNULL
+        kwargs["preexec_fn"] = lambda: os.close(1)
+        del kwargs["start_new_session"]
+    p = subprocess.Popen(cmd, **kwargs)
+    try:
+        if "signal" in case:
+            name, after = case["signal"]
+            time.sleep(after)
+            p.send_signal(getattr(signal, "SIG" + name))
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL) if "preexec_fn" not in kwargs else p.kill()
+        p.communicate()
+        raise Failure(f"did not end within {timeout} s")
+    finally:
+        if stdout_mode == "/dev/full":
+            stdout.close()
+    return p.returncode, out or "", err or ""
+
+
+def run_case(spec, case, apps, default_timeout):
+    app = case.get("app", spec["app"])
+    with tempfile.TemporaryDirectory(prefix="ktc-fault-") as tmp:
+        for name, text in case.get("files", {}).items():
+            with open(os.path.join(tmp, name), "w") as f:
+                f.write(expand(text, tmp))
+        steps = [case["args"]] + case.get("then", [])
+        for k, args in enumerate(steps):
+            sub = spec.get("subcommand", [])
+            base = spec.get("base", []) if case.get("base", True) else []
+            cmd = [apps[app]] + sub + base + [expand(a, tmp) for a in args]
+            rc, out, err = run_once(cmd, case, tmp, case.get("timeout", default_timeout))
+            if k + 1 < len(steps):
+                continue
+            check(case, rc, out, err, app)
+        return rc
+
+
+def generated(spec):
+    """For every option of the file, its kind's bad values, each expected to exit 2."""
+    cases = []
+    for option, kind in spec.get("options", {}).items():
+        for bad in BAD[kind]:
+            cases.append({"args": [option, bad], "expect": 2, "category": "bad input (generated)",
+                          "why": f"{option} {kind}"})
+            if bad.startswith("-") or bad == "":
+                cases[-1]["args"] = [f"{option}={bad}"]
+    return cases
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--app", action="append", default=[], help="NAME=PATH of an app")
+    ap.add_argument("--timeout", type=float, default=60)
+    ap.add_argument("--report", help="append the counts by category (JSON lines) to this file")
+    ap.add_argument("files", nargs="+")
+    a = ap.parse_args()
+    apps = dict(x.split("=", 1) for x in a.app)
+    failures, counts = [], {}
+    for path in a.files:
+        with open(path) as f:
+            spec = json.load(f)
+        if spec["app"] not in apps:
+            print(f"skip {path}: {spec['app']} not given", file=sys.stderr)
+            continue
+        for case in generated(spec) + spec.get("cases", []):
+            cat = case.get("category", "bad input")
+            tried, handled = counts.get(cat, (0, 0))
+            label = f"{os.path.basename(path)}: {' '.join(case['args'])}"
+            try:
+                run_case(spec, case, apps, a.timeout)
+                counts[cat] = (tried + 1, handled + 1)
+            except Failure as e:
+                counts[cat] = (tried + 1, handled)
+                failures.append(f"{label}\n    {case.get('why', '')}\n    {e}")
+    for cat, (tried, handled) in sorted(counts.items()):
+        print(f"{cat}: {handled}/{tried} handled")
+    if a.report:
+        with open(a.report, "a") as f:
+            f.write(json.dumps({"files": a.files, "counts": counts}) + "\n")
+    for msg in failures:
+        print("FAIL " + msg)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
