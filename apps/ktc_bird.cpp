@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,22 +38,22 @@ int main(int argc, char** argv) {
                                "particle mass (default 1; with --units si in kg)");
   ktc::app::add_units_option(cli, co);
   std::string t_list, rate_list, format = "table";
-  long particles = -1, collisions = -1, equilibration = -1;
+  std::optional<long> particles, collisions, equilibration;
   int blocks = 16;
   std::uint64_t seed = 1;
   double step = 0.5;
-  cli.add_option("--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's)");
-  cli.add_option("--N", particles, "particles (default 100000 equilibrium, 2000 shear)");
-  cli.add_option("--collisions", collisions, "collisions per row after equilibration (default 2e6 equilibrium, 2e7 shear)");
-  cli.add_option("--equilibration", equilibration, "collisions discarded first (default: 10 per particle / 10 relaxation times)");
-  cli.add_option("--blocks", blocks, "coarsest blocking level of the standard error (default 16)");
-  cli.add_option("--seed", seed, "random seed (row k uses seed + k; default 1)");
-  cli.add_option("--format", format, "table | csv | json");
+  ktc::app::option(cli, "--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's)");
+  ktc::app::option(cli, "--N", particles, "particles (default 100000 equilibrium, 2000 shear)");
+  ktc::app::option(cli, "--collisions", collisions, "collisions per row after equilibration (default 2e6 equilibrium, 2e7 shear)");
+  ktc::app::option(cli, "--equilibration", equilibration, "collisions discarded first (default: 10 per particle / 10 relaxation times)");
+  ktc::app::option(cli, "--blocks", blocks, "coarsest blocking level of the standard error (default 16)");
+  ktc::app::option(cli, "--seed", seed, "random seed (row k uses seed + k; default 1)");
+  ktc::app::option(cli, "--format", format, "table | csv | json");
   cli.add_subcommand("equilibrium", "the equilibrium collision chain (first Chapman-Enskog eta and kappa)");
   auto* sh = cli.add_subcommand("shear", "nonequilibrium homogeneous shear, eta at the strain rate 2 edot / Gamma1");
-  sh->add_option("--rate", rate_list,
+  ktc::app::option(*sh, "--rate", rate_list,
                  "rates 2 edot/Gamma1 (a list: every T at every rate; default: Table 4's rate for each T)");
-  sh->add_option("--step", step, "Gamma1 dt between thermostat rescalings and stress samples (default 0.5)");
+  ktc::app::option(*sh, "--step", step, "Gamma1 dt between thermostat rescalings and stress samples (default 0.5)");
   cli.footer(ktc::potential_help() +
              "\nColumns: equilibrium T,eta,eta_stderr,collisions,kappa,kappa_stderr,exact_chi,status;\n"
              "shear T,rate,eta,eta_stderr,collisions,pxy_over_p,normal_stress,relaxation_collisions,"
@@ -67,10 +68,11 @@ int main(int argc, char** argv) {
     for (double T : Ts)
       if (!(T > 0)) throw ktc::app::BadInput("--T: temperatures must be > 0");
     if (blocks < 2) throw ktc::app::BadInput("--blocks must be >= 2");
-    if (particles == -1) particles = shear ? 2000 : 100000;
-    if (collisions == -1) collisions = shear ? 20000000 : 2000000;
-    if (particles < 2) throw ktc::app::BadInput("--N must be >= 2");
-    if (collisions < blocks) throw ktc::app::BadInput("--collisions must be >= --blocks");
+    if (!particles) particles = shear ? 2000 : 100000;
+    if (!collisions) collisions = shear ? 20000000 : 2000000;
+    if (*particles < 2) throw ktc::app::BadInput("--N must be >= 2");
+    if (*collisions < blocks) throw ktc::app::BadInput("--collisions must be >= --blocks");
+    if (equilibration && *equilibration < 0) throw ktc::app::BadInput("--equilibration must be >= 0");
     if (!(step > 0)) throw ktc::app::BadInput("--step must be > 0");
 
     // Rows: (T, rate) pairs.
@@ -101,7 +103,7 @@ int main(int argc, char** argv) {
     ktc::app::Table t;
     t.meta = {{"potential", pot.spec()},
               {"method", shear ? "homogeneous shear" : "equilibrium collision chain"},
-              {"particles", std::to_string(particles)},
+              {"particles", std::to_string(*particles)},
               {"seed", std::to_string(seed)},
               {"mass", ktc::format_value(co.mass)},
               {"units", ktc::app::units_description(co, pot.dim())},
@@ -113,9 +115,9 @@ int main(int argc, char** argv) {
     ktc::parallel_for(rows.size(), co.threads, [&](std::size_t k) {
       const auto [T, rate] = rows[k];
       ktc::BirdOptions bo;
-      bo.particles = particles;
-      bo.collisions = collisions;
-      bo.equilibration = equilibration;
+      bo.particles = *particles;
+      bo.collisions = *collisions;
+      bo.equilibration = equilibration.value_or(ktc::automatic_equilibration);
       bo.blocks = blocks;
       bo.seed = seed + k;
       bo.mass = co.mass;

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,23 +50,25 @@ int main(int argc, char** argv) {
   ktc::app::add_common_options(cli, co, "relative tolerance of B2, B3 for --virial (default 1e-8)",
                                "particle mass (default 1; k = 1)");
   std::string rho_list, t_list, e_list, integrator = "rk4", format = "table";
-  long particles = 256, steps = 5000, equilibration = -1;
+  long particles = 256, steps = 5000;
+  std::optional<long> equilibration;
   double dt = 0.02;
-  int table = 0, blocks = 16;
+  std::optional<int> table;  ///< --table 2 | 3 (none: the default, Table 3)
+  int blocks = 16;
   std::uint64_t seed = 1;
   bool virial = false;
-  cli.add_option("--rho", rho_list, "number densities N/V (with --T or --E: every density at every T or E)");
-  cli.add_option("--T", t_list, "temperatures: isokinetic runs (K/N = (D/2) kT)");
-  cli.add_option("--E", e_list, "total energies per particle: isoenergetic runs");
-  cli.add_option("--table", table, "2 or 3: the state points of the paper's Table 2 (isoenergetic) or 3 (isokinetic)");
-  cli.add_option("--N", particles, "particles (default 256)");
-  cli.add_option("--steps", steps, "production steps (default 5000)");
-  cli.add_option("--equilibration", equilibration, "steps discarded first (default steps/10)");
-  cli.add_option("--dt", dt, "time step (default 0.02)");
-  cli.add_option("--integrator", integrator, "rk4 (default) | verlet");
-  cli.add_option("--blocks", blocks, "coarsest blocking level of the standard errors (default 16)");
-  cli.add_option("--seed", seed, "random seed (row k uses seed + k; default 1)");
-  cli.add_option("--format", format, "table | csv | json");
+  ktc::app::option(cli, "--rho", rho_list, "number densities N/V (with --T or --E: every density at every T or E)");
+  ktc::app::option(cli, "--T", t_list, "temperatures: isokinetic runs (K/N = (D/2) kT)");
+  ktc::app::option(cli, "--E", e_list, "total energies per particle: isoenergetic runs");
+  ktc::app::option(cli, "--table", table, "2 or 3: the state points of the paper's Table 2 (isoenergetic) or 3 (isokinetic)");
+  ktc::app::option(cli, "--N", particles, "particles (default 256)");
+  ktc::app::option(cli, "--steps", steps, "production steps (default 5000)");
+  ktc::app::option(cli, "--equilibration", equilibration, "steps discarded first (default steps/10)");
+  ktc::app::option(cli, "--dt", dt, "time step (default 0.02)");
+  ktc::app::option(cli, "--integrator", integrator, "rk4 (default) | verlet");
+  ktc::app::option(cli, "--blocks", blocks, "coarsest blocking level of the standard errors (default 16)");
+  ktc::app::option(cli, "--seed", seed, "random seed (row k uses seed + k; default 1)");
+  ktc::app::option(cli, "--format", format, "table | csv | json");
   cli.add_flag("--virial", virial, "add the two- and three-term virial series of PV_pot/N (the paper's Fig. 1)");
   ktc::app::add_units_option(cli, co);
   cli.footer(ktc::potential_help() +
@@ -76,9 +79,9 @@ int main(int argc, char** argv) {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(format);
     if (!t_list.empty() && !e_list.empty()) throw ktc::app::BadInput("--T and --E exclude each other");
-    if (table != 0 && (!t_list.empty() || !e_list.empty() || !rho_list.empty()))
+    if (table && (!t_list.empty() || !e_list.empty() || !rho_list.empty()))
       throw ktc::app::BadInput("--table takes no --rho, --T or --E");
-    if (table != 0 && table != 2 && table != 3) throw ktc::app::BadInput("--table must be 2 or 3");
+    if (table && *table != 2 && *table != 3) throw ktc::app::BadInput("--table must be 2 or 3");
     if (integrator != "rk4" && integrator != "verlet") throw ktc::app::BadInput("--integrator must be rk4 or verlet");
     if (particles < 2) throw ktc::app::BadInput("--N must be >= 2");
     if (steps < blocks || blocks < 2) throw ktc::app::BadInput("--steps must be >= --blocks >= 2");
@@ -97,7 +100,7 @@ int main(int argc, char** argv) {
     } else if (!rho_list.empty()) {
       throw ktc::app::BadInput("--rho needs --T or --E");
     } else {
-      isokinetic = table != 2;
+      isokinetic = table.value_or(3) != 2;
       points = isokinetic ? kTable3 : kTable2;
       with_paper = true;
     }
@@ -128,7 +131,7 @@ int main(int argc, char** argv) {
       o.integrator = integrator == "rk4" ? ktc::Integrator::rk4 : ktc::Integrator::verlet;
       o.dt = dt;
       o.steps = steps;
-      o.equilibration = equilibration >= 0 ? equilibration : steps / 10;
+      o.equilibration = equilibration.value_or(steps / 10);
       o.blocks = blocks;
       o.seed = seed + k;
       o.mass = co.mass;

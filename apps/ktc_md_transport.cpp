@@ -22,8 +22,11 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,28 +39,33 @@ using ktc::app::Cell;
 struct StateOptions {
   ktc::app::CommonOptions co;
   std::string rho = "4", T = "1", format = "table";
-  long particles = 1024, steps = 20000, equilibration = -1;
+  long particles = 1024, steps = 20000;
+  std::optional<long> equilibration;  ///< default steps/10
   double dt = 0.01, skin = 0.3, elongation = 1;
   std::uint64_t seed = 1;
   std::string engine = "native", lmp = "lmp", lammps_dir;
   int ranks = 1;
+  double lmp_timeout = ktc::default_lammps_timeout;  ///< --lmp-timeout: seconds per LAMMPS process, 0 none
 };
 
 /// --engine lammps|native and the LAMMPS options (green-kubo, shear, heat).
 void add_engine_options(CLI::App& sub, StateOptions& o) {
-  sub.add_option("--engine", o.engine, "native (default) | lammps: run the same state and method in LAMMPS (lmp)");
-  sub.add_option("--ranks", o.ranks, "MPI ranks for --engine lammps (mpirun -np; default 1)");
-  sub.add_option("--lmp", o.lmp, "the LAMMPS executable (default lmp)");
-  sub.add_option("--lammps-dir", o.lammps_dir, "keep LAMMPS' input and output files in this directory");
+  ktc::app::option(sub, "--engine", o.engine, "native (default) | lammps: run the same state and method in LAMMPS (lmp)");
+  ktc::app::option(sub, "--ranks", o.ranks, "MPI ranks for --engine lammps (mpirun -np; default 1)");
+  ktc::app::option(sub, "--lmp", o.lmp, "the LAMMPS executable (default lmp)");
+  ktc::app::option(sub, "--lmp-timeout", o.lmp_timeout,
+                   "seconds one LAMMPS process may run before it is stopped and the run fails (default " +
+                       std::to_string(static_cast<long>(ktc::default_lammps_timeout)) + "; 0: no limit)");
+  ktc::app::option(sub, "--lammps-dir", o.lammps_dir, "keep LAMMPS' input and output files in this directory");
 }
 
 /// True for --engine lammps (checked to be runnable), false for native.
 bool use_lammps(const StateOptions& o, ktc::LammpsOptions& lo) {
+  if (o.ranks < 1) throw BadInput("--ranks must be >= 1");  // given with either engine: never ignored
   if (o.engine == "native") return false;
   if (o.engine != "lammps") throw BadInput("--engine must be native or lammps");
-  if (o.ranks < 1) throw BadInput("--ranks must be >= 1");
   if (o.co.units == "si") throw BadInput("--engine lammps runs in LAMMPS' lj units: use --units reduced");
-  lo.executable = o.lmp, lo.ranks = o.ranks, lo.workdir = o.lammps_dir;
+  lo.executable = o.lmp, lo.ranks = o.ranks, lo.workdir = o.lammps_dir, lo.timeout = o.lmp_timeout;  // checked by ktc::validate
   if (!ktc::lammps_available(lo)) throw BadInput("--engine lammps: `" + o.lmp + "`" + (o.ranks > 1 ? " or mpirun" : "") + " not found (apt-get install lammps)");
   return true;
 }
@@ -65,16 +73,16 @@ bool use_lammps(const StateOptions& o, ktc::LammpsOptions& lo) {
 void add_state_options(CLI::App& sub, StateOptions& o) {
   ktc::app::add_common_options(sub, o.co, "tolerance of the dilute Chapman–Enskog values (enskog; default 1e-8)",
                                "particle mass (default 1; k = 1)");
-  sub.add_option("--rho", o.rho, "number densities N h^D/V (list; default 4)");
-  sub.add_option("--T", o.T, "temperatures kT/ε (list; default 1)");
-  sub.add_option("--N", o.particles, "particles (default 1024)");
-  sub.add_option("--steps", o.steps, "production steps (default 20000)");
-  sub.add_option("--equilibration", o.equilibration, "thermostatted steps first (default steps/10)");
-  sub.add_option("--dt", o.dt, "time step (default 0.01)");
-  sub.add_option("--skin", o.skin, "neighbour-list skin in ranges (default 0.3)");
-  sub.add_option("--seed", o.seed, "random seed (default 1)");
-  sub.add_option("--elongation", o.elongation, "box Lx/Ly (Ly = Lz; default 1, heat: 4)");
-  sub.add_option("--format", o.format, "table | csv | json");
+  ktc::app::option(sub, "--rho", o.rho, "number densities N h^D/V (list; default 4)");
+  ktc::app::option(sub, "--T", o.T, "temperatures kT/ε (list; default 1)");
+  ktc::app::option(sub, "--N", o.particles, "particles (default 1024)");
+  ktc::app::option(sub, "--steps", o.steps, "production steps (default 20000)");
+  ktc::app::option(sub, "--equilibration", o.equilibration, "thermostatted steps first (default steps/10)");
+  ktc::app::option(sub, "--dt", o.dt, "time step (default 0.01)");
+  ktc::app::option(sub, "--skin", o.skin, "neighbour-list skin in ranges (default 0.3)");
+  ktc::app::option(sub, "--seed", o.seed, "random seed (default 1)");
+  ktc::app::option(sub, "--elongation", o.elongation, "box Lx/Ly (Ly = Lz; default 1, heat: 4)");
+  ktc::app::option(sub, "--format", o.format, "table | csv | json");
   ktc::app::add_units_option(sub, o.co);
 }
 
@@ -111,7 +119,7 @@ ktc::MdState md_state(const StateOptions& o, const StatePoint& sp) {
   if (!(o.dt > 0)) throw BadInput("--dt must be > 0");
   ktc::MdState s;
   s.particles = o.particles, s.density = sp.rho, s.temperature = sp.T, s.dt = o.dt, s.steps = o.steps;
-  s.equilibration = o.equilibration >= 0 ? o.equilibration : o.steps / 10;
+  s.equilibration = o.equilibration.value_or(o.steps / 10);
   s.seed = o.seed, s.mass = o.co.mass, s.skin = o.skin, s.boltzmann = o.co.boltzmann();
   if (!(o.elongation > 0)) throw BadInput("--elongation must be > 0");
   s.elongation = o.elongation;
@@ -126,17 +134,22 @@ std::vector<std::pair<std::string, std::string>> meta(const ktc::Potential& p, c
 // ---- green-kubo ----------------------------------------------------------------------------
 
 struct GkOptions {
-  int runs = 0, blocks = 8, points = 16;
+  int runs = ktc::GreenKuboOptions{}.runs, blocks = ktc::GreenKuboOptions{}.blocks, points = 16;
   double t_max = 4, t_cut = 0;
   bool no_diffusion = false;
   std::string running;
 };
 
-void write_running(const std::string& file, const StatePoint& sp, const ktc::GreenKuboResult& r, bool first) {
-  std::ofstream out(file, first ? std::ios::trunc : std::ios::app);
-  if (!out) throw BadInput("--running: cannot write " + file);
+/// --running's file, opened before the computation so that a bad path fails at once.
+std::ofstream open_running(const std::string& file) {
+  std::ofstream out(file, std::ios::trunc);
+  if (!out) throw BadInput("--running: cannot write " + file + " (" + std::strerror(errno) + ")");
   out.precision(10);
-  if (first) out << "rho,T,t,eta,eta_err,kappa,kappa_err,D,D_err,eta_acf,kappa_acf,vacf\n";
+  out << "rho,T,t,eta,eta_err,kappa,kappa_err,D,D_err,eta_acf,kappa_acf,vacf\n";
+  return out;
+}
+
+void write_running(std::ofstream& out, const StatePoint& sp, const ktc::GreenKuboResult& r) {
   for (std::size_t k = 0; k < r.eta_t.t.size(); ++k) {
     const bool d = !r.D_t.t.empty();
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -156,9 +169,11 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
   t.meta = meta(pot, o, "green-kubo");
   t.columns = {"rho", "T", "N", "eta", "eta_err", "kappa", "kappa_err", "D", "D_err", "D_msd", "D_msd_err", "t_cut_eta",
                "t_cut_kappa", "T_measured", "PV_pot", "PV_pot_err", "energy_drift", "steps", "status"};
-  bool ok = true;
+  ktc::app::Outcome outcome;
+  std::optional<std::ofstream> running;
+  if (!g.running.empty()) running = open_running(g.running);
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
-  const int runs = g.runs > 0 ? g.runs : std::max(2, o.co.threads);
+  const int runs = g.runs;  // not the thread count: the result depends on the seed and the options only
   const ktc::MdState first = md_state(o, points.front());
   StepCounter counter(progress, static_cast<long>(points.size()) * runs * (first.equilibration + first.steps));
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -170,15 +185,17 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
     opt.threads = o.co.threads, opt.diffusion = !g.no_diffusion;
     if (lammps) opt.diffusion = false;
     const ktc::GreenKuboResult r = lammps ? ktc::lammps_green_kubo(pot, opt, lo) : ktc::green_kubo(pot, opt);
-    ok = ok && r.status == ktc::Status::ok;
+    outcome.add(r.status, r.reason);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     t.rows.push_back({points[k].rho, points[k].T, r.particles, r.eta.value, r.eta.error, r.kappa.value, r.kappa.error,
                       opt.diffusion ? r.D.value : nan, opt.diffusion ? r.D.error : nan, opt.diffusion ? r.D_msd.value : nan,
                       opt.diffusion ? r.D_msd.error : nan, r.eta.t_cut, r.kappa.t_cut, r.temperature, r.PV_pot, r.PV_pot_err,
                       r.energy_drift, r.steps, std::string(ktc::to_string(r.status))});
-    if (!g.running.empty()) write_running(g.running, points[k], r, k == 0);
+    if (running) write_running(*running, points[k], r);
   }
-  return ktc::app::finish("ktc-md-transport", t, fmt, ok, "some runs failed (see the status column)");
+  const int rc = ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
+  if (running && !running->flush()) ktc::app::fail_write("--running " + g.running);
+  return rc;
 }
 
 // ---- shear ---------------------------------------------------------------------------------
@@ -195,8 +212,8 @@ ktc::Thermostat parse_thermostat(const std::string& s) {
   throw BadInput("--thermostat must be gaussian or rescale");
 }
 
-std::vector<Cell> shear_row(const StatePoint& sp, const ktc::SllodResult& r) {
-  return {sp.rho, sp.T, r.particles, r.eta, r.eta_err, r.rate, std::string(std::isnan(r.momentum) ? "lammps-deform" : "sllod"), std::numeric_limits<double>::quiet_NaN(),
+std::vector<Cell> shear_row(const StatePoint& sp, const ktc::SllodResult& r, bool lammps) {
+  return {sp.rho, sp.T, r.particles, r.eta, r.eta_err, r.rate, std::string(lammps ? "lammps-deform" : "sllod"), std::numeric_limits<double>::quiet_NaN(),
           r.N1, r.N1_err, r.N2, r.N2_err, r.temperature, r.PV_pot, r.momentum, r.steps, std::string(ktc::to_string(r.status))};
 }
 
@@ -216,7 +233,7 @@ int shear_main(const StateOptions& o, const ShearCli& c, const CLI::App& sub) {
   t.meta.push_back({"thermostat", c.thermostat});
   t.columns = {"rho", "T", "N", "eta", "eta_err", "rate", "kind", "chi2_dof", "N1", "N1_err", "N2", "N2_err", "T_measured",
                "PV_pot", "momentum", "steps", "status"};
-  bool ok = true;
+  ktc::app::Outcome outcome;
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size() * rates.size()), ktc::app::progress_wanted(o.co.quiet));
   const ktc::MdState first = md_state(o, points.front());
   StepCounter counter(progress, static_cast<long>(points.size() * rates.size()) * (first.equilibration + first.steps));
@@ -231,17 +248,19 @@ int shear_main(const StateOptions& o, const ShearCli& c, const CLI::App& sub) {
       if (!lk.workdir.empty()) lk.workdir += "/rate" + std::to_string(k);
       res[k] = lammps ? ktc::lammps_shear(pot, so, lk) : ktc::sllod_shear(pot, so);
     });
+    bool all = true;
     for (const auto& r : res) {
-      ok = ok && r.status == ktc::Status::ok;
-      t.rows.push_back(shear_row(sp, r));
+      outcome.add(r.status, r.reason);
+      all = all && r.status == ktc::Status::ok;
+      t.rows.push_back(shear_row(sp, r, lammps));
     }
-    if (rates.size() < 2) continue;
+    if (rates.size() < 2 || !all) continue;  // no zero-rate fit through a failed run
     const ktc::ZeroRateFit f = ktc::zero_rate_viscosity(res, c.exponent);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     t.rows.push_back({sp.rho, sp.T, o.particles, f.eta0, f.eta0_err, 0.0, std::string("zero-rate-fit"), f.chi2_per_dof, nan,
                       nan, nan, nan, nan, nan, nan, 0L, std::string("ok")});
   }
-  return ktc::app::finish("ktc-md-transport", t, fmt, ok, "some runs failed (see the status column)");
+  return ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
 }
 
 // ---- heat ----------------------------------------------------------------------------------
@@ -264,7 +283,8 @@ int heat_main(StateOptions o, const HeatCli& c, const CLI::App& sub) {
   t.columns = {"rho", "T", "N", "eta", "eta_err", "kappa", "kappa_err", "flux", "flux_err", "gradient", "gradient_err",
                "T_hot", "T_cold", "T_measured", "swaps", "energy_drift", "steps", "status"};
   std::vector<std::vector<Cell>> rows(points.size());
-  std::vector<char> ok(points.size(), 1);
+  std::vector<std::string> reasons(points.size());
+  std::vector<ktc::Status> statuses(points.size(), ktc::Status::ok);
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
   const ktc::MdState first = md_state(o, points.front());
   StepCounter counter(progress, static_cast<long>(points.size()) * (first.equilibration + first.steps));
@@ -277,14 +297,15 @@ int heat_main(StateOptions o, const HeatCli& c, const CLI::App& sub) {
     if (!lk.workdir.empty()) lk.workdir += "/point" + std::to_string(k);
     const ktc::HeatFlowResult r = lammps ? ktc::lammps_heat_flow(pot, h, lk) : ktc::heat_flow(pot, h);
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    ok[k] = r.status == ktc::Status::ok;
+    reasons[k] = r.reason;
+    statuses[k] = r.status;
     rows[k] = {points[k].rho, points[k].T, r.particles, nan, nan, r.kappa, r.kappa_err, r.flux, r.flux_err, r.gradient,
                r.gradient_err, r.T_hot, r.T_cold, r.temperature, r.swaps, r.energy_drift, r.steps, std::string(ktc::to_string(r.status))};
   });
   t.rows = rows;
-  bool all = true;
-  for (char x : ok) all = all && x;
-  return ktc::app::finish("ktc-md-transport", t, fmt, all, "some runs failed (see the status column)");
+  ktc::app::Outcome outcome;
+  for (std::size_t k = 0; k < points.size(); ++k) outcome.add(statuses[k], reasons[k]);
+  return ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
 }
 
 // ---- enskog --------------------------------------------------------------------------------
@@ -360,31 +381,31 @@ int main(int argc, char** argv) {
   EnskogCli ec;
   CLI::App* gk = cli.add_subcommand("green-kubo", "equilibrium MD and the Green-Kubo integrals (eta, kappa, D)");
   add_state_options(*gk, gs);
-  gk->add_option("--runs", g.runs, "independent runs (default max(2, threads))");
-  gk->add_option("--blocks", g.blocks, "blocks per run, each with its own correlators (default 8)");
-  gk->add_option("--t-max", g.t_max, "longest correlation lag (default 4)");
-  gk->add_option("--t-cut", g.t_cut, "cut-off of the integrals (default: where the correlation is lost in its noise)");
+  ktc::app::option(*gk, "--runs", g.runs, "independent runs (default " + std::to_string(ktc::GreenKuboOptions{}.runs) + "; each on its own thread up to --threads)");
+  ktc::app::option(*gk, "--blocks", g.blocks, "blocks per run, each with its own correlators (default 8)");
+  ktc::app::option(*gk, "--t-max", g.t_max, "longest correlation lag (default 4)");
+  ktc::app::option(*gk, "--t-cut", g.t_cut, "cut-off of the integrals (default: where the correlation is lost in its noise)");
   gk->add_flag("--no-diffusion", g.no_diffusion, "skip the VACF and MSD");
-  gk->add_option("--running", g.running, "write the running integrals against the cut-off time to this csv file");
+  ktc::app::option(*gk, "--running", g.running, "write the running integrals against the cut-off time to this csv file");
   CLI::App* sh = cli.add_subcommand("shear", "SLLOD shear flow with Lees-Edwards boundaries: eta(rate), N1, N2, zero-rate fit");
   add_state_options(*sh, ss);
-  sh->add_option("--rate", sc.rates, "shear rates (list; default 0.1,0.2,0.4)");
-  sh->add_option("--thermostat", sc.thermostat, "gaussian (default) | rescale");
-  sh->add_option("--blocks", sc.blocks, "coarsest blocking level of the errors (default 16)");
-  sh->add_option("--fit-exponent", sc.exponent, "zero-rate fit eta0 + a rate^e (default e = 1)");
+  ktc::app::option(*sh, "--rate", sc.rates, "shear rates (list; default 0.1,0.2,0.4)");
+  ktc::app::option(*sh, "--thermostat", sc.thermostat, "gaussian (default) | rescale");
+  ktc::app::option(*sh, "--blocks", sc.blocks, "coarsest blocking level of the errors (default 16)");
+  ktc::app::option(*sh, "--fit-exponent", sc.exponent, "zero-rate fit eta0 + a rate^e (default e = 1)");
   add_engine_options(*gk, gs);
   add_engine_options(*sh, ss);
   StateOptions hs;
   HeatCli hc;
   CLI::App* he = cli.add_subcommand("heat", "heat flow between a hot and a cold layer (Muller-Plathe exchange): kappa");
   add_state_options(*he, hs);
-  he->add_option("--slabs", hc.slabs, "layers across x (even, >= 12; default 32)");
-  he->add_option("--swap-every", hc.swap_every, "steps between velocity exchanges (default 20)");
-  he->add_option("--blocks", hc.blocks, "coarsest blocking level of the errors (default 8)");
+  ktc::app::option(*he, "--slabs", hc.slabs, "layers across x (even, >= 12; default 32)");
+  ktc::app::option(*he, "--swap-every", hc.swap_every, "steps between velocity exchanges (default 20)");
+  ktc::app::option(*he, "--blocks", hc.blocks, "coarsest blocking level of the errors (default 8)");
   add_engine_options(*he, hs);
   CLI::App* en = cli.add_subcommand("enskog", "Enskog theory with the hard body of the same thermal pressure (MD)");
   add_state_options(*en, es);
-  en->add_option("--dT", ec.dT, "relative temperature step of the thermal pressure (default 0.25)");
+  ktc::app::option(*en, "--dT", ec.dT, "relative temperature step of the thermal pressure (default 0.25)");
   es.co.rtol = 1e-8;
   cli.footer(ktc::potential_help() + "\nExit status: 0 ok, 2 bad input, 3 a run failed (see status), 4 a computation failed with no result (reason on stderr).");
   return ktc::app::run("ktc-md-transport", cli, argc, argv, [&]() {

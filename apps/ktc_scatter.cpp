@@ -16,14 +16,14 @@ int main(int argc, char** argv) {
   double tol = 1e-13, h = 0, mass = 1;
   int dim = 0;
   bool fig2 = false, small_angle = false, quiet = false;
-  cli.add_option("--potential", spec, "potential SPEC name[:key=value,...] (default lucy)");
-  cli.add_option("--dim", dim, "space dimension 2 or 3 (default: the potential's, 2 for lucy)");
-  cli.add_option("--h", h, "range of the kernel (same as the spec's h=; E and b are then in the units of that system)");
-  cli.add_option("--m", mass, "particle mass (accepted for uniformity: chi(E, b) does not depend on it)");
-  cli.add_option("--E", e_list, "energies: a,b,c | start:stop:n | log:start:stop:n");
-  cli.add_option("--b", b_list, "impact parameters, same forms as --E");
-  cli.add_option("--format", format, "table | csv | json");
-  cli.add_option("--tol", tol, "absolute error target on chi (radians)");
+  ktc::app::option(cli, "--potential", spec, "potential SPEC name[:key=value,...] (default lucy)");
+  ktc::app::option(cli, "--dim", dim, "space dimension 2 or 3 (default: the potential's, 2 for lucy)");
+  ktc::app::option(cli, "--h", h, "range of the kernel (same as the spec's h=; E and b are then in the units of that system)");
+  ktc::app::option(cli, "--m", mass, "particle mass (accepted for uniformity: chi(E, b) does not depend on it)");
+  ktc::app::option(cli, "--E", e_list, "energies: a,b,c | start:stop:n | log:start:stop:n");
+  ktc::app::option(cli, "--b", b_list, "impact parameters, same forms as --E");
+  ktc::app::option(cli, "--format", format, "table | csv | json");
+  ktc::app::option(cli, "--tol", tol, "absolute error target on chi (radians)");
   cli.add_flag("--fig2", fig2,
                "data of Hoover & Hess Fig. 2: E = 2.5,5,10,20, b = 0:1:51, with column E2_sin2_chi");
   cli.add_flag("--small-angle", small_angle, "add the small-angle limit chi_small_angle");

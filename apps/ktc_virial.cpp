@@ -23,9 +23,9 @@ int main(int argc, char** argv) {
   ktc::app::add_common_options(cli, co, "relative error target (default 1e-10)", "particle mass (accepted for uniformity; B2, B3 do not depend on it)");
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
-  cli.add_option("--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n");
-  cli.add_option("--rho", rho_list, "number densities: add the virial-series PV and E parts, one row per (T, rho)");
-  cli.add_option("--format", format, "table | csv | json");
+  ktc::app::option(cli, "--T", t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n");
+  ktc::app::option(cli, "--rho", rho_list, "number densities: add the virial-series PV and E parts, one row per (T, rho)");
+  ktc::app::option(cli, "--format", format, "table | csv | json");
   cli.footer(ktc::potential_help() +
              "\nColumns: T,B2,B2_err,B3,B3_err,dB2_dT,dB3_dT,status,evaluations; with --rho also rho,PV_pot_2,"
              "PV_pot_3,PV_pot_3_err,E_pot_2,E_pot_3,E_pot_3_err (per particle: PV_pot = kT(B2 rho + B3 rho^2),\n"
@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
     ktc::VirialOptions opt;
     opt.rel_tol = co.rtol;
     opt.boltzmann = co.boltzmann();
-    opt.max_evaluations = co.max_evaluations;
+    ktc::WorkBudget budget(co.max_evaluations);  // the run's, shared by every temperature
+    opt.budget = &budget;
     std::vector<ktc::VirialCoefficient> b2(Ts.size()), b3(Ts.size());
     {
       ktc::app::Progress progress("ktc-virial", static_cast<long>(Ts.size()), ktc::app::progress_wanted(co.quiet));

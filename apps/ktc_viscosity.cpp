@@ -57,17 +57,17 @@ int main(int argc, char** argv) {
   ktc::app::add_common_options(cli, co, "relative error target on eta and kappa (default 1e-10)", "particle mass (default 1; k = 1)");
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
-  cli.add_option("--T", t_list,
+  ktc::app::option(cli, "--T", t_list,
                  "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's 0.01,0.03,0.1,0.3,1,3,10; "
                  "for lennard-jones the usual kT/eps = 0.5,1,2,5,10)");
-  cli.add_option("--format", format, "table | csv | json");
-  cli.add_option("--order", order_text,
+  ktc::app::option(cli, "--format", format, "table | csv | json");
+  ktc::app::option(cli, "--order", order_text,
                  "Sonine order N of eta and kappa: 1 (default, the paper's first approximation) … " +
                      std::to_string(ktc::max_sonine_order) +
                      ", or 0 / converged: per coefficient, the order from which successive values agree to "
                      "--order-tol (searched up to --max-order; eta_err then includes the last step)");
-  cli.add_option("--max-order", max_order, "highest order for --order converged and --sequence (default " + std::to_string(ktc::max_sonine_order) + ")");
-  cli.add_option("--order-tol", order_tol, "relative agreement of successive orders for 'converged' (default 1e-6)");
+  ktc::app::option(cli, "--max-order", max_order, "highest order for --order converged and --sequence (default " + std::to_string(ktc::max_sonine_order) + ")");
+  ktc::app::option(cli, "--order-tol", order_tol, "relative agreement of successive orders for 'converged' (default 1e-6)");
   cli.add_flag("--sequence", sequence,
                "print eta and kappa at every order 1 … --max-order, their ratios to first order, the condition "
                "numbers of the bracket matrices, and (m/k) kappa/eta next to the BGK and Fokker-Planck values");

@@ -7,24 +7,31 @@
 #include <ktc/potential_spec.hpp>
 
 #include <ktc/error.hpp>
+#include <ktc/interrupt.hpp>
+#include <ktc/parallel.hpp>
 #include <ktc/version.hpp>
 
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <signal.h>
 #include <iostream>
 #include <sstream>
 
 namespace ktc::app {
 namespace {
 
-double parse_number(const std::string& s, const std::string& option) {
-  double x = 0;
-  if (!ktc::parse_finite_number(s, x)) throw BadInput(option + ": \"" + s + "\" is not a finite number");
-  return x;
+double parse_number(const std::string& s, const std::string& option) { return parse_real(s, option); }
+
+/// Only the characters of a decimal number: strtod's hexadecimal, "inf", "nan" and leading
+/// whitespace are not numbers on a command line.
+bool decimal_characters(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789+-.eE") == std::string::npos;
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -66,6 +73,43 @@ std::string& tolerance() {  // the run's --rtol / --tol, for the JSON meta
 }
 
 }  // namespace
+
+double parse_real(const std::string& text, const std::string& option) {
+  double x = 0;
+  if (!decimal_characters(text) || !ktc::parse_finite_number(text, x))
+    throw BadInput(option + ": \"" + text + "\" is not a finite number");
+  return x;
+}
+
+long long parse_integer(const std::string& text, const std::string& option, long long min, long long max) {
+  double x = 0;
+  const bool number = decimal_characters(text) && ktc::parse_finite_number(text, x);
+  if (!number || x != std::floor(x)) throw BadInput(option + ": \"" + text + "\" is not a whole number");
+  constexpr double exact = 9007199254740992.0;  // 2^53: beyond it a double is not every integer
+  long long v = 0;
+  if (text.find_first_of(".eE") == std::string::npos) {  // plain digits: exact, range-checked
+    errno = 0;
+    v = std::strtoll(text.c_str(), nullptr, 10);
+    if (errno == ERANGE) throw BadInput(option + ": " + text + " is out of range");
+  } else {
+    if (std::abs(x) > exact) throw BadInput(option + ": " + text + " is out of range");
+    v = static_cast<long long>(x);
+  }
+  if (v < min || v > max) throw BadInput(option + ": " + text + " is out of range");
+  return v;
+}
+
+unsigned long long parse_unsigned(const std::string& text, const std::string& option) {
+  if (text.find('-') != std::string::npos) throw BadInput(option + ": \"" + text + "\" must not be negative");
+  if (text.find_first_of(".eE") != std::string::npos)
+    return static_cast<unsigned long long>(parse_integer(text, option, 0, std::numeric_limits<long long>::max()));
+  if (text.empty() || text.find_first_not_of("0123456789+") != std::string::npos)
+    throw BadInput(option + ": \"" + text + "\" is not a whole number");
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) throw BadInput(option + ": " + text + " is out of range");
+  return v;
+}
 
 std::string json_string(const std::string& s) {
   std::string o = "\"";
@@ -173,9 +217,39 @@ void print(const Table& t, Format f) {
     }
   }
   std::cout << out << std::flush;
+  if (!std::cout) fail_write("stdout");
 }
 
+void fail_write(const std::string& what) {
+  const int e = errno;
+  throw ktc::Error("cannot write " + what + (e ? std::string(" (") + std::strerror(e) + ")" : std::string()));
+}
+
+void Outcome::add(Status s, const std::string& why) {
+  if (s == Status::ok) return;
+  if (ok) reason = why.empty() ? std::string(ktc::to_string(s)) : why;
+  ok = false;
+}
+
+std::string Outcome::warning(const std::string& what) const { return reason.empty() ? what : what + ": " + reason; }
+
+namespace {
+/// SIGINT/SIGTERM ask the computation to stop (ktc/interrupt.hpp); a second one acts at once.
+extern "C" void on_stop_signal(int sig) {
+  ktc::request_interrupt(sig);
+  std::signal(sig, SIG_DFL);
+}
+
+void install_stop_handlers() {
+  struct sigaction a {};
+  a.sa_handler = on_stop_signal;
+  sigemptyset(&a.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &a, nullptr);
+}
+}  // namespace
+
 int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std::function<int()>& body) {
+  install_stop_handlers();
   command_line().clear();
   for (int i = 0; i < argc; ++i) command_line() += (i ? " " : "") + std::string(argv[i]);
   cli.set_version_flag("--version", std::string(prog) + " (ktc) " + ktc::version_string);
@@ -201,6 +275,11 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
   } catch (const ktc::InvalidArgument& e) {
     std::cerr << prog << ": error: " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const ktc::Interrupted& e) {
+    clear_progress_line();
+    std::cerr << prog << ": " << (e.signal() == SIGINT ? "interrupted by SIGINT" : e.signal() == SIGTERM ? "interrupted by SIGTERM" : "interrupted")
+              << " (no result)\n";
+    return exit_failed;
   } catch (const std::exception& e) {  // ktc::Error and the rest: no result to print
     std::cerr << prog << ": failed: " << e.what() << "\n";
     return exit_failed;
@@ -216,17 +295,17 @@ std::string with_range(const std::string& spec, double h) {
 
 void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol_help, const std::string& mass_help) {
   o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  cli.add_option("--potential", o.spec, "potential SPEC name[:key=value,...] (default lucy)");
-  cli.add_option("--dim", o.dim, "space dimension 2 or 3 (default: the potential's, 2 for lucy)");
-  cli.add_option("--h", o.h, "range of the kernel (same as the spec's h=; results in the units of that range)");
-  cli.add_option("--m", o.mass, mass_help);
-  cli.add_option("--rtol", o.rtol, rtol_help);
-  cli.add_option("--threads", o.threads, "worker threads (default: all cores)");
+  option(cli, "--potential", o.spec, "potential SPEC name[:key=value,...] (default lucy)");
+  option(cli, "--dim", o.dim, "space dimension 2 or 3 (default: the potential's, 2 for lucy)");
+  option(cli, "--h", o.h, "range of the kernel (same as the spec's h=; results in the units of that range)");
+  option(cli, "--m", o.mass, mass_help);
+  option(cli, "--rtol", o.rtol, rtol_help);
+  option(cli, "--threads", o.threads, "worker threads (default: all cores)");
   cli.add_flag("--quiet", o.quiet, "no progress line on stderr (drawn only when stderr is a terminal)");
 }
 
 void add_units_option(CLI::App& cli, CommonOptions& o) {
-  cli.add_option("--units", o.units,
+  option(cli, "--units", o.units,
                  "reduced (default: m = k_B = 1) | si (k_B = 1.380649e-23 J/K; give the potential in m and J, --m in kg, "
                  "--T in K; eta in Pa s, kappa in W/(m K))");
 }
@@ -239,7 +318,7 @@ std::string units_description(const CommonOptions& o, int dim) {
 }
 
 void add_budget_option(CLI::App& cli, CommonOptions& o) {
-  cli.add_option("--max-evaluations", o.max_evaluations,
+  option(cli, "--max-evaluations", o.max_evaluations,
                  "work budget in potential (B2, B3: Mayer-function) evaluations (default 2e9; <= 0: unlimited). "
                  "When it is spent the best values are printed with their errors, status budget_exhausted, exit 3");
 }
@@ -250,7 +329,7 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
   record_tolerance("rtol", o.rtol);
   if (cli.count("--dim") && o.dim != 2 && o.dim != 3) throw BadInput("--dim must be 2 or 3");
   if (!(o.rtol > 0 && o.rtol < 1)) throw BadInput("--rtol must be in (0, 1)");
-  if (o.threads < 1) throw BadInput("--threads must be >= 1");
+  ktc::validate_threads("--threads", o.threads);
   if (!(o.mass > 0) || !std::isfinite(o.mass)) throw BadInput("--m must be finite and > 0");
   if (o.units != "reduced" && o.units != "si") throw BadInput("--units must be reduced or si");
   std::string spec = cli.count("--h") ? with_range(o.spec, o.h) : o.spec;

@@ -10,6 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <limits>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -29,6 +31,20 @@ struct BadInput : std::runtime_error {
 /// Parses "a,b,c", "start:stop:n" (n points, linear, inclusive) or "log:start:stop:n" (geometric).
 /// `option` names the option in error messages.
 std::vector<double> parse_list(const std::string& text, const std::string& option);
+
+/// Registers an option whose text is converted by ktc's rules, not CLI11's (docs/apps.md, "Input
+/// rules"): a real must be a finite number written whole ("1.2abc", "nan", "1e400", "0x1p3" are
+/// refused); an integer a whole number in the target's range ("1.5", "0x10", "99999999999999999999"
+/// refused; "2e6" is 2000000); a string must not be empty. A std::optional target stays empty
+/// unless the option is given, so that a computed default is never taken from a sentinel value.
+/// Bad text throws BadInput naming the option (exit 2).
+template <class T>
+CLI::Option* option(CLI::App& cli, const std::string& name, T& target, const std::string& help);
+
+/// The parsers behind option(): `option` names the option in the message.
+double parse_real(const std::string& text, const std::string& option);
+long long parse_integer(const std::string& text, const std::string& option, long long min, long long max);
+unsigned long long parse_unsigned(const std::string& text, const std::string& option);
 
 /// One cell of output: a number or a string.
 using Cell = std::variant<double, long, std::string>;
@@ -74,6 +90,20 @@ void record_tolerance(const std::string& what, double value);
 /// Validates them (BadInput) and returns the potential, with --h and --dim applied.
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o);
 
+/// Throws the error of a failed write (exit 4: "prog: failed: cannot write WHAT (reason)"),
+/// errno giving the reason.
+[[noreturn]] void fail_write(const std::string& what);
+
+/// The rows' outcome: ok until a row is not, and the first row's reason for it (a result's
+/// `reason`, or its status name), for the one warning line.
+struct Outcome {
+  bool ok = true;
+  std::string reason;
+  void add(Status s, const std::string& why = "");
+  /// "some runs failed (see the status column): <reason>".
+  std::string warning(const std::string& what = "some runs failed (see the status column)") const;
+};
+
 /// Prints the table, and when `ok` is false a one-line "prog: warning: <warning>" on stderr;
 /// returns exit_ok or exit_not_converged. The common ending of every app.
 int finish(const std::string& prog, const Table& t, Format f, bool ok,
@@ -89,5 +119,52 @@ std::string json_string(const std::string& s);
 /// Runs `body` with the ktc exit conventions: CLI11 parse errors and ktc::InvalidArgument and
 /// BadInput become a one-line "prog: error: ..." on stderr and exit status 2.
 int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std::function<int()>& body);
+
+namespace detail {
+template <class T>
+struct OptionText;  // how option() reads a T: text → value, and the type's name in --help
+template <>
+struct OptionText<double> {
+  static double read(const std::string& s, const std::string& o) { return parse_real(s, o); }
+  static constexpr const char* name = "FLOAT";
+};
+template <>
+struct OptionText<std::string> {
+  static std::string read(const std::string& s, const std::string& o) {
+    if (s.empty()) throw BadInput(o + ": empty value");
+    return s;
+  }
+  static constexpr const char* name = "TEXT";
+};
+template <>
+struct OptionText<std::uint64_t> {
+  static std::uint64_t read(const std::string& s, const std::string& o) { return parse_unsigned(s, o); }
+  static constexpr const char* name = "UINT";
+};
+template <class T>
+struct IntegerText {
+  static T read(const std::string& s, const std::string& o) {
+    return static_cast<T>(parse_integer(s, o, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()));
+  }
+  static constexpr const char* name = "INT";
+};
+template <>
+struct OptionText<int> : IntegerText<int> {};
+template <>
+struct OptionText<long> : IntegerText<long> {};
+template <class T>
+struct OptionText<std::optional<T>> {
+  static std::optional<T> read(const std::string& s, const std::string& o) { return OptionText<T>::read(s, o); }
+  static constexpr const char* name = OptionText<T>::name;
+};
+}  // namespace detail
+
+template <class T>
+CLI::Option* option(CLI::App& cli, const std::string& name, T& target, const std::string& help) {
+  return cli
+      .add_option_function<std::string>(
+          name, [&target, name](const std::string& s) { target = detail::OptionText<T>::read(s, name); }, help)
+      ->type_name(detail::OptionText<T>::name);
+}
 
 }  // namespace ktc::app

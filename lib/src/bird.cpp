@@ -1,4 +1,6 @@
 #include <ktc/bird.hpp>
+
+#include <ktc/interrupt.hpp>
 #include <ktc/constants.hpp>
 
 #include "blocking.hpp"
@@ -158,7 +160,15 @@ void validate(const char* fn, double T, const BirdOptions& o) {
   require_positive(fn, "opt.mass", o.mass);
   require_positive(fn, "opt.boltzmann", o.boltzmann);
   if (o.particles < 2) throw InvalidArgument(fn, "opt.particles", format_value(static_cast<double>(o.particles)), "must be ≥ 2");
-  if (o.particles > (1L << 31)) throw InvalidArgument(fn, "opt.particles", format_value(static_cast<double>(o.particles)), "must be < 2^31");
+  if (o.particles > max_bird_particles)
+    throw InvalidArgument(fn, "opt.particles", std::to_string(o.particles),
+                          "more than the " + std::to_string(max_bird_particles) + " a chain takes (memory)");
+  if (o.equilibration < automatic_equilibration)
+    throw InvalidArgument(fn, "opt.equilibration", std::to_string(o.equilibration),
+                          "must be ≥ 0 (or automatic_equilibration, -1)");
+  if (o.collisions > max_bird_collisions)
+    throw InvalidArgument(fn, "opt.collisions", std::to_string(o.collisions),
+                          "more than the " + std::to_string(max_bird_collisions) + " a chain takes");
   if (o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 2");
   if (o.collisions < o.blocks)
     throw InvalidArgument(fn, "opt.collisions", format_value(static_cast<double>(o.collisions)), "must be ≥ blocks");
@@ -235,7 +245,7 @@ BirdEquilibrium bird_equilibrium(const ChiTable& table, double T, const BirdOpti
   while (accepted < total) {
     std::size_t i, j;
     random_pair(rng, N, i, j);
-    ++candidates;
+    if ((++candidates & 0xFFFFF) == 0) throw_if_interrupted();
     const double* vi = gas.at(i);
     const double* vj = gas.at(j);
     const double gx = vi[0] - vj[0], gy = vi[1] - vj[1], gz = vi[2] - vj[2];
@@ -318,6 +328,7 @@ class ShearRun {
   void run(BirdShear& out) {
     const long total = equil_steps_ + steps_per_block_ * nfine_;
     for (long step = 0; step < total; ++step) {
+      throw_if_interrupted();
       collisions(step >= equil_steps_);
       t0_ += dt_;
       for (std::size_t i = 0; i < N_; ++i) advance(i, t0_);

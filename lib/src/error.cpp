@@ -1,6 +1,8 @@
 #include "ktc/error.hpp"
 #include "ktc/interrupt.hpp"
+#include "ktc/parallel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -64,10 +66,16 @@ Status status_from_string(const std::string& name) {
   throw InvalidArgument("status_from_string", "name", name, "not a status");
 }
 
-Status check_error(Status s, double value, double error, double factor) {
-  if (!std::isfinite(value) || !std::isfinite(error)) return worst(s, Status::inaccurate);
-  if (error > factor * std::abs(value)) return worst(s, Status::inaccurate);
+Status check_error(Status s, double value, double error, double tolerance) {
+  if (s != Status::ok) return s;  // already says why it is not to be trusted
+  if (!std::isfinite(value) || !std::isfinite(error)) return Status::inaccurate;
+  if (error > inaccurate_factor * std::max(std::abs(value), tolerance)) return Status::inaccurate;
   return s;
+}
+
+void validate_threads(const char* function, int threads) {
+  if (threads < 1 || threads > max_threads)
+    throw InvalidArgument(function, "threads", std::to_string(threads), "must be in 1 … " + std::to_string(max_threads));
 }
 
 Interrupted::Interrupted(int signal)

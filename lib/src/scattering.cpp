@@ -1,5 +1,7 @@
 #include "ktc/scattering.hpp"
 
+#include "ktc/interrupt.hpp"
+
 #include "ktc/constants.hpp"
 #include "ktc/quadrature.hpp"
 
@@ -538,8 +540,10 @@ Deflection deflection(const Potential& p, double E, double b, const ScatteringOp
   require_positive("deflection", "opt.abs_tol", opt.abs_tol);
   if (opt.max_intervals < 1)
     throw InvalidArgument("deflection", "opt.max_intervals", std::to_string(opt.max_intervals), "must be >= 1");
+  throw_if_interrupted();  // one deflection angle is the unit of work the chain polls between
   Deflection d = std::visit([&](const auto& q) { return deflection_impl(q, E, b, opt); }, p.variant());
   if (opt.budget) opt.budget->charge(d.evaluations);
+  d.status = check_error(d.status, d.chi, d.error, opt.abs_tol);
   return d;
 }
 

@@ -2,6 +2,8 @@
 #include <ktc/quadrature.hpp>
 #include <ktc/virial.hpp>
 
+#include <ktc/interrupt.hpp>
+
 #include <boost/math/quadrature/gauss.hpp>
 
 #include <algorithm>
@@ -19,7 +21,9 @@ struct Mayer {
   mutable long n = 0;
   WorkBudget* budget = nullptr;  ///< charged every 4096 evaluations (may be null)
   void count() const {
-    if ((++n & 4095) == 0 && budget) budget->charge(4096);
+    if ((++n & 4095) != 0) return;
+    if (budget) budget->charge(4096);
+    throw_if_interrupted();
   }
   double f(double r) const {
     count();
@@ -163,7 +167,8 @@ double surface(int dim) { return dim == 2 ? 2 * pi : 4 * pi; }
 
 VirialCoefficient second_virial(const Potential& p, double T, const VirialOptions& opt) {
   validate("second_virial", T, opt);
-  WorkBudget budget(opt.max_evaluations);
+  WorkBudget own(opt.max_evaluations);
+  WorkBudget& budget = opt.budget ? *opt.budget : own;
   const Mayer m{p, opt.boltzmann * T, T, 0, &budget};
   const int dim = p.dim();
   const bool infinite = !std::isfinite(p.range());
@@ -333,7 +338,8 @@ VirialCoefficient third_virial(const Potential& p, double T, const VirialOptions
   const double floor3 = std::max(1e-300, 1e-3 * b2.value * b2.value);
   VirialOptions coarse = opt;
   coarse.rel_tol = std::max(opt.rel_tol, 1e-4);
-  WorkBudget budget(opt.max_evaluations);
+  WorkBudget own(opt.max_evaluations);
+  WorkBudget& budget = opt.budget ? *opt.budget : own;
   const VirialCoefficient c = third_virial_scaled(p, T, coarse, floor3, b2, &budget);
   if (coarse.rel_tol == opt.rel_tol) return c;
   VirialCoefficient out = third_virial_scaled(p, T, opt, std::max(floor3, std::abs(c.value)), b2, &budget);

@@ -36,6 +36,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # Bad values by option kind: each must be refused (exit 2) wherever that kind appears.
 BAD = {
     "count": ["", "abc", "-1", "0", "1.5", "nan", "inf", "99999999999999999999", "0x10", "1e400"],
+    "budget": ["", "abc", "1.5", "nan", "inf", "1e400", "99999999999999999999", "0x10"],
     "nonneg_count": ["", "abc", "-5", "1.5", "nan", "99999999999999999999"],
     "positive": ["", "abc", "0", "-1", "nan", "inf", "-inf", "1e400", "1,2"],
     "nonneg": ["", "abc", "-1", "nan", "inf", "1e400"],
@@ -161,6 +162,20 @@ def run_once(cmd, case, tmp, timeout):
     return p.returncode, out or "", err or ""
 
 
+def without(base, args):
+    """The base arguments less every option the case gives itself (so that a case's value is the
+    one the app sees, not a duplicate the parser refuses for another reason)."""
+    given = {a.split("=", 1)[0] for a in args if a.startswith("--")}
+    out, k = [], 0
+    while k < len(base):
+        takes_value = k + 1 < len(base) and not base[k + 1].startswith("--")
+        item = base[k:k + 2] if takes_value else base[k:k + 1]
+        if base[k] not in given:
+            out += item
+        k += len(item)
+    return out
+
+
 def run_case(spec, case, apps, default_timeout):
     app = case.get("app", spec["app"])
     with tempfile.TemporaryDirectory(prefix="ktc-fault-") as tmp:
@@ -169,8 +184,8 @@ def run_case(spec, case, apps, default_timeout):
                 f.write(expand(text, tmp))
         steps = [case["args"]] + case.get("then", [])
         for k, args in enumerate(steps):
-            sub = spec.get("subcommand", [])
-            base = spec.get("base", []) if case.get("base", True) else []
+            sub = case.get("subcommand", spec.get("subcommand", []))
+            base = without(spec.get("base", []), args) if case.get("base", True) else []
             cmd = [apps[app]] + sub + base + [expand(a, tmp) for a in args]
             rc, out, err = run_once(cmd, case, tmp, case.get("timeout", default_timeout))
             if k + 1 < len(steps):
@@ -198,7 +213,7 @@ def main():
     ap.add_argument("--report", help="append the counts by category (JSON lines) to this file")
     ap.add_argument("files", nargs="+")
     a = ap.parse_args()
-    apps = dict(x.split("=", 1) for x in a.app)
+    apps = {k: os.path.abspath(v) for k, v in (x.split("=", 1) for x in a.app)}
     failures, counts = [], {}
     for path in a.files:
         with open(path) as f:

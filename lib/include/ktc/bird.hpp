@@ -44,11 +44,18 @@
 
 namespace ktc {
 
+/// BirdOptions::equilibration's "choose for me": 10 per particle (chain) or 10 stress relaxation
+/// times (shear). Any other negative value is refused.
+inline constexpr long automatic_equilibration = -1;
+/// The most particles a chain takes (about 1.6 GB of velocities and indices in 3D).
+inline constexpr long max_bird_particles = 50'000'000;
+/// The most collisions of one estimate (10¹⁴: days of work; beyond it counts would overflow).
+inline constexpr long max_bird_collisions = 100'000'000'000'000L;
+
 struct BirdOptions {
-  long particles = 100000;    ///< N
+  long particles = 100000;    ///< N (2 … max_bird_particles)
   long collisions = 1000000;  ///< collisions in the estimate, after the equilibration
-  long equilibration = -1;    ///< collisions discarded first; < 0: 10 per particle (chain), or
-                              ///< 10 stress relaxation times (shear)
+  long equilibration = automatic_equilibration;  ///< collisions discarded first (≥ 0, or automatic)
   int blocks = 16;            ///< coarsest blocking level for the standard error (see below)
   std::uint64_t seed = 1;
   double mass = 1, boltzmann = 1;

@@ -61,10 +61,15 @@ const char* to_string(Status s) noexcept;
 /// The status named `name` (the spelling of to_string); throws InvalidArgument for any other text.
 Status status_from_string(const std::string& name);
 
-/// `s` made at least Status::inaccurate when value or error is not finite or the error exceeds
-/// `factor`·|value| (an error orders of magnitude beyond the value); `s` otherwise. The rule every result applies before it reports ok
-/// (docs/design.md, "Results, errors and status").
-Status check_error(Status s, double value, double error, double factor = 1e3);
+/// How many times the larger of |value| and the tolerance a stated error may be before the
+/// result is Status::inaccurate (docs/design.md, "Results, errors and status").
+inline constexpr double inaccurate_factor = 1e3;
+
+/// An ok `s` becomes Status::inaccurate when value or error is not finite, or the error exceeds
+/// inaccurate_factor · max(|value|, tolerance) — an error orders of magnitude beyond both the value
+/// and the tolerance asked for; any other `s` is returned as it is (it already says why). The rule
+/// a result applies before it reports ok.
+Status check_error(Status s, double value, double error, double tolerance = 0);
 
 /// The worse (more severe) of two statuses; ok is the best.
 constexpr Status worst(Status a, Status b) noexcept { return static_cast<int>(a) >= static_cast<int>(b) ? a : b; }

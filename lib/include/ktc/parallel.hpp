@@ -3,7 +3,8 @@
 /// `parallel_for(n, threads, body)`: body(i) for i = 0 … n−1 on up to `threads` workers (the
 /// calling thread is one of them). Each index is run exactly once; results written by index do
 /// not depend on the thread count. The first exception thrown by any body is rethrown after all
-/// workers have finished.
+/// workers have finished; once a body has thrown, no new index is started (an interrupt or a bad
+/// element ends the loop promptly).
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
@@ -14,22 +15,30 @@
 
 namespace ktc {
 
+/// The most worker threads a call takes (`threads` beyond it is bad input: validate_threads).
+inline constexpr int max_threads = 1024;
+
+/// Throws InvalidArgument unless 1 ≤ threads ≤ max_threads (the apps' --threads, Python's threads=).
+void validate_threads(const char* function, int threads);
+
 template <class Body>
 void parallel_for(std::size_t n, int threads, Body&& body) {
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
+  std::atomic<bool> failed{false};
   std::mutex m;
   auto work = [&]() {
-    for (std::size_t i; (i = next++) < n;) {
+    for (std::size_t i; !failed.load(std::memory_order_relaxed) && (i = next++) < n;) {
       try {
         body(i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(m);
         if (!failure) failure = std::current_exception();
+        failed = true;
       }
     }
   };
-  const std::size_t workers = std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, threads)));
+  const std::size_t workers = std::min<std::size_t>(n, static_cast<std::size_t>(std::clamp(threads, 1, max_threads)));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
   work();

@@ -31,6 +31,9 @@ struct VirialOptions {
   /// Work budget of one B2 or B3 call in Mayer-function evaluations (ktc/budget.hpp; ≤ 0:
   /// unlimited). When spent, the quadratures stop with status budget_exhausted.
   long max_evaluations = default_max_evaluations;
+  /// A budget shared with other calls (as CollisionOptions::budget); when set it is used instead
+  /// of max_evaluations, so that one budget bounds a whole run of many temperatures.
+  WorkBudget* budget = nullptr;
 };
 
 /// A virial coefficient and its temperature derivative, with error estimates.
