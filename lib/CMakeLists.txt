@@ -21,6 +21,7 @@ add_library(ktc
   src/enskog.cpp
   src/heat_flow.cpp
   src/lammps.cpp
+  src/subprocess.cpp
   src/tabulated_potential.cpp
   src/viscosity_fit.cpp
   src/virial.cpp

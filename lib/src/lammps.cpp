@@ -1,4 +1,6 @@
-// The LAMMPS engine: see ktc/lammps.hpp.
+// The LAMMPS engine: see ktc/lammps.hpp. LAMMPS is run as an untrusted program
+// (docs/md_transport.md, "LAMMPS as an untrusted program"): the process side is subprocess.hpp,
+// the reading of its output files below checks every row, every column and every block.
 #include <ktc/lammps.hpp>
 
 #include <ktc/md_state.hpp>
@@ -7,12 +9,16 @@
 #include "blocking.hpp"
 #include "lattice.hpp"
 #include "random.hpp"
+#include "subprocess.hpp"
 
+#include <atomic>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <unistd.h>
@@ -30,17 +36,36 @@ std::string num(double x) {
   return b;
 }
 
+/// The files ktc writes into a work directory or reads back from it — the only ones it removes.
+namespace file {
+constexpr const char* deck = "in.ktc";
+constexpr const char* data = "start.data";
+constexpr const char* table = "pot.table";
+constexpr const char* log = "log.lammps";
+constexpr const char* screen = "lmp.out";  ///< lmp's stdout and stderr
+constexpr const char* corr = "corr.dat";
+constexpr const char* thermo = "thermo.dat";
+constexpr const char* shear = "shear.dat";
+constexpr const char* moved0 = "moved0.dat";
+constexpr const char* moved = "moved.dat";
+constexpr const char* profile = "profile.dat";
+constexpr const char* const all[] = {deck, data, table, log, screen, corr, thermo, shear, moved0, moved, profile};
+}  // namespace file
+
 /// A working directory: the given one (kept) or a fresh temporary one (removed).
 class WorkDir {
  public:
   WorkDir(const std::string& given, const std::string& sub) {
     if (!given.empty()) {
       path_ = fs::path(given) / sub;
-      fs::create_directories(path_);
+      std::error_code ec;
+      fs::create_directories(path_, ec);
+      if (ec || !fs::is_directory(path_))
+        throw Error("lammps: cannot create the work directory " + path_.string() + (ec ? ": " + ec.message() : ""));
       return;
     }
     std::string tmpl = (fs::temp_directory_path() / "ktc-lammps-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw Error("lammps: cannot create a temporary directory");
+    if (!mkdtemp(tmpl.data())) throw Error("lammps: cannot create a temporary directory " + tmpl);
     path_ = tmpl;
     owned_ = true;
   }
@@ -61,31 +86,235 @@ class WorkDir {
 void write_file(const fs::path& p, const std::string& text) {
   std::ofstream out(p);
   out << text;
+  out.close();
   if (!out) throw Error("lammps: cannot write " + p.string());
 }
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+/// Removes ktc's own files (file::all) left in the directory by an earlier run, so that nothing
+/// read after this run can be that run's; any other file stays.
+void clear_own_files(const WorkDir& dir) {
+  for (const char* name : file::all) {
+    std::error_code ec;
+    fs::remove(dir / name, ec);
+    if (ec) throw Error("lammps: " + (dir / name).string() + ": cannot remove the previous run's file: " + ec.message());
+  }
 }
 
-std::string log_tail(const fs::path& log) {
-  std::ifstream in(log);
-  std::string line, tail;
-  std::vector<std::string> lines;
-  while (std::getline(in, line)) lines.push_back(line);
-  for (std::size_t k = lines.size() > 8 ? lines.size() - 8 : 0; k < lines.size(); ++k) tail += "\n  " + lines[k];
-  return tail;
+// ---- running lmp ---------------------------------------------------------------------------
+
+/// Text from another program made safe for a one-line message: control bytes as '?', at most `max`.
+std::string printable(const std::string& s, std::size_t max = 160) {
+  std::string out;
+  for (char c : s.substr(0, max)) out += static_cast<unsigned char>(c) < 32 || c == 127 ? '?' : c;
+  return s.size() > max ? out + "..." : out;
 }
 
-void run_lammps(const WorkDir& dir, const LammpsOptions& lo) {
-  const std::string mpi = lo.ranks > 1 ? "mpirun --allow-run-as-root -np " + std::to_string(lo.ranks) + " " : "";
-  const std::string cmd = "cd " + quoted(dir.path().string()) + " && " + mpi + quoted(lo.executable) +
-                          " -in in.ktc -log log.lammps -screen none > lmp.out 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) throw Error("lammps: `" + lo.executable + "` failed (status " + std::to_string(rc) + "):" + log_tail(dir / "log.lammps"));
+/// The last three non-empty lines of log.lammps and of lmp.out (from their last 4 KiB), on one
+/// line: "; the end of log.lammps: a | b | c".
+std::string log_tail(const WorkDir& dir) {
+  std::string tail;
+  for (const char* name : {file::log, file::screen}) {
+    std::ifstream in(dir / name, std::ios::binary | std::ios::ate);
+    if (!in) continue;
+    const std::streamoff size = in.tellg(), from = size > 4096 ? size - 4096 : 0;
+    in.seekg(from);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+      if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+    if (lines.empty()) continue;
+    tail += std::string("; the end of ") + name + ":";
+    for (std::size_t k = lines.size() > 3 ? lines.size() - 3 : 0; k < lines.size(); ++k)
+      tail += (tail.back() == ':' ? " " : " | ") + printable(lines[k]);
+  }
+  return tail.empty() ? "; log.lammps and lmp.out are empty or missing" : tail;
 }
+
+/// `lmp -in in.ktc -log log.lammps -screen none`, under `mpirun ... -np R` for R > 1 ranks, as
+/// an argument vector (no shell); a relative path to lmp made absolute (lmp starts in the work dir).
+std::vector<std::string> lmp_argv(const LammpsOptions& lo) {
+  std::string exe = lo.executable;
+  if (exe.find('/') != std::string::npos) exe = fs::absolute(exe).string();
+  std::vector<std::string> argv;
+  if (lo.ranks > 1) argv = {"mpirun", "--allow-run-as-root", "-np", std::to_string(lo.ranks)};
+  argv.insert(argv.end(), {exe, "-in", file::deck, "-log", file::log, "-screen", "none"});
+  return argv;
+}
+
+/// Runs LAMMPS on the deck in `dir` (subprocess.hpp: no shell, its own process group, lo.timeout,
+/// stopped on an interrupt or when `cancel` is set) and checks that it exited with status 0 and
+/// wrote every file of `outputs`; throws Error saying how it ended, with the end of its logs.
+void run_lammps(const WorkDir& dir, const LammpsOptions& lo, std::initializer_list<const char*> outputs,
+                const std::atomic<bool>* cancel = nullptr) {
+  detail::ProgramRun run;
+  run.argv = lmp_argv(lo);
+  run.workdir = dir.path().string();
+  run.output = file::screen;
+  run.timeout = lo.timeout, run.grace = lo.kill_grace, run.cancel = cancel;
+  const detail::ProgramEnd end = detail::run_program(run);
+  const std::string who = "lammps: `" + lo.executable + "`" + (lo.ranks > 1 ? " (under mpirun)" : "");
+  if (!end.ok()) throw Error(who + " " + detail::describe(end, run) + log_tail(dir));
+  for (const char* name : outputs)
+    if (!fs::is_regular_file(dir / name))
+      throw Error("lammps: " + (dir / name).string() + ": not written (`" + lo.executable + "` exited with status 0)" + log_tail(dir));
+}
+
+// ---- reading LAMMPS' output: every row, every column, every block ------------------------------
+
+[[noreturn]] void fail_at(const fs::path& f, long line, const std::string& what) {
+  throw Error("lammps: " + f.string() + ": " + what + " (line " + std::to_string(line) + ")");
+}
+
+/// A whole field as a finite number: "1.2abc", "nan", "inf", "1e400" and "" are not numbers.
+bool parse_finite(const std::string& field, double& x) {
+  const char* b = field.data();
+  const char* e = b + field.size();
+  const auto [end, ec] = std::from_chars(b, e, x);
+  return ec == std::errc() && end == e && std::isfinite(x);
+}
+
+/// A LAMMPS output file, read line by line; every error names the file and the line.
+class OutputFile {
+ public:
+  explicit OutputFile(const fs::path& f) : path_(f), in_(f, std::ios::binary) {
+    if (!in_) throw Error("lammps: " + f.string() + ": cannot be read");
+  }
+  /// The numbers of the next line that is not a comment ('#'); false at the end of the file.
+  bool next(std::vector<double>& fields) {
+    std::string line;
+    while (read_line(line)) {
+      if (line[0] == '#') continue;
+      fields.clear();
+      std::istringstream words(line);
+      for (std::string w; words >> w;) {
+        double x;
+        if (!parse_finite(w, x)) fail("\"" + printable(w, 40) + "\" is not a finite number");
+        fields.push_back(x);
+      }
+      if (fields.empty()) fail("an empty line");
+      return true;
+    }
+    return false;
+  }
+  /// A field that must be a whole number ≥ 0 (a timestep, a count).
+  long whole(double x, const char* what) const {
+    if (!(x >= 0 && x < 9e15 && x == std::floor(x))) fail(std::string(what) + " " + format_value(x) + " is not a whole number ≥ 0");
+    return static_cast<long>(x);
+  }
+  [[noreturn]] void fail(const std::string& what) const { fail_at(path_, line_, what); }
+  const fs::path& path() const { return path_; }
+  long line() const { return line_; }
+
+ private:
+  static constexpr std::size_t max_line = 1 << 16;
+  /// The next line; a last line without its newline is a cut write, an error.
+  bool read_line(std::string& s) {
+    s.clear();
+    std::streambuf& b = *in_.rdbuf();
+    for (auto c = b.sbumpc(); c != std::char_traits<char>::eof(); c = b.sbumpc()) {
+      if (c == '\n') return ++line_, true;
+      if (s.size() == max_line) ++line_, fail("a line longer than " + std::to_string(max_line) + " characters");
+      s.push_back(static_cast<char>(c));
+    }
+    if (!s.empty()) ++line_, fail("the last line has no end (a cut write?)");
+    return false;
+  }
+  fs::path path_;
+  std::ifstream in_;
+  long line_ = 0;
+};
+
+/// One output block: a row of `fix ave/time` (its values after the timestep) or one window of
+/// `fix ave/correlate` / `fix ave/chunk` (its rows, index first); its timestep and first line.
+struct Block {
+  long step = 0, line = 0;
+  std::vector<std::vector<double>> rows;
+};
+
+/// The blocks of one output file and its length in lines.
+struct Output {
+  fs::path path;
+  long lines = 0;
+  std::vector<Block> blocks;
+};
+
+/// `fix ave/time` output: every row the timestep and exactly `values` numbers.
+Output read_time_averages(const fs::path& f, std::size_t values) {
+  OutputFile in(f);
+  Output out{f, 0, {}};
+  for (std::vector<double> v; in.next(v);) {
+    if (v.size() != values + 1) in.fail(std::to_string(v.size()) + " columns, expected " + std::to_string(values + 1));
+    out.blocks.push_back({in.whole(v[0], "the timestep"), in.line(), {std::vector<double>(v.begin() + 1, v.end())}});
+  }
+  out.lines = in.line();
+  return out;
+}
+
+/// The shape of a windowed output: `fix ave/correlate` (header "timestep rows") or `fix
+/// ave/chunk` (header "timestep chunks total-count"), each header followed by exactly `rows` rows.
+struct WindowLayout {
+  std::size_t header_fields;  ///< 2 (ave/correlate) or 3 (ave/chunk)
+  long rows;                  ///< the lags (ave/correlate: Nrepeat) or the layers (ave/chunk)
+  std::size_t columns;        ///< numbers per row, the first the row's index 1 … rows
+  bool lag_column;            ///< the second is the lag in steps, index − 1 (ave/correlate, Nevery 1)
+};
+
+Output read_windows(const fs::path& f, const WindowLayout& w) {
+  OutputFile in(f);
+  Output out{f, 0, {}};
+  for (std::vector<double> v; in.next(v);) {
+    if (v.size() != w.header_fields)
+      in.fail(std::to_string(v.size()) + " numbers where a window header of " + std::to_string(w.header_fields) + " was expected");
+    Block b{in.whole(v[0], "the timestep"), in.line(), {}};
+    if (const long n = in.whole(v[1], "the row count"); n != w.rows)
+      in.fail("the window header says " + std::to_string(n) + " rows, expected " + std::to_string(w.rows));
+    for (long r = 0; r < w.rows; ++r) {
+      if (!in.next(v))
+        in.fail("the file ends after " + std::to_string(r) + " of the " + std::to_string(w.rows) + " rows the header at line " +
+                std::to_string(b.line) + " announces");
+      if (v.size() != w.columns) in.fail(std::to_string(v.size()) + " columns, expected " + std::to_string(w.columns));
+      if (v[0] != static_cast<double>(r + 1)) in.fail("row index " + format_value(v[0]) + ", expected " + std::to_string(r + 1));
+      if (w.lag_column && v[1] != static_cast<double>(r)) in.fail("lag " + format_value(v[1]) + ", expected " + std::to_string(r));
+      b.rows.push_back(v);
+    }
+    out.blocks.push_back(std::move(b));
+  }
+  out.lines = in.line();
+  return out;
+}
+
+/// The `count` production blocks of an output: timesteps first + k·period for k = 1 … count, in
+/// order. A block at `first` itself is passed over (LAMMPS writes one when a run starts on a
+/// multiple of the output period); any other timestep, a missing block or one too many is an error.
+std::vector<Block> production(const Output& o, long first, long period, long count) {
+  std::vector<Block> out;
+  std::size_t k = !o.blocks.empty() && o.blocks[0].step == first ? 1 : 0;
+  for (; k < o.blocks.size(); ++k) {
+    const Block& b = o.blocks[k];
+    const long expected = first + period * static_cast<long>(out.size() + 1);
+    if (static_cast<long>(out.size()) == count)
+      fail_at(o.path, b.line, "a block at timestep " + std::to_string(b.step) + " after the last expected one (" +
+                                  std::to_string(first + period * count) + ")");
+    if (b.step != expected) fail_at(o.path, b.line, "timestep " + std::to_string(b.step) + ", expected " + std::to_string(expected));
+    out.push_back(b);
+  }
+  if (static_cast<long>(out.size()) < count)
+    fail_at(o.path, o.lines, "the file ends after " + std::to_string(out.size()) + " of the " + std::to_string(count) +
+                                 " blocks expected (the last at timestep " + std::to_string(first + period * count) + ")");
+  return out;
+}
+
+/// A file of exactly one number on one line (`print ... file`).
+double read_single_number(const fs::path& f) {
+  OutputFile in(f);
+  std::vector<double> v;
+  if (!in.next(v)) in.fail("no number");
+  if (v.size() != 1) in.fail(std::to_string(v.size()) + " numbers, expected one");
+  const double x = v[0];
+  if (in.next(v)) in.fail("more than the one number expected");
+  return x;
+}
+
+// ---- decks -------------------------------------------------------------------------------------
 
 /// ktc's lattice start as a LAMMPS data file (triclinic with zero tilt when asked).
 std::string data_file(const Potential& p, const MdState& s, bool triclinic) {
@@ -112,61 +341,37 @@ std::string data_file(const Potential& p, const MdState& s, bool triclinic) {
 /// The lines every deck starts with: units, box from the data file, the table, the list, velocities.
 std::string deck_head(const Potential& p, const MdState& s, const LammpsOptions& lo) {
   std::ostringstream o;
-  o << "units lj\ndimension " << p.dim() << "\natom_style atomic\nboundary p p p\nread_data start.data\n"
-    << "pair_style table linear " << lo.table_points << "\npair_coeff 1 1 pot.table KTC " << num(p.range()) << "\n"
+  o << "units lj\ndimension " << p.dim() << "\natom_style atomic\nboundary p p p\nread_data " << file::data << "\n"
+    << "pair_style table linear " << lo.table_points << "\npair_coeff 1 1 " << file::table << " KTC " << num(p.range()) << "\n"
     << "neighbor " << num(s.skin * p.range()) << " bin\nneigh_modify every 1 delay 0 check yes\n"
     << "timestep " << num(s.dt) << "\nthermo 0\n"
     << "velocity all create " << num(s.temperature) << ' ' << (s.seed % 900000000 + 1) << " dist gaussian mom yes rot no\n";
   return o.str();
 }
 
-std::vector<std::vector<double>> numbers(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::vector<double>> out(1);
-  for (double v; in >> v;) out[0].push_back(v);
-  return out;
-}
-
-/// `fix ave/correlate` output: per window, the rows (index, lag, count, values...).
-std::vector<std::vector<std::vector<double>>> read_correlate(const fs::path& f) {
-  std::ifstream in(f);
-  if (!in) throw Error("lammps: no correlation output " + f.string());
-  std::vector<std::vector<std::vector<double>>> windows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<double> head = numbers(line)[0];
-    if (head.size() != 2) throw Error("lammps: unexpected line in " + f.string() + ": " + line);
-    std::vector<std::vector<double>> rows;
-    for (long r = 0; r < static_cast<long>(head[1]) && std::getline(in, line); ++r) rows.push_back(numbers(line)[0]);
-    if (head[0] > 0) windows.push_back(rows);  // LAMMPS also writes an empty window at step 0
-  }
-  return windows;
-}
-
-/// `fix ave/time` output: the rows (step, values...).
-std::vector<std::vector<double>> read_ave_time(const fs::path& f) {
-  std::ifstream in(f);
-  if (!in) throw Error("lammps: no averages output " + f.string());
-  std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] != '#') rows.push_back(numbers(line)[0]);
-  return rows;
-}
-
+/// A fresh start in `dir`: ktc's old files removed, then the table, the data file and the deck.
 void write_inputs(const WorkDir& dir, const Potential& p, const MdState& s, const LammpsOptions& lo, bool triclinic,
                   const std::string& deck) {
-  write_file(dir / "pot.table", lammps_table(p, lo.table_points));
-  write_file(dir / "start.data", data_file(p, s, triclinic));
-  write_file(dir / "in.ktc", deck);
+  clear_own_files(dir);
+  write_file(dir / file::table, lammps_table(p, lo.table_points));
+  write_file(dir / file::data, data_file(p, s, triclinic));
+  write_file(dir / file::deck, deck);
 }
 
 }  // namespace
 
+void validate(const char* function, const LammpsOptions& lo) {
+  if (lo.executable.empty()) throw InvalidArgument(function, "lo.executable", "\"\"", "must name the LAMMPS program");
+  if (lo.ranks < 1) throw InvalidArgument(function, "lo.ranks", format_value(lo.ranks), "must be ≥ 1");
+  if (lo.table_points < 2) throw InvalidArgument(function, "lo.table_points", format_value(lo.table_points), "must be ≥ 2");
+  if (!(std::isfinite(lo.timeout) && lo.timeout >= 0))
+    throw InvalidArgument(function, "lo.timeout", format_value(lo.timeout), "must be finite and ≥ 0: seconds, 0 for no limit");
+  if (!(std::isfinite(lo.kill_grace) && lo.kill_grace >= 0))
+    throw InvalidArgument(function, "lo.kill_grace", format_value(lo.kill_grace), "must be finite and ≥ 0 seconds");
+}
+
 bool lammps_available(const LammpsOptions& lo) {
-  const std::string probe = "command -v " + quoted(lo.executable) + " > /dev/null 2>&1" +
-                            (lo.ranks > 1 ? std::string(" && command -v mpirun > /dev/null 2>&1") : std::string());
-  return std::system(probe.c_str()) == 0;
+  return detail::program_available(lo.executable) && (lo.ranks <= 1 || detail::program_available("mpirun"));
 }
 
 std::string lammps_table(const Potential& p, int points, double r_min_fraction) {
@@ -209,8 +414,8 @@ std::string gk_deck(const Potential& p, const GreenKuboOptions& opt, const Lammp
     o << "variable j" << k << " equal c_flux[" << k + 1 << "]\n";
     values += " v_j" + std::to_string(k);
   }
-  o << "fix cor all ave/correlate 1 " << nrep << ' ' << block << values << " type auto ave one file corr.dat\n"
-    << "fix avg all ave/time 1 " << block << ' ' << block << " c_thermo_temp c_Pv file thermo.dat\n"
+  o << "fix cor all ave/correlate 1 " << nrep << ' ' << block << values << " type auto ave one file " << file::corr << "\n"
+    << "fix avg all ave/time 1 " << block << ' ' << block << " c_thermo_temp c_Pv file " << file::thermo << "\n"
     << "run " << block * opt.blocks << "\n";
   return o.str();
 }
@@ -222,49 +427,71 @@ struct LammpsBlocks {
   std::vector<double> T, pv;
 };
 
-LammpsBlocks gk_blocks(const WorkDir& dir, const Potential& p, const MdState& s) {
+/// The blocks of a Green–Kubo run: `blocks` windows of ave/correlate (nrep lags of the ns stress
+/// and dim heat-flux channels) and of ave/time (T, P_virial), one every `block` steps.
+LammpsBlocks gk_blocks(const WorkDir& dir, const Potential& p, const MdState& s, long block, long nrep, int blocks) {
   const int dim = p.dim(), ns = dim == 2 ? 2 : 5;
   double L[3];
   box_sides(s, dim, L);
   const double V = dim == 2 ? L[0] * L[1] : L[0] * L[1] * L[2], N = static_cast<double>(s.particles), k = s.boltzmann;
-  const auto windows = read_correlate(dir / "corr.dat");
-  const auto means = read_ave_time(dir / "thermo.dat");
-  if (windows.empty() || means.size() < windows.size()) throw Error("lammps: fewer blocks than expected in " + dir.path().string());
+  const Output corr = read_windows(dir / file::corr, {2, nrep, static_cast<std::size_t>(3 + ns + dim), true});
+  const Output thermo = read_time_averages(dir / file::thermo, 2);
+  const std::vector<Block> windows = production(corr, 0, block, blocks), means = production(thermo, 0, block, blocks);
   LammpsBlocks b;
-  for (const auto& row : windows.front()) b.t.push_back(row[1] * s.dt);
+  for (long r = 0; r < nrep; ++r) b.t.push_back(static_cast<double>(r) * s.dt);
   const double dof = (dim * N - dim) / (dim * N);  // LAMMPS' T counts D N − D degrees of freedom, ktc's D N
   for (std::size_t w = 0; w < windows.size(); ++w) {
-    const double T = means[w][1] * dof;
+    const std::vector<double>& mean = means[w].rows[0];
+    if (!(mean[0] > 0)) fail_at(thermo.path, means[w].line, "temperature " + format_value(mean[0]) + " is not > 0");
+    const double T = mean[0] * dof;
     std::vector<double> ce, ck;
-    for (const auto& row : windows[w]) {
+    for (const auto& row : windows[w].rows) {
       double se = 0, sk = 0;
       for (int c = 0; c < ns; ++c) se += row[3 + static_cast<std::size_t>(c)];
       for (int c = 0; c < dim; ++c) sk += row[3 + static_cast<std::size_t>(ns + c)];
       ce.push_back(V / (k * T) * se / ns);
       ck.push_back(sk / (dim * V * k * T * T));
     }
-    b.eta.push_back(ce), b.kappa.push_back(ck), b.T.push_back(T), b.pv.push_back(means[w][2] * V / N);
+    b.eta.push_back(ce), b.kappa.push_back(ck), b.T.push_back(T), b.pv.push_back(mean[1] * V / N);
   }
   return b;
 }
 
+/// The checks of lammps_green_kubo beyond validate(LammpsOptions): the state, runs, blocks, t_max.
+void validate_gk(const char* fn, const GreenKuboOptions& o) {
+  validate(fn, o.state);
+  if (o.runs < 1) throw InvalidArgument(fn, "opt.runs", format_value(o.runs), "must be ≥ 1");
+  if (o.blocks < 1) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 1");
+  if (o.runs * o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "runs × blocks must be ≥ 2 for an error");
+  require_positive(fn, "opt.t_max", o.t_max);
+}
 
 }  // namespace
 
 GreenKuboResult lammps_green_kubo(const Potential& p, const GreenKuboOptions& opt, const LammpsOptions& lo) {
+  const char* fn = "lammps_green_kubo";
+  validate(fn, lo);
+  validate_gk(fn, opt);
   GreenKuboOptions o = opt;
   o.diffusion = false;
   const long block = o.state.steps / o.blocks, nrep = static_cast<long>(std::ceil(o.t_max / o.state.dt)) + 1;
   if (block < nrep - 1 || block < 1)
-    throw InvalidArgument("lammps_green_kubo", "opt.t_max", format_value(o.t_max), "is longer than a block");
+    throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block");
   std::vector<LammpsBlocks> runs(static_cast<std::size_t>(o.runs));
+  std::atomic<bool> failed{false};  // one run failed: stop the others (their lmp too), start no more
   parallel_for(runs.size(), o.threads, [&](std::size_t r) {
-    GreenKuboOptions ro = o;
-    ro.state.seed += r;
-    WorkDir dir(lo.workdir, "run" + std::to_string(r));
-    write_inputs(dir, p, ro.state, lo, false, gk_deck(p, ro, lo, block, nrep));
-    run_lammps(dir, lo);
-    runs[r] = gk_blocks(dir, p, ro.state);
+    if (failed) return;
+    try {
+      GreenKuboOptions ro = o;
+      ro.state.seed += r;
+      WorkDir dir(lo.workdir, "run" + std::to_string(r));
+      write_inputs(dir, p, ro.state, lo, false, gk_deck(p, ro, lo, block, nrep));
+      run_lammps(dir, lo, {file::corr, file::thermo}, &failed);
+      runs[r] = gk_blocks(dir, p, ro.state, block, nrep, o.blocks);
+    } catch (...) {
+      failed = true;
+      throw;
+    }
   });
   std::vector<std::vector<double>> eta, kappa;
   std::vector<double> T, pv;
@@ -296,7 +523,8 @@ std::string shear_deck(const Potential& p, const SllodOptions& opt, const Lammps
   if (p.dim() == 2) o << "fix 2d all enforce2d\n";
   o << "compute P all pressure tdef\ncompute Pv all pressure NULL virial\n"
     << "variable pxy equal c_P[4]\nvariable n1 equal c_P[1]-c_P[2]\nvariable n2 equal c_P[2]-c_P[3]\n"
-    << "run " << s.equilibration << "\nreset_timestep 0\nfix avg all ave/time 1 " << per << ' ' << per << " v_pxy v_n1 v_n2 c_tdef c_Pv file shear.dat\n"
+    << "run " << s.equilibration << "\nreset_timestep 0\nfix avg all ave/time 1 " << per << ' ' << per
+    << " v_pxy v_n1 v_n2 c_tdef c_Pv file " << file::shear << "\n"
     << "run " << per * nfine << "\n";
   return o.str();
 }
@@ -304,22 +532,29 @@ std::string shear_deck(const Potential& p, const SllodOptions& opt, const Lammps
 }  // namespace
 
 SllodResult lammps_shear(const Potential& p, const SllodOptions& opt, const LammpsOptions& lo) {
-  if (!(opt.rate > 0)) throw InvalidArgument("lammps_shear", "opt.rate", format_value(opt.rate), "must be > 0");
+  const char* fn = "lammps_shear";
+  validate(fn, lo);
+  validate(fn, opt.state);
+  if (!(opt.rate > 0)) throw InvalidArgument(fn, "opt.rate", format_value(opt.rate), "must be > 0");
   if (opt.blocks < 2 || opt.state.steps < opt.blocks)
-    throw InvalidArgument("lammps_shear", "opt.blocks", format_value(opt.blocks), "must be ≥ 2 and ≤ steps");
+    throw InvalidArgument(fn, "opt.blocks", format_value(opt.blocks), "must be ≥ 2 and ≤ steps");
   const long nfine = detail::fine_blocks(opt.state.steps, opt.blocks), per = opt.state.steps / nfine;
   WorkDir dir(lo.workdir, "shear");
   write_inputs(dir, p, opt.state, lo, true, shear_deck(p, opt, lo, per, nfine));
-  run_lammps(dir, lo);
-  const auto rows = read_ave_time(dir / "shear.dat");
-  if (rows.size() < static_cast<std::size_t>(nfine)) throw Error("lammps: fewer blocks than expected in " + dir.path().string());
+  run_lammps(dir, lo, {file::shear});
+  // Production starts at timestep 0; with per = 1 LAMMPS also writes the start's sample there.
+  const Output out = read_time_averages(dir / file::shear, 5);
+  const std::vector<Block> rows = production(out, 0, per, nfine);
   std::vector<double> pxy, n1, n2, T, pv;
   double L[3];
   box_sides(opt.state, p.dim(), L);
   const double V = p.dim() == 2 ? L[0] * L[1] : L[0] * L[1] * L[2];
   const double N = static_cast<double>(opt.state.particles), D = p.dim(), dof = (D * N - D) / (D * N);
-  for (const auto& r : rows)
-    pxy.push_back(r[1]), n1.push_back(r[2]), n2.push_back(r[3]), T.push_back(r[4] * dof), pv.push_back(r[5] * V / N);
+  for (const Block& b : rows) {
+    const std::vector<double>& r = b.rows[0];
+    if (!(r[3] > 0)) fail_at(out.path, b.line, "temperature " + format_value(r[3]) + " is not > 0");
+    pxy.push_back(r[0]), n1.push_back(r[1]), n2.push_back(r[2]), T.push_back(r[3] * dof), pv.push_back(r[4] * V / N);
+  }
   const auto bs = [&](const std::vector<double>& v) { return detail::block_stats(v, opt.blocks); };
   const detail::BlockStats a = bs(pxy), b = bs(n1), c = bs(n2), t = bs(T), q = bs(pv);
   SllodResult r;
@@ -351,41 +586,43 @@ std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const Lamm
   o << "run " << s.equilibration << "\nunfix nvt\nvelocity all scale " << num(s.temperature) << "\nfix nve all nve\n";
   if (p.dim() == 2) o << "unfix 2d\nfix 2d all enforce2d\n";
   o << "reset_timestep 0\nfix mp all thermal/conductivity " << opt.swap_every << " x " << opt.slabs << " swap 1\n"
-    << "run " << transient << "\nprint \"$(f_mp:%.17g)\" file moved0.dat\n"
+    << "run " << transient << "\nprint \"$(f_mp:%.17g)\" file " << file::moved0 << "\n"
     << "compute layers all chunk/atom bin/1d x lower " << num(1.0 / opt.slabs) << " units reduced\n"
-    << "fix prof all ave/chunk 1 " << per << ' ' << per << " layers temp file profile.dat format \" %.17g\"\n"
-    << "fix moved all ave/time " << per << " 1 " << per << " f_mp file moved.dat format \" %.17g\"\n"
+    << "fix prof all ave/chunk 1 " << per << ' ' << per << " layers temp file " << file::profile << " format \" %.17g\"\n"
+    << "fix moved all ave/time " << per << " 1 " << per << " f_mp file " << file::moved << " format \" %.17g\"\n"
     << "run " << per * nfine << "\n";
   return o.str();
 }
 
-/// `fix ave/chunk` output after timestep `after`: per block, the rows (chunk, coordinate, count,
-/// temperature).
-std::vector<std::vector<std::vector<double>>> read_chunks(const fs::path& f, long after) {
-  std::ifstream in(f);
-  if (!in) throw Error("lammps: no layer profile " + f.string());
-  std::vector<std::vector<std::vector<double>>> blocks;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<double> head = numbers(line)[0];
-    if (head.size() != 3) throw Error("lammps: unexpected line in " + f.string() + ": " + line);
-    std::vector<std::vector<double>> rows;
-    for (long r = 0; r < static_cast<long>(head[1]) && std::getline(in, line); ++r) rows.push_back(numbers(line)[0]);
-    if (head[0] > static_cast<double>(after)) blocks.push_back(rows);
+/// The heat-flow blocks: per block the layer counts and temperatures (ave/chunk rows: layer,
+/// coordinate, count, temperature) and the energy moved since the previous block.
+std::vector<HeatBlock> heat_blocks(const WorkDir& dir, const HeatFlowOptions& opt, int dim, long transient, long per, long nfine) {
+  // Production starts at timestep `transient` (reset to 0 before it); LAMMPS may also write a row there.
+  const Output prof_out = read_windows(dir / file::profile, {3, opt.slabs, 4, false});
+  const Output moved_out = read_time_averages(dir / file::moved, 1);
+  const std::vector<Block> prof = production(prof_out, transient, per, nfine), moved = production(moved_out, transient, per, nfine);
+  const double dk = dim * opt.state.boltzmann;
+  std::vector<HeatBlock> blocks;
+  double before = read_single_number(dir / file::moved0);
+  for (std::size_t b = 0; b < prof.size(); ++b) {
+    HeatBlock h(opt.slabs);
+    for (std::size_t l = 0; l < prof[b].rows.size(); ++l) {
+      const std::vector<double>& row = prof[b].rows[l];
+      if (!(row[2] >= 0 && row[3] >= 0))
+        fail_at(prof_out.path, prof[b].line + static_cast<long>(l) + 1, "a negative count or temperature in layer " + std::to_string(l + 1));
+      h.count[l] = row[2], h.mv2[l] = row[3] * dk * row[2];
+    }
+    const double after = moved[b].rows[0][0];
+    h.moved = after - before, before = after;
+    blocks.push_back(h);
   }
   return blocks;
-}
-
-double read_number(const fs::path& f) {
-  std::ifstream in(f);
-  double x = nan_value;
-  if (!(in >> x)) throw Error("lammps: no number in " + f.string());
-  return x;
 }
 
 }  // namespace
 
 HeatFlowResult lammps_heat_flow(const Potential& p, const HeatFlowOptions& opt, const LammpsOptions& lo) {
+  validate("lammps_heat_flow", lo);
   validate_heat_flow(opt);
   const MdState& s = opt.state;
   // Fix thermal/conductivity's value may be read only on multiples of its period: the transient and
@@ -395,27 +632,8 @@ HeatFlowResult lammps_heat_flow(const Potential& p, const HeatFlowOptions& opt, 
   const long per = swaps / nfine * opt.swap_every;
   WorkDir dir(lo.workdir, "heat");
   write_inputs(dir, p, s, lo, false, heat_deck(p, opt, lo, transient, per, nfine));
-  run_lammps(dir, lo);
-  // Production starts at timestep `transient` (reset to 0 before it); LAMMPS may also write a row there.
-  const auto prof = read_chunks(dir / "profile.dat", transient);
-  std::vector<std::vector<double>> moved;
-  for (const auto& row : read_ave_time(dir / "moved.dat"))
-    if (row.size() == 2 && row[0] > static_cast<double>(transient)) moved.push_back(row);
-  if (prof.size() < static_cast<std::size_t>(nfine) || moved.size() < static_cast<std::size_t>(nfine))
-    throw Error("lammps: fewer blocks than expected in " + dir.path().string());
-  const double dk = p.dim() * s.boltzmann;
-  std::vector<HeatBlock> blocks;
-  double before = read_number(dir / "moved0.dat");
-  for (long b = 0; b < nfine; ++b) {
-    const auto& rows = prof[static_cast<std::size_t>(b)];
-    if (rows.size() != static_cast<std::size_t>(opt.slabs))
-      throw Error("lammps: the profile has " + std::to_string(rows.size()) + " layers, not " + std::to_string(opt.slabs));
-    HeatBlock h(opt.slabs);
-    for (std::size_t l = 0; l < rows.size(); ++l) h.count[l] = rows[l][2], h.mv2[l] = rows[l][3] * dk * rows[l][2];
-    const double after = moved[static_cast<std::size_t>(b)][1];
-    h.moved = after - before, before = after;
-    blocks.push_back(h);
-  }
+  run_lammps(dir, lo, {file::moved0, file::profile, file::moved});
+  const std::vector<HeatBlock> blocks = heat_blocks(dir, opt, p.dim(), transient, per, nfine);
   double L[3];
   box_sides(s, p.dim(), L);
   const double area = p.dim() == 2 ? L[1] : L[1] * L[2];

@@ -26,7 +26,15 @@
 ///     block go through ktc::summarise_heat_blocks, so flux, gradient and κ are reduced as the
 ///     native engine's. The transient and the blocks are whole numbers of exchanges.
 /// The run's files stay in `workdir` when one is given (a fresh temporary directory otherwise,
-/// removed afterwards). Throws Error when LAMMPS fails (with the end of its log).
+/// removed afterwards).
+///
+/// LAMMPS is an untrusted program (docs/md_transport.md, "LAMMPS as an untrusted program"): ktc
+/// first removes its own files from the work directory (never any other), runs `lmp` without a
+/// shell in its own process group with a time limit, stops the whole group (SIGTERM, then SIGKILL)
+/// on the limit or on ktc::request_interrupt() — then throws ktc::Interrupted — and checks every
+/// row and column of what it reads back. Throws Error ("lammps: <file>: <what> (line N)", or the
+/// way `lmp` ended with the end of its log) whenever LAMMPS fails, hangs, writes nothing or writes
+/// anything but the complete output the deck asks for; never a partial result.
 #include <ktc/green_kubo.hpp>
 #include <ktc/heat_flow.hpp>
 #include <ktc/potential.hpp>
@@ -36,14 +44,24 @@
 
 namespace ktc {
 
+/// The default time limit of one LAMMPS run: a day (seconds).
+inline constexpr double default_lammps_timeout = 86400;
+
 struct LammpsOptions {
-  std::string executable = "lmp";
-  int ranks = 1;          ///< > 1: run under `mpirun -np ranks`
+  std::string executable = "lmp";  ///< a name on PATH or a path
+  int ranks = 1;          ///< > 1: run under `mpirun --allow-run-as-root -np ranks`
   std::string workdir;    ///< empty: a temporary directory, removed afterwards
   int table_points = 4000;
+  double timeout = default_lammps_timeout;  ///< wall seconds per LAMMPS process; 0: no limit
+  double kill_grace = 2;  ///< seconds between SIGTERM and SIGKILL when LAMMPS must be stopped
 };
 
-/// True when `executable` (and mpirun, for ranks > 1) can be run.
+/// Throws InvalidArgument (naming `function`) for an empty executable, ranks < 1, table_points < 2,
+/// or a timeout or kill_grace that is not finite and ≥ 0. Every lammps_* function calls it first.
+void validate(const char* function, const LammpsOptions& lo);
+
+/// True when `executable` (and mpirun, for ranks > 1) can be run (found on PATH, or an executable
+/// file); nothing is started.
 bool lammps_available(const LammpsOptions& opt = {});
 
 /// The `pair_style table` file for p, keyword KTC (see above).
