@@ -1,6 +1,8 @@
 // The compiled part of the Python package `ktc` (docs/python.md): the library's entry points over
-// flat float64 arrays, the GIL released while they compute and the elements shared among threads.
-// Broadcasting, shapes, dtypes, names and warnings are the pure-Python layer's (ktc/__init__.py).
+// flat float64 arrays, the GIL released while they compute (on a worker thread, so that Ctrl-C
+// reaches them: `interruptible`) and the elements shared among threads. Broadcasting, shapes,
+// dtypes, the type and integer rules, names and warnings are the pure-Python layer's
+// (ktc/__init__.py); every range check is the library's.
 #include <ktc/bird.hpp>
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/chi_table.hpp>
@@ -10,6 +12,7 @@
 #include <ktc/error.hpp>
 #include <ktc/green_kubo.hpp>
 #include <ktc/heat_flow.hpp>
+#include <ktc/interrupt.hpp>
 #include <ktc/lammps.hpp>
 #include <ktc/md.hpp>
 #include <ktc/parallel.hpp>
@@ -27,7 +30,10 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <functional>
+#include <future>
 #include <memory>
 #include <map>
 #include <string>
@@ -49,15 +55,66 @@ py::dict to_dict(const Columns& c) {
   return d;
 }
 
-/// body(i, row) for every element, the GIL released, on `threads` workers; every column sized n.
+/// How often a waiting call looks for Ctrl-C: the latency of KeyboardInterrupt beyond the
+/// library's own polling, and the cost of the wait (a GIL round trip per slice).
+constexpr std::chrono::milliseconds signal_poll{25};
+
+/// True when a Python signal handler raised (Ctrl-C: KeyboardInterrupt); the error stays set.
+/// Called with the GIL released. Python runs handlers in the main thread only: elsewhere false.
+bool python_signal_raised() {
+  py::gil_scoped_acquire acquire;
+  return PyErr_CheckSignals() != 0;
+}
+
+/// work() with the GIL released, on a worker thread, while the calling thread runs Python's signal
+/// handlers every `signal_poll`. When one raises (Ctrl-C), the library is asked to stop
+/// (ktc::request_interrupt: its loops throw ktc::Interrupted), the worker is joined, the request
+/// withdrawn, and the Python error raised; the unfinished result is discarded. Every binding that
+/// computes goes through here. work must not touch Python objects.
+template <class Work>
+auto interruptible(Work&& work) -> decltype(work()) {
+  std::future<decltype(work())> done;
+  bool raised = false;
+  {
+    py::gil_scoped_release release;
+    done = std::async(std::launch::async, std::forward<Work>(work));
+    while (!raised && done.wait_for(signal_poll) != std::future_status::ready) raised = python_signal_raised();
+    if (raised) {
+      ktc::request_interrupt(SIGINT);
+      done.wait();
+      ktc::clear_interrupt();
+    }
+  }
+  if (raised) throw py::error_already_set();
+  return done.get();
+}
+
+/// The columns `names`, each n zeros.
+Columns columns(std::size_t n, const std::vector<std::string>& names) {
+  Columns c;
+  for (const auto& k : names) c[k].assign(n, 0.0);
+  return c;
+}
+
+/// body(i, row) for every element, interruptible, on `threads` workers; every column sized n.
 /// Bodies write through c.at(name)[i]: map::at is safe to call concurrently, map::operator[] is not.
 Columns for_each_element(std::size_t n, int threads, const std::vector<std::string>& names,
                          const std::function<void(std::size_t, Columns&)>& body) {
-  Columns c;
-  for (const auto& k : names) c[k].assign(n, 0.0);
-  py::gil_scoped_release release;
-  ktc::parallel_for(n, threads, [&](std::size_t i) { body(i, c); });
+  Columns c = columns(n, names);
+  interruptible([&] { ktc::parallel_for(n, threads, [&](std::size_t i) { body(i, c); }); });
   return c;
+}
+
+/// The enum value of E whose library spelling (ktc::to_string) is `name`, else InvalidArgument:
+/// the names are the library's, listed once there.
+template <class E>
+E enum_from_string(const char* argument, const std::string& name, std::initializer_list<E> values) {
+  std::string known;
+  for (E v : values) {
+    if (name == ktc::to_string(v)) return v;
+    known += (known.empty() ? "" : ", ") + std::string(ktc::to_string(v));
+  }
+  throw ktc::InvalidArgument("ktc", argument, "\"" + name + "\"", "must be one of " + known);
 }
 
 double status_code(ktc::Status s) { return static_cast<double>(static_cast<int>(s)); }
@@ -107,20 +164,14 @@ py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, double rto
 }
 
 Columns transport_columns(std::size_t n) {
-  Columns c;
-  for (const auto& k : {"T", "eta", "eta_err", "kappa", "kappa_err", "nD", "nD_err", "status", "eta_order", "kappa_order", "nD_order",
-                        "evaluations"})
-    c[k].assign(n, 0.0);
-  return c;
+  return columns(n, {"T", "eta", "eta_err", "kappa", "kappa_err", "nD", "nD_err", "status", "eta_order", "kappa_order", "nD_order",
+                     "evaluations"});
 }
 
 /// First order: the path of ktc-viscosity's default (first_order_transport), so the digits are its.
 Columns first_order(const ktc::Potential& p, const std::vector<double>& t, const ktc::CollisionOptions& o, int threads) {
   std::vector<ktc::Transport> r;
-  {
-    py::gil_scoped_release release;
-    if (!t.empty()) r = ktc::first_order_transport(p, t, o, threads);  // one T: the direct path
-  }
+  if (!t.empty()) r = interruptible([&] { return ktc::first_order_transport(p, t, o, threads); });  // one T: the direct path
   Columns c = transport_columns(t.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
     c.at("T")[i] = r[i].T, c.at("eta")[i] = r[i].eta, c.at("eta_err")[i] = r[i].eta_error, c.at("kappa")[i] = r[i].kappa;
@@ -136,10 +187,7 @@ Columns sonine(const ktc::Potential& p, const std::vector<double>& t, int order,
                int threads) {
   const int top = order == 0 ? ktc::max_sonine_order : order;
   std::vector<ktc::SonineTransport> r;
-  {
-    py::gil_scoped_release release;
-    if (!t.empty()) r = ktc::sonine_transport(p, t, top, tol, o, threads);
-  }
+  if (!t.empty()) r = interruptible([&] { return ktc::sonine_transport(p, t, top, tol, o, threads); });
   Columns c = transport_columns(t.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
     const ktc::SonineValue e = ktc::sonine_value(r[i].eta, order), k = ktc::sonine_value(r[i].kappa, order);
@@ -160,6 +208,7 @@ py::dict transport(const ktc::Potential& p, const Array& T, int order, double rt
                    long max_evaluations, int threads) {
   const std::vector<double> t = to_vector(T);
   const ktc::CollisionOptions o = collision_options(rtol, mass, boltzmann, max_evaluations);
+  ktc::require_positive("sonine_transport", "tol", tol);  // its check, also at order 1 (unused there), as ktc-viscosity --order-tol
   return to_dict(order == 1 ? first_order(p, t, o, threads) : sonine(p, t, order, tol, o, threads));
 }
 
@@ -186,14 +235,17 @@ struct MdSettings {
   long swap_every = 20;
   double t_max = 4, t_cut = 0;
   bool diffusion = true;
-  std::string thermostat = "gaussian", integrator = "rk4", engine = "native";
+  ktc::Thermostat thermostat = ktc::Thermostat::gaussian;
+  ktc::Integrator integrator = ktc::Integrator::rk4;
+  std::string engine = "native";
   ktc::LammpsOptions lammps;
 
+  /// The keys the function has (the Python layer converted their types); equilibration None:
+  /// steps/10, the apps' default.
   explicit MdSettings(const py::dict& o) {
     auto get = [&](const char* k) { return o.contains(k) ? py::object(o[k]) : py::none(); };
     base.particles = o["N"].cast<long>(), base.dt = o["dt"].cast<double>(), base.steps = o["steps"].cast<long>();
-    const long eq = o["equilibration"].cast<long>();
-    base.equilibration = eq >= 0 ? eq : base.steps / 10;
+    base.equilibration = get("equilibration").is_none() ? base.steps / 10 : o["equilibration"].cast<long>();
     base.seed = o["seed"].cast<std::uint64_t>(), base.mass = o["m"].cast<double>(), base.skin = o["skin"].cast<double>();
     base.boltzmann = o["k_B"].cast<double>();
     base.elongation = o["elongation"].cast<double>();
@@ -204,8 +256,11 @@ struct MdSettings {
     if (!get("t_max").is_none()) t_max = get("t_max").cast<double>();
     if (!get("t_cut").is_none()) t_cut = get("t_cut").cast<double>();
     if (!get("diffusion").is_none()) diffusion = get("diffusion").cast<bool>();
-    if (!get("thermostat").is_none()) thermostat = get("thermostat").cast<std::string>();
-    if (!get("integrator").is_none()) integrator = get("integrator").cast<std::string>();
+    if (!get("thermostat").is_none())
+      thermostat = enum_from_string("thermostat", get("thermostat").cast<std::string>(),
+                                    {ktc::Thermostat::gaussian, ktc::Thermostat::rescale, ktc::Thermostat::none});
+    if (!get("integrator").is_none())
+      integrator = enum_from_string("integrator", get("integrator").cast<std::string>(), {ktc::Integrator::rk4, ktc::Integrator::verlet});
     if (!get("engine").is_none()) engine = get("engine").cast<std::string>();
     if (!get("lmp").is_none()) lammps.executable = get("lmp").cast<std::string>();
     check_engine();
@@ -235,16 +290,16 @@ std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::ve
   const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
   ktc::ChiTableOptions to;
   to.threads = threads, to.tol = tol;
-  py::gil_scoped_release release;
-  return std::make_unique<ktc::ChiTable>(ktc::bird_chi_table(p, *lo, *hi, boltzmann, to));
+  return interruptible([&] { return std::make_unique<ktc::ChiTable>(ktc::bird_chi_table(p, *lo, *hi, boltzmann, to)); });
 }
 
 py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particles, long collisions, std::uint64_t seed,
                           double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T);
-  if (t.empty()) return to_dict(Columns{});
+  const std::vector<std::string> names{"eta", "eta_err", "kappa", "kappa_err", "collision_rate", "status"};
+  if (t.empty()) return to_dict(columns(0, names));
   const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
-  return to_dict(for_each_element(t.size(), threads, {"eta", "eta_err", "kappa", "kappa_err", "collision_rate", "status"},
+  return to_dict(for_each_element(t.size(), threads, names,
                                   [&](std::size_t i, Columns& c) {
                                     ktc::BirdOptions b;
                                     b.particles = particles, b.collisions = collisions, b.seed = seed + i, b.mass = mass;
@@ -259,9 +314,10 @@ py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particle
 py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, long particles, long collisions,
                     double step, std::uint64_t seed, double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T), g = to_vector(rate);
-  if (t.empty()) return to_dict(Columns{});
+  const std::vector<std::string> names{"eta", "eta_err", "pxy_over_p", "normal_stress", "relaxation_collisions", "status"};
+  if (t.empty()) return to_dict(columns(0, names));
   const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
-  return to_dict(for_each_element(t.size(), threads, {"eta", "eta_err", "pxy_over_p", "normal_stress", "relaxation_collisions", "status"},
+  return to_dict(for_each_element(t.size(), threads, names,
                                   [&](std::size_t i, Columns& c) {
                                     ktc::ShearOptions so;  // Bird's (ktc/bird.hpp)
                                     so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = seed + i;
@@ -276,7 +332,6 @@ py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, 
 py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
   const std::vector<double> d = to_vector(rho), t = to_vector(T);
   const MdSettings o(opt);
-  const std::string integrator = o.integrator;
   return to_dict(for_each_element(d.size(), threads, {"E_pot", "E_pot_err", "E_kin", "PV_pot", "PV_pot_err", "PV_kin", "T", "energy_drift", "status"},
                                   [&](std::size_t i, Columns& c) {
                                     const ktc::MdState s = o.at(d[i], t[i], i);
@@ -284,7 +339,7 @@ py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const
                                     m.particles = s.particles, m.density = s.density, m.temperature = s.temperature, m.dt = s.dt;
                                     m.steps = s.steps, m.equilibration = s.equilibration, m.seed = s.seed, m.mass = s.mass;
                                     m.boltzmann = s.boltzmann;
-                                    m.integrator = integrator == "verlet" ? ktc::Integrator::verlet : ktc::Integrator::rk4;
+                                    m.integrator = o.integrator;
                                     const ktc::MdResult r = ktc::molecular_dynamics(p, m);
                                     c.at("E_pot")[i] = r.E_pot, c.at("E_pot_err")[i] = r.E_pot_stderr, c.at("E_kin")[i] = r.E_kin;
                                     c.at("PV_pot")[i] = r.PV_pot, c.at("PV_pot_err")[i] = r.PV_pot_stderr, c.at("PV_kin")[i] = r.PV_kin;
@@ -312,15 +367,15 @@ py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, c
 py::dict sllod_shear(const ktc::Potential& p, const Array& rho, const Array& T, const Array& rate, const py::dict& opt, int threads) {
   const std::vector<double> d = to_vector(rho), t = to_vector(T), g = to_vector(rate);
   const MdSettings o(opt);
-  const std::string th = o.thermostat;
-  if (o.use_lammps() && th != "gaussian")
-    throw ktc::InvalidArgument("ktc", "thermostat", th, "applies to the native engine (LAMMPS thermostats by Nose-Hoover)");
+  if (o.use_lammps() && o.thermostat != ktc::Thermostat::gaussian)
+    throw ktc::InvalidArgument("ktc", "thermostat", ktc::to_string(o.thermostat),
+                               "applies to the native engine (LAMMPS thermostats by Nose-Hoover)");
   const std::vector<std::string> names{"eta", "eta_err", "P_xy", "P_xy_err", "N1", "N1_err", "N2", "N2_err", "T_measured", "PV_pot", "status"};
   return to_dict(for_each_element(d.size(), threads, names, [&](std::size_t i, Columns& c) {
     ktc::SllodOptions so;
     so.state = o.at(d[i], t[i], i);
     so.rate = g[i], so.blocks = o.blocks;
-    so.thermostat = th == "rescale" ? ktc::Thermostat::rescale : (th == "none" ? ktc::Thermostat::none : ktc::Thermostat::gaussian);
+    so.thermostat = o.thermostat;
     const ktc::SllodResult r = o.use_lammps() ? ktc::lammps_shear(p, so, o.lammps) : ktc::sllod_shear(p, so);
     const double v[] = {r.eta, r.eta_err, r.P_xy, r.P_xy_err, r.N1, r.N1_err, r.N2, r.N2_err, r.temperature, r.PV_pot, status_code(r.status)};
     for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
@@ -392,6 +447,19 @@ PYBIND11_MODULE(_ktc, m) {
   // Translators are tried last-registered first: the base class goes first.
   py::register_exception<ktc::Error>(m, "Error", PyExc_RuntimeError);
   py::register_exception<ktc::InvalidArgument>(m, "InvalidArgument", PyExc_ValueError);
+  // Stopped by a request (Ctrl-C seen by `interruptible`, or any other): KeyboardInterrupt.
+  py::register_exception_translator([](std::exception_ptr e) {
+    try {
+      if (e) std::rethrow_exception(e);
+    } catch (const ktc::Interrupted& x) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, x.what());
+    }
+  });
+  m.def("invalid_argument_message", [](const std::string& function, const std::string& argument, const std::string& value,
+                                       const std::string& why) {
+    return std::string(ktc::InvalidArgument(function, argument, value, why).what());
+  }, py::arg("function"), py::arg("argument"), py::arg("value"), py::arg("why"),
+        "ktc's message for a refused argument (the Python layer's type and integer rules use it)");
   bind_potential(m);
   m.def("deflection", &deflection, py::arg("pot"), py::arg("E"), py::arg("b"), py::arg("abs_tol"), py::arg("threads"));
   m.def("cross_section", &cross_section, py::arg("pot"), py::arg("E"), py::arg("l"), py::arg("rtol"), py::arg("threads"));
@@ -440,7 +508,7 @@ PYBIND11_MODULE(_ktc, m) {
     return d;
   });
   py::list names;
-  for (int k = 0; k <= static_cast<int>(ktc::Status::missed_root); ++k) names.append(ktc::to_string(static_cast<ktc::Status>(k)));
+  for (int k = 0; k <= static_cast<int>(ktc::Status::last); ++k) names.append(ktc::to_string(static_cast<ktc::Status>(k)));
   m.attr("status_names") = names;
   m.attr("__version__") = ktc::version_string;
 }

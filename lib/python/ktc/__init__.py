@@ -5,11 +5,15 @@ and out: every function broadcasts its array arguments against each other as num
 float64 arrays of the broadcast shape, releases the GIL while it computes and shares the elements
 among ``threads`` workers. Every result carries its error estimates and a status per element;
 a status other than "ok" is never an exception — the values are returned and a
-:class:`ConvergenceWarning` is issued. Bad input raises ``ValueError`` with ktc's own message.
+:class:`ConvergenceWarning` is issued. Bad input raises ``ValueError`` with ktc's own message (a
+``TypeError`` only for a wrong type); Ctrl-C stops a running call with ``KeyboardInterrupt``.
 
 Units: reduced (m = k = 1, the potential's own length and energy) unless ``m=`` and ``k_B=`` are
 given; see docs/python.md.
 """
+import functools as _functools
+import inspect as _inspect
+import numbers as _numbers
 import os as _os
 import warnings as _warnings
 
@@ -31,7 +35,16 @@ _ALIASES = {"epsilon": "eps"}
 
 
 class ConvergenceWarning(UserWarning):
-    """Some element did not reach its tolerance (see the result's ``status``)."""
+    """Some element did not end with status "ok" (see the result's ``status``)."""
+
+
+def _warn_status(what, status):
+    """A ConvergenceWarning naming the statuses other than ok among ``status`` (strings), if any."""
+    status = _np.asarray(status, dtype=object).ravel()
+    bad = status[status != "ok"]
+    if bad.size:
+        _warnings.warn(f"ktc.{what}: {bad.size} of {status.size} values did not end ok (status "
+                       f"{', '.join(sorted(set(bad)))}); the values are returned", ConvergenceWarning, stacklevel=5)  # the caller of the ktc function
 
 
 class Result:
@@ -49,11 +62,8 @@ class Result:
                 arr = arr.astype(_np.int64)
             setattr(self, name, arr)
             self._names.append(name)
-        if hasattr(self, "ok") and not _np.all(self.ok):
-            bad = sorted(set(_np.asarray(self.status).ravel()) - {"ok"})
-            _warnings.warn(f"ktc.{what}: {int(_np.size(self.ok) - _np.count_nonzero(self.ok))} of {_np.size(self.ok)} "
-                           f"values did not reach their tolerance (status {', '.join(bad)}); the values are returned",
-                           ConvergenceWarning, stacklevel=3)
+        if hasattr(self, "status"):
+            _warn_status(what, self.status)
 
     def to_dict(self):
         """The arrays by name (status as strings)."""
@@ -68,21 +78,193 @@ class Result:
         return "ktc.Result(" + ", ".join(self._names) + ")"
 
 
+def _summary(what, d):
+    """A dict result of the library, its status (if any) surfaced as for a Result."""
+    if "status" in d:
+        _warn_status(what, d["status"])
+    return d
+
+
+# ---- the arguments: one rule per kind of parameter (docs/python.md, "Rules") -------------------
+# Python checks only types and integrality; every range (T > 0, rtol, l, order, ...) is the
+# library's, which refuses with ktc.InvalidArgument. A converter returns the value as the library
+# takes it or raises _Refusal; _checked names the function, the parameter and the value.
+
+class _Refusal(Exception):
+    def __init__(self, why, error=InvalidArgument):
+        super().__init__(why)
+        self.why, self.error = why, error
+
+
+def _scalar(v):
+    """A 0-d array as its element (so that np.array(2.0) counts as a number)."""
+    return v[()] if isinstance(v, _np.ndarray) and v.ndim == 0 else v
+
+
+def _is_bool(v):
+    return isinstance(v, (bool, _np.bool_))
+
+
+def _real(v):
+    """A real number (int, float, numpy's), as float; nan and inf are the library's to judge."""
+    v = _scalar(v)
+    if _is_bool(v) or not isinstance(v, _numbers.Real):
+        raise _Refusal(f"must be a real number, not {type(v).__name__}", TypeError)
+    return float(v)
+
+
+def _integer(lo, hi):
+    """An integer in the C type's range [lo, hi]: ints and numpy integers; a float only when
+    integral (2.0, 1e5), never truncated (1.5, nan, inf: ValueError); bool or text: TypeError."""
+    def convert(v):
+        v = _scalar(v)
+        if _is_bool(v) or not isinstance(v, _numbers.Real):
+            raise _Refusal(f"must be an integer, not {type(v).__name__}", TypeError)
+        if not isinstance(v, _numbers.Integral):
+            if not float(v).is_integer():
+                raise _Refusal("must be an integer")
+            v = float(v)
+        n = int(v)
+        if not lo <= n <= hi:
+            raise _Refusal(f"must be an integer in [{lo}, {hi}] (the library's type)")
+        return n
+    return convert
+
+
+_int = _integer(-2**31, 2**31 - 1)       # C int
+_long = _integer(-2**63, 2**63 - 1)      # C long (64-bit)
+_seed = _integer(0, 2**64 - 1)           # std::uint64_t
+
+
+def _optional(convert):
+    """None (the library's default), else convert."""
+    return lambda v: None if v is None else convert(v)
+
+
+def _threads(v):
+    """None: every core; else an integer (the library judges it)."""
+    return _DEFAULT_THREADS if v is None else _int(v)
+
+
+def _order(v):
+    """A Sonine order: "converged" (or 0), else an integer (the library judges its range)."""
+    if isinstance(v, str):
+        if v != "converged":
+            raise _Refusal('must be an integer order or "converged"')
+        return 0
+    return _int(v)
+
+
+def _flag(v):
+    if not _is_bool(v):
+        raise _Refusal(f"must be True or False, not {type(v).__name__}", TypeError)
+    return bool(v)
+
+
+def _text(v):
+    """Text (a name or a path); which names exist is the library's to say."""
+    if not isinstance(v, str):
+        raise _Refusal(f"must be a str, not {type(v).__name__}", TypeError)
+    return str(v)
+
+
+def _array(v):
+    """A float64 array of real numbers (lists, scalars, any integer or float dtype): text, None,
+    bool or complex elements are refused (TypeError), not turned into nan or truncated."""
+    try:
+        a = _np.asarray(v)
+    except ValueError:  # ragged nesting
+        raise _Refusal("must be a rectangular array of real numbers") from None
+    if a.dtype.kind == "O":
+        bad = [x for x in a.ravel() if _is_bool(x) or not isinstance(x, _numbers.Real)]
+        if bad:
+            raise _Refusal(f"must be real numbers, not {type(bad[0]).__name__} elements", TypeError)
+    elif a.dtype.kind not in "iuf":
+        raise _Refusal(f"must be real numbers, not {a.dtype} elements", TypeError)
+    return a.astype(_np.float64)
+
+
+def _potential(v):
+    """A ktc potential (a TabulatedPotential stands for its potential)."""
+    v = v.potential if isinstance(v, TabulatedPotential) else v
+    if not isinstance(v, Potential):
+        raise _Refusal(f"must be a ktc.Potential (ktc.potential(...)), not {type(v).__name__}", TypeError)
+    return v
+
+
+#: The kind of every parameter, by name: the same name means the same kind in every function.
+_KINDS = {
+    "pot": _potential,
+    "E": _array, "b": _array, "T": _array, "rho": _array, "rate": _array, "eta": _array, "r": _array, "phi": _array,
+    "l": _int, "s": _int, "dim": _int, "runs": _int, "blocks": _int, "slabs": _int, "order": _order, "threads": _threads,
+    "N": _long, "steps": _long, "particles": _long, "collisions": _long, "swap_every": _long, "max_evaluations": _long,
+    "equilibration": _optional(_long), "seed": _seed,
+    "abs_tol": _real, "rtol": _real, "tol": _real, "m": _real, "k_B": _real, "h": _real, "dt": _real, "t_max": _real,
+    "t_cut": _real, "step": _real, "skin": _real, "elongation": _real, "b_rho": _real, "chi": _real,
+    "thermal_pressure_ratio": _real,
+    "diffusion": _flag,
+    "spec": _text, "integrator": _text, "thermostat": _text, "engine": _text, "lmp": _text,
+}
+
+
+def _shown(v):
+    """A value as an error message shows it."""
+    text = repr(v)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _checked(**overrides):
+    """Decorator: every argument converted by its kind (_KINDS, or `overrides` for this function)
+    before the body runs; a refusal raises ktc.InvalidArgument (ValueError) or TypeError with ktc's
+    message: ``ktc.omega: invalid argument l = 1.5 (must be an integer)``."""
+    def wrap(f):
+        sig = _inspect.signature(f)
+        kinds = {name: overrides.get(name, _KINDS.get(name)) for name in sig.parameters
+                 if sig.parameters[name].kind is not _inspect.Parameter.VAR_KEYWORD}
+        missing = [name for name, kind in kinds.items() if kind is None]
+        assert not missing, f"ktc.{f.__name__}: no kind for {missing}"
+
+        @_functools.wraps(f)
+        def call(*args, **kwargs):
+            bound = sig.bind(*args, **kwargs)
+            bound.apply_defaults()
+            for name, convert in kinds.items():
+                value = bound.arguments[name]
+                try:
+                    bound.arguments[name] = convert(value)
+                except _Refusal as r:
+                    raise r.error(_ktc.invalid_argument_message(f"ktc.{f.__name__}", name, _shown(value), r.why)) from None
+            return f(*bound.args, **bound.kwargs)
+        return call
+    return wrap
+
+
+def _spec_value(key, v):
+    """A keyword of ktc.potential as spec text: a number (its shortest round-trip form) or text (a
+    file path); the library parses and judges it."""
+    v = _scalar(v)
+    if isinstance(v, str):
+        return v
+    if _is_bool(v) or not isinstance(v, _numbers.Real):
+        raise TypeError(_ktc.invalid_argument_message("ktc.potential", key, _shown(v),
+                                                      f"must be a number or text, not {type(v).__name__}"))
+    return str(int(v)) if isinstance(v, _numbers.Integral) else f"{float(v):.17g}"
+
+
+@_checked()
 def potential(spec="lucy", **params):
     """A potential from ktc's catalogue: ``potential("lucy", h=2)``, ``potential("lj", dim=3)``.
 
     ``spec`` is a name or a full spec ``"name:key=value,..."``; keyword arguments add keys
     (``epsilon`` is accepted for ``eps``). See :func:`potentials` for the names and keys.
     """
-    def text(v):
-        return f"{v:.17g}" if isinstance(v, float) else str(v)
-
-    keys = ",".join(f"{_ALIASES.get(k, k)}={text(v)}" for k, v in params.items())
+    keys = ",".join(f"{_ALIASES.get(k, k)}={_spec_value(k, v)}" for k, v in params.items())
     if keys:
         spec = spec + ("," if ":" in spec else ":") + keys
     return _ktc.parse_potential(spec)
 
 
+@_checked()
 def tabulated_potential(r, phi, dim=2):
     """A potential from a table of φ(r), r from 0 to the range (φ = 0 there), interpolated in C++
     (no Python call per evaluation): a clamped cubic spline, evaluated as the lowest-degree
@@ -91,8 +273,7 @@ def tabulated_potential(r, phi, dim=2):
     does and carries ``interpolation_error`` (absolute, in φ's units: what results computed with it
     can be trusted to beyond their own errors) and ``info`` (also ``max_phi``, ``points``,
     ``uniform``, ``chebyshev_degree``). The same table from a file for the apps: ``--potential table:file=PATH,dim=D``."""
-    pot, info = _ktc.tabulated_potential(_np.ascontiguousarray(r, dtype=_np.float64).ravel(),
-                                         _np.ascontiguousarray(phi, dtype=_np.float64).ravel(), int(dim))
+    pot, info = _ktc.tabulated_potential(_np.ascontiguousarray(r).ravel(), _np.ascontiguousarray(phi).ravel(), dim)
     return TabulatedPotential(pot, info)
 
 
@@ -107,155 +288,190 @@ class TabulatedPotential:
         return getattr(self.potential, name)
 
 
-def _pot(p):
-    return p.potential if isinstance(p, TabulatedPotential) else p
+def _elementwise(method):
+    """Potential.phi / dphi with the array rule of every function."""
+    @_functools.wraps(method)
+    def call(self, r):
+        return method(self, _checked_array("Potential." + method.__name__, "r", r))
+    return call
 
 
+def _checked_array(what, name, v):
+    try:
+        return _array(v)
+    except _Refusal as r:
+        raise r.error(_ktc.invalid_argument_message(f"ktc.{what}", name, _shown(v), r.why)) from None
+
+
+Potential.phi, Potential.dphi = _elementwise(_ktc.Potential.phi), _elementwise(_ktc.Potential.dphi)
+
+
+@_checked()
 def potentials():
     """The catalogue: a list of dicts with ``name``, ``aliases``, ``keys``, ``description``."""
     return _ktc.catalogue()
 
 
-def _broadcast(*args):
-    arrays = _np.broadcast_arrays(*[_np.asarray(a, dtype=_np.float64) for a in args])
-    shape = arrays[0].shape
-    return shape, [_np.ascontiguousarray(a).ravel() for a in arrays]
+def _broadcast(what, **arrays):
+    """The arrays (float64, from _array) broadcast as numpy does: their shape and flat copies; shapes
+    that do not broadcast: ktc.InvalidArgument naming them."""
+    try:
+        shape = _np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        names = list(arrays)
+        shapes = ", ".join(f"{k} {a.shape}" for k, a in arrays.items())
+        raise InvalidArgument(_ktc.invalid_argument_message(f"ktc.{what}", names[-1], f"shape {arrays[names[-1]].shape}",
+                                                            f"the shapes {shapes} do not broadcast")) from None
+    return shape, [_np.ascontiguousarray(_np.broadcast_to(a, shape)).ravel() for a in arrays.values()]
 
 
+@_checked()
 def deflection(pot, E, b, abs_tol=1e-13, threads=None):
     """χ(E, b) with error: ``.chi, .chi_err, .r0, .status, .ok, .evaluations`` (E, b broadcast)."""
-    shape, (e, bb) = _broadcast(E, b)
-    return Result(_ktc.deflection(_pot(pot), e, bb, abs_tol, threads or _DEFAULT_THREADS), shape, "deflection")
+    shape, (e, bb) = _broadcast("deflection", E=E, b=b)
+    return Result(_ktc.deflection(pot, e, bb, abs_tol, threads), shape, "deflection")
 
 
+@_checked()
 def cross_section(pot, E, l=2, rtol=1e-10, threads=None):
     """Q^(l)(E): ``.Q, .Q_err, .status, .ok``."""
-    shape, (e,) = _broadcast(E)
-    return Result(_ktc.cross_section(_pot(pot), e, int(l), rtol, threads or _DEFAULT_THREADS), shape, "cross_section")
+    shape, (e,) = _broadcast("cross_section", E=E)
+    return Result(_ktc.cross_section(pot, e, l, rtol, threads), shape, "cross_section")
 
 
+@_checked()
 def omega(pot, T, l=2, s=2, rtol=1e-10, m=1.0, k_B=1.0, max_evaluations=2_000_000_000, threads=None):
     """Ω^(l,s)(T): ``.omega, .omega_err, .omega_star`` (reduced by the hard body of the
     potential's reference diameter), ``.status, .ok``."""
-    shape, (t,) = _broadcast(T)
-    return Result(_ktc.omega(_pot(pot), t, int(l), int(s), rtol, m, k_B, int(max_evaluations), threads or _DEFAULT_THREADS),
-                  shape, "omega")
+    shape, (t,) = _broadcast("omega", T=T)
+    return Result(_ktc.omega(pot, t, l, s, rtol, m, k_B, max_evaluations, threads), shape, "omega")
 
 
+@_checked()
 def transport(pot, T, order=1, rtol=1e-10, tol=1e-6, m=1.0, k_B=1.0, max_evaluations=2_000_000_000, threads=None):
     """Chapman–Enskog η(T), κ(T) and n·D(T) (number density × self-diffusion) at Sonine ``order``
-    (1 … 11, or ``"converged"``: per coefficient): ``.T, .eta, .eta_err, .kappa, .kappa_err, .nD,
+    (1 … 11, or ``"converged"`` or 0: per coefficient): ``.T, .eta, .eta_err, .kappa, .kappa_err, .nD,
     .nD_err, .status, .ok, .eta_order, .kappa_order, .nD_order, .evaluations``. Many temperatures
     share one cross-section table."""
-    order = 0 if order in ("converged", 0) else int(order)
-    shape, (t,) = _broadcast(T)
-    return Result(_ktc.transport(_pot(pot), t, order, rtol, tol, m, k_B, int(max_evaluations), threads or _DEFAULT_THREADS),
-                  shape, "transport")
+    shape, (t,) = _broadcast("transport", T=T)
+    return Result(_ktc.transport(pot, t, order, rtol, tol, m, k_B, max_evaluations, threads), shape, "transport")
 
 
+@_checked()
 def virial(pot, T, rtol=1e-10, k_B=1.0, max_evaluations=2_000_000_000, threads=None):
     """B2(T), B3(T) and their T-derivatives: ``.B2, .B2_err, .B3, .B3_err, .dB2_dT, .dB3_dT, .status, .ok``."""
-    shape, (t,) = _broadcast(T)
-    return Result(_ktc.virial(_pot(pot), t, rtol, k_B, int(max_evaluations), threads or _DEFAULT_THREADS), shape, "virial")
+    shape, (t,) = _broadcast("virial", T=T)
+    return Result(_ktc.virial(pot, t, rtol, k_B, max_evaluations, threads), shape, "virial")
 
 
+@_checked()
 def interpolation_formula(T, h=1.0, m=1.0):
     """The paper's η ≈ 0.24 (mkT)^½/h + 0.94 (mkT)^½ (kTh²)²/h (Lucy 2D, k = 1), vectorised."""
-    return _np.asarray(_ktc.interpolation_formula(_np.asarray(T, dtype=_np.float64), h, m), dtype=_np.float64)
+    return _np.asarray(_ktc.interpolation_formula(T, h, m), dtype=_np.float64)
 
 
+@_checked()
 def limits(pot):
     """The cold and hot limits of η: ``{"cold", "hot", "hot_err"}``."""
-    return _ktc.limits(_pot(pot))
+    return _ktc.limits(pot)
 
 
 # ---- stochastic methods: one independent run per element (seed + element index) ------------
 
 def _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, **extra):
-    o = {"N": int(N), "steps": int(steps), "dt": float(dt), "equilibration": int(equilibration), "seed": int(seed),
-         "m": float(m), "k_B": float(k_B), "skin": float(skin), "elongation": float(elongation)}
-    o.update(extra)
-    return o
+    """The MD settings for the compiled layer (already converted by _checked); equilibration None:
+    steps/10 (the apps' default)."""
+    return {"N": N, "steps": steps, "dt": dt, "equilibration": equilibration, "seed": seed, "m": m, "k_B": k_B,
+            "skin": skin, "elongation": elongation, **extra}
 
 
+@_checked()
 def bird_equilibrium(pot, T, particles=100000, collisions=1000000, seed=1, m=1.0, k_B=1.0, rtol=1e-6, threads=None):
     """Bird's equilibrium collision chain (ktc-bird equilibrium): ``.eta, .eta_err, .kappa,
     .kappa_err, .collision_rate, .status`` — the first Chapman–Enskog approximation by Monte Carlo.
     Element i uses ``seed + i``; ``rtol`` is the χ table's tolerance in radians (ktc-bird's --rtol:
     cells above it use the exact χ)."""
-    shape, (t,) = _broadcast(T)
-    return Result(_ktc.bird_equilibrium(_pot(pot), t, int(particles), int(collisions), int(seed), float(m),
-                                        float(k_B), float(rtol), threads or _DEFAULT_THREADS), shape, "bird_equilibrium")
+    shape, (t,) = _broadcast("bird_equilibrium", T=T)
+    return Result(_ktc.bird_equilibrium(pot, t, particles, collisions, seed, m, k_B, rtol, threads), shape,
+                  "bird_equilibrium")
 
 
+@_checked()
 def bird_shear(pot, T, rate, particles=2000, collisions=10_000_000, step=0.5, seed=1, m=1.0, k_B=1.0, rtol=1e-6,
                threads=None):
     """Bird's homogeneous shear at 2ε̇/Γ₁ = rate (ktc-bird shear): ``.eta, .eta_err, .pxy_over_p,
     .normal_stress, .relaxation_collisions, .status`` (T, rate broadcast; element i uses seed + i;
     ``rtol`` as for :func:`bird_equilibrium`)."""
-    shape, (t, g) = _broadcast(T, rate)
-    return Result(_ktc.bird_shear(_pot(pot), t, g, int(particles), int(collisions), float(step), int(seed), float(m),
-                                  float(k_B), float(rtol), threads or _DEFAULT_THREADS), shape, "bird_shear")
+    shape, (t, g) = _broadcast("bird_shear", T=T, rate=rate)
+    return Result(_ktc.bird_shear(pot, t, g, particles, collisions, step, seed, m, k_B, rtol, threads), shape, "bird_shear")
 
 
+@_checked()
 def refit(T, eta, h=1.0):
     """The paper's formula η = a(mkT)^½/h + c(mkT)^½(kTh²)²/h refitted to (T, η) by weighted least
     squares in ln η: ``{"a", "c", "rms_log_residual", "max_rel_residual", "T_min", "T_max", "points", "status"}``."""
-    return _ktc.refit(_np.ravel(_np.asarray(T, dtype=_np.float64)), _np.ravel(_np.asarray(eta, dtype=_np.float64)), float(h))
+    return _summary("refit", _ktc.refit(_np.ravel(T), _np.ravel(eta), h))
 
 
-def md_eos(pot, rho, T, N=256, steps=5000, dt=0.02, equilibration=-1, integrator="rk4", seed=1, m=1.0, k_B=1.0,
+@_checked()
+def md_eos(pot, rho, T, N=256, steps=5000, dt=0.02, equilibration=None, integrator="rk4", seed=1, m=1.0, k_B=1.0,
            threads=None):
     """The equation of state by isokinetic MD (ktc-eos): ``.E_pot, .E_pot_err, .E_kin, .PV_pot,
-    .PV_pot_err, .PV_kin, .T, .energy_drift, .status`` (rho, T broadcast)."""
-    shape, (d, t) = _broadcast(rho, T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, 0.3, 1.0, integrator=str(integrator))
-    return Result(_ktc.md_eos(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "md_eos")
+    .PV_pot_err, .PV_kin, .T, .energy_drift, .status`` (rho, T broadcast; ``integrator`` rk4 or verlet)."""
+    shape, (d, t) = _broadcast("md_eos", rho=rho, T=T)
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, 0.3, 1.0, integrator=integrator)
+    return Result(_ktc.md_eos(pot, d, t, o, threads), shape, "md_eos")
 
 
-def green_kubo(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=-1, runs=2, blocks=8, t_max=4.0, t_cut=0.0,
+@_checked()
+def green_kubo(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=None, runs=2, blocks=8, t_max=4.0, t_cut=0.0,
                diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
     """η, κ, D of the dense fluid by Green–Kubo (ktc-md-transport green-kubo): ``.eta, .eta_err,
     .kappa, .kappa_err, .D, .D_err, .D_msd, .D_msd_err, .t_cut_eta, .t_cut_kappa, .T_measured,
     .PV_pot, .energy_drift, .status``. State points one after the other, the runs of each on
     ``threads``. ``engine="lammps"`` runs each run in LAMMPS (``lmp``; reduced units, D not
     computed: NaN). See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
-    shape, (d, t) = _broadcast(rho, T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=int(runs), blocks=int(blocks),
-                    t_max=float(t_max), t_cut=float(t_cut), diffusion=bool(diffusion), engine=str(engine), lmp=str(lmp))
-    return Result(_ktc.green_kubo(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "green_kubo")
+    shape, (d, t) = _broadcast("green_kubo", rho=rho, T=T)
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=runs, blocks=blocks, t_max=t_max,
+                    t_cut=t_cut, diffusion=diffusion, engine=engine, lmp=lmp)
+    return Result(_ktc.green_kubo(pot, d, t, o, threads), shape, "green_kubo")
 
 
-def sllod_shear(pot, rho, T, rate, N=1024, steps=20000, dt=0.01, equilibration=-1, blocks=16, thermostat="gaussian",
+@_checked()
+def sllod_shear(pot, rho, T, rate, N=1024, steps=20000, dt=0.01, equilibration=None, blocks=16, thermostat="gaussian",
                 seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
     """η(γ̇), N1, N2 by SLLOD with Lees–Edwards boundaries (ktc-md-transport shear): ``.eta,
     .eta_err, .P_xy, .P_xy_err, .N1, .N1_err, .N2, .N2_err, .T_measured, .PV_pot, .status``
-    (rho, T, rate broadcast). ``engine="lammps"``: LAMMPS' deforming box (docs/md_transport.md)."""
-    shape, (d, t, g) = _broadcast(rho, T, rate)
-    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, blocks=int(blocks), thermostat=str(thermostat),
-                    engine=str(engine), lmp=str(lmp))
-    return Result(_ktc.sllod_shear(_pot(pot), d, t, g, o, threads or _DEFAULT_THREADS), shape, "sllod_shear")
+    (rho, T, rate broadcast; ``thermostat`` gaussian, rescale or none). ``engine="lammps"``: LAMMPS'
+    deforming box (docs/md_transport.md)."""
+    shape, (d, t, g) = _broadcast("sllod_shear", rho=rho, T=T, rate=rate)
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, blocks=blocks, thermostat=thermostat,
+                    engine=engine, lmp=lmp)
+    return Result(_ktc.sllod_shear(pot, d, t, g, o, threads), shape, "sllod_shear")
 
 
-def heat_flow(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=-1, elongation=4.0, slabs=32, swap_every=20,
+@_checked()
+def heat_flow(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=None, elongation=4.0, slabs=32, swap_every=20,
               blocks=8, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
     """κ by Müller-Plathe's heat flow (ktc-md-transport heat): ``.kappa, .kappa_err, .flux,
     .flux_err, .gradient, .gradient_err, .T_hot, .T_cold, .T_measured, .status``.
     ``engine="lammps"``: LAMMPS' fix thermal/conductivity."""
-    shape, (d, t) = _broadcast(rho, T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, slabs=int(slabs), swap_every=int(swap_every),
-                    blocks=int(blocks), engine=str(engine), lmp=str(lmp))
-    return Result(_ktc.heat_flow(_pot(pot), d, t, o, threads or _DEFAULT_THREADS), shape, "heat_flow")
+    shape, (d, t) = _broadcast("heat_flow", rho=rho, T=T)
+    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, slabs=slabs, swap_every=swap_every,
+                    blocks=blocks, engine=engine, lmp=lmp)
+    return Result(_ktc.heat_flow(pot, d, t, o, threads), shape, "heat_flow")
 
 
+@_checked()
 def enskog_ratios(dim, b_rho, chi):
     """Enskog's η/η0, κ/κ0, D/D0 for hard disks (2D) or spheres (3D): ``{"eta", "kappa", "D"}``."""
-    return _ktc.enskog_ratios(int(dim), float(b_rho), float(chi))
+    return _ktc.enskog_ratios(dim, b_rho, chi)
 
 
+@_checked(rho=_real)
 def equivalent_hard_body(dim, rho, thermal_pressure_ratio):
     """The hard body with 1 + bρχ = (1/ρk)(∂P/∂T)_V: sigma, packing, chi, b_rho, the Enskog ratios, status."""
-    return _ktc.equivalent_hard_body(int(dim), float(rho), float(thermal_pressure_ratio))
+    return _summary("equivalent_hard_body", _ktc.equivalent_hard_body(dim, rho, thermal_pressure_ratio))
 
 
 __all__ += ["bird_shear", "refit", "bird_equilibrium", "md_eos", "green_kubo", "sllod_shear", "heat_flow", "enskog_ratios", "equivalent_hard_body"]
