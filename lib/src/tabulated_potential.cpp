@@ -6,17 +6,28 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
-#include <sstream>
+#include <system_error>
 
 namespace ktc {
 
 namespace {
 
 const char* kFn = "tabulated_potential";
+const char* kLoad = "load_tabulated_potential";
+
+constexpr std::size_t max_degree = 160;     ///< of the Chebyshev series
+constexpr std::size_t max_fit_rows = 4096;  ///< rows in the least squares (ktc/tabulated_potential.hpp)
+constexpr std::size_t max_fit_bytes = std::size_t{6} << 20;
+static_assert(max_fit_rows * (max_degree + 1) * sizeof(double) <= max_fit_bytes,
+              "the least-squares matrix is bounded whatever the table's length");
 
 /// A clamped cubic spline through (x_i, y_i) with end slopes s0, s1 (second derivatives by the
 /// tridiagonal solve), evaluated with its first derivative.
@@ -47,6 +58,10 @@ class Spline {
     inv_dx_ = 1 / dx;
   }
   bool uniform() const { return uniform_; }
+  /// Every second derivative finite (else steps of r too small for the steps of φ overflowed).
+  bool finite() const {
+    return std::all_of(m_.begin(), m_.end(), [](double m) { return std::isfinite(m); });
+  }
   /// Value and derivative at t in [x_0, x_{n−1}].
   void eval(double t, double& v, double& dv) const {
     const std::size_t i = interval(t);
@@ -63,7 +78,10 @@ class Spline {
  private:
   std::size_t interval(double t) const {
     const std::size_t last = x_.size() - 2;
-    if (uniform_) return std::min(last, static_cast<std::size_t>(std::max(0.0, (t - x_.front()) * inv_dx_)));
+    if (uniform_) {  // clamped as a double first: no cast of a value past size_t (inv_dx_ may be ∞)
+      const double u = (t - x_.front()) * inv_dx_;
+      return u >= static_cast<double>(last) ? last : (u > 0 ? static_cast<std::size_t>(u) : 0);
+    }
     const auto it = std::upper_bound(x_.begin(), x_.end(), t);
     return std::min(last, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - x_.begin() - 1)));
   }
@@ -114,16 +132,20 @@ double end_slope(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 void check_table(const std::vector<double>& r, const std::vector<double>& phi) {
+  const auto n = static_cast<double>(r.size());
   if (r.size() != phi.size()) throw InvalidArgument(kFn, "phi", format_value(static_cast<double>(phi.size())), "needs one value per r");
-  if (r.size() < 8) throw InvalidArgument(kFn, "r", format_value(static_cast<double>(r.size())), "needs at least 8 points");
+  if (r.size() < min_table_rows) throw InvalidArgument(kFn, "points", format_value(n), "a table needs at least 8 points");
+  if (r.size() > max_table_rows) throw InvalidArgument(kFn, "points", format_value(n), "a table has at most 100000 points (max_table_rows)");
   if (r.front() != 0) throw InvalidArgument(kFn, "r", format_value(r.front()), "must start at r = 0 (a soft core)");
   double big = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {
     require_finite(kFn, "r", r[i]);
     require_finite(kFn, "phi", phi[i]);
-    if (i > 0 && !(r[i] > r[i - 1])) throw InvalidArgument(kFn, "r", format_value(r[i]), "must increase strictly");
+    if (i > 0 && !(r[i] > r[i - 1]))
+      throw InvalidArgument(kFn, "r", format_value(r[i]), "must increase strictly (after r = " + format_value(r[i - 1]) + ")");
     big = std::max(big, std::abs(phi[i]));
   }
+  if (big == 0) throw InvalidArgument(kFn, "phi", "0", "is 0 at every r (no interaction to tabulate)");
   if (std::abs(phi.back()) > 1e-12 * big)
     throw InvalidArgument(kFn, "phi", format_value(phi.back()), "must vanish at the last r (the range)");
 }
@@ -142,23 +164,140 @@ double interpolation_error(const std::vector<double>& r, const std::vector<doubl
   return e / 15;
 }
 
+/// The rows of the least squares: all of a table of at most max_fit_rows, else max_fit_rows of
+/// them evenly spaced in index, both ends kept.
+void fit_rows(const std::vector<double>& r, const std::vector<double>& phi, std::vector<double>& rf, std::vector<double>& pf) {
+  if (r.size() <= max_fit_rows) {
+    rf = r, pf = phi;
+    return;
+  }
+  rf.clear(), pf.clear();
+  for (std::size_t k = 0; k < max_fit_rows; ++k) {
+    const std::size_t i = k * (r.size() - 1) / (max_fit_rows - 1);
+    rf.push_back(r[i]), pf.push_back(phi[i]);
+  }
+}
+
+/// max |c − s| at the table points and midpoints, stopping once it exceeds `target`.
+double deviation(const ChebyshevSeries& c, const std::vector<double>& r, const Spline& s, double target) {
+  double dev = 0;
+  for (std::size_t i = 0; i + 1 < r.size() && !(dev > target); ++i)
+    for (double t : {r[i], 0.5 * (r[i] + r[i + 1])}) dev = std::max(dev, std::abs(c.value(t) - s.value(t)));
+  return dev;
+}
+
 /// The smooth representation when one reproduces the table: the lowest Chebyshev degree (4, 6, 9, … up to
 /// n/3, 160) whose largest deviation from the spline at the table points and midpoints is within
 /// max(4 × the spline's error, 1e-13 max|φ|); empty when none does (rough data: the spline is used).
 std::optional<ChebyshevSeries> smooth_fit(const std::vector<double>& r, const std::vector<double>& phi, const Spline& s,
-                                      double spline_err, double big, double* deviation) {
+                                      double spline_err, double big, double* deviation_out) {
   const double target = std::max(4 * spline_err, 1e-13 * big);
-  for (std::size_t N = 4; N <= std::min<std::size_t>(160, r.size() / 3); N = N * 3 / 2) {
-    const ChebyshevSeries c(chebyshev_fit(r, phi, N), r.back());
-    double dev = 0;
-    for (std::size_t i = 0; i + 1 < r.size(); ++i)
-      for (double t : {r[i], 0.5 * (r[i] + r[i + 1])}) dev = std::max(dev, std::abs(c.value(t) - s.value(t)));
+  std::vector<double> rf, pf;
+  fit_rows(r, phi, rf, pf);
+  for (std::size_t N = 4; N <= std::min(max_degree, r.size() / 3); N = N * 3 / 2) {
+    const ChebyshevSeries c(chebyshev_fit(rf, pf, N), r.back());
+    const double dev = deviation(c, r, s, target);
     if (dev <= target) {
-      *deviation = dev;
+      *deviation_out = dev;
       return c;
     }
   }
   return std::nullopt;
+}
+
+/// φ and φ′ of the representation finite at every table point and midpoint.
+template <class P>
+void check_finite(const P& p, const std::vector<double>& r) {
+  for (std::size_t i = 0; i + 1 < r.size(); ++i)
+    for (double t : {r[i], 0.5 * (r[i] + r[i + 1])})
+      if (!std::isfinite(p.phi(t)) || !std::isfinite(p.dphi(t)))
+        throw InvalidArgument(kFn, "phi", "the interpolant at r = " + format_value(t),
+                              "overflows a double (steps of r too small for the steps of phi)");
+}
+
+/// The error of a file, naming it (and the line, when `line` > 0).
+InvalidArgument file_error(const std::string& path, std::size_t line, const std::string& why) {
+  return InvalidArgument(kLoad, "file", quote_input(path) + (line ? " line " + std::to_string(line) : ""), why);
+}
+
+/// The byte that makes `chunk` binary (NUL or a control character other than tab, LF and CR), or nullptr.
+const char* binary_byte(const char* chunk, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto u = static_cast<unsigned char>(chunk[i]);
+    if ((u < 0x20 && u != '\t' && u != '\n' && u != '\r') || u == 0x7f) return chunk + i;
+  }
+  return nullptr;
+}
+
+/// The whole file, read to at most max_table_bytes (+1 to see that there is more).
+std::string read_bounded(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw file_error(path, 0, "is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw file_error(path, 0, std::string("cannot be opened") + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  std::string text;
+  std::vector<char> chunk(std::size_t{1} << 16);
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (const char* b = binary_byte(chunk.data(), got)) {
+      const auto line = 1 + std::count(text.begin(), text.end(), '\n') + std::count(static_cast<const char*>(chunk.data()), b, '\n');
+      char why[96];
+      std::snprintf(why, sizeof why, "byte 0x%02x: a binary file, not a text table of r phi", static_cast<unsigned char>(*b));
+      throw file_error(path, static_cast<std::size_t>(line), why);
+    }
+    if (text.size() + got > max_table_bytes)
+      throw file_error(path, 0, "is larger than 16 MiB (max_table_bytes = 16777216), the limit of a table file");
+    text.append(chunk.data(), got);
+  }
+  if (in.bad()) throw file_error(path, 0, "cannot be read");
+  return text;
+}
+
+/// "1 field", "3 fields".
+std::string count(std::size_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
+/// The blank-separated fields of one line.
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < line.size();) {
+    const std::size_t a = line.find_first_not_of(" \t\r", i);
+    if (a == std::string::npos) break;
+    const std::size_t b = std::min(line.find_first_of(" \t\r", a), line.size());
+    out.push_back(line.substr(a, b - a));
+    i = b;
+  }
+  return out;
+}
+
+double field_number(const std::string& path, std::size_t line, const char* name, const std::string& text) {
+  double x = 0;
+  if (const char* why = number_problem(text, x))
+    throw file_error(path, line, std::string(name) + " " + quote_input(text) + " is not a finite number: " + why);
+  return x;
+}
+
+/// The rows of a table file's text: two numbers per line, r strictly increasing.
+void read_table(const std::string& path, const std::string& text, std::vector<double>& r, std::vector<double>& phi) {
+  std::size_t line_no = 0;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string line = text.substr(start, end - start);
+    start = end + 1, ++line_no;
+    const std::vector<std::string> f = fields(line);
+    if (f.empty() || f[0][0] == '#') continue;
+    if (f.size() != 2)
+      throw file_error(path, line_no, "expected two numbers r phi, got " + count(f.size(), "field") + ": " + quote_input(line));
+    if (r.size() == max_table_rows)
+      throw file_error(path, line_no, "more than 100000 rows (max_table_rows), the limit of a table");
+    const double x = field_number(path, line_no, "r", f[0]), y = field_number(path, line_no, "phi", f[1]);
+    if (!r.empty() && !(x > r.back()))
+      throw file_error(path, line_no, "r = " + format_value(x) + " after r = " + format_value(r.back()) + " (r must increase strictly)");
+    r.push_back(x), phi.push_back(y);
+  }
+  if (r.size() < min_table_rows)
+    throw file_error(path, 0, "has " + count(r.size(), "data row") + "; a table needs at least 8");
 }
 
 Potential make(const std::vector<double>& r, const std::vector<double>& phi, int dim, TabulatedPotentialInfo* info,
@@ -166,6 +305,8 @@ Potential make(const std::vector<double>& r, const std::vector<double>& phi, int
   require_dimension(kFn, dim);
   check_table(r, phi);
   auto s = std::make_shared<Spline>(r, phi, 0.0, end_slope(r, phi));
+  if (!s->finite())
+    throw InvalidArgument(kFn, "phi", "the spline", "overflows a double (steps of r too small for the steps of phi)");
   double big = 0;
   for (double p : phi) big = std::max(big, std::abs(p));
   const double spline_err = interpolation_error(r, phi, *s);
@@ -180,7 +321,13 @@ Potential make(const std::vector<double>& r, const std::vector<double>& phi, int
     info->uniform = s->uniform();
     info->chebyshev_degree = c ? static_cast<int>(c->degree()) : 0;
   }
-  if (c) return ChebyshevPotential(*c, dim, monotone, std::move(params), spec);
+  if (!std::isfinite(spline_err))
+    throw InvalidArgument(kFn, "phi", "the spline's error estimate", "overflows a double (steps of r too small for the steps of phi)");
+  if (c) {
+    ChebyshevPotential p(*c, dim, monotone, std::move(params), spec);
+    check_finite(p, r);
+    return p;
+  }
   UserPotentialSpec u;
   u.phi = [s](double x) { return s->value(x); };
   u.dphi = [s](double x) {
@@ -194,7 +341,9 @@ Potential make(const std::vector<double>& r, const std::vector<double>& phi, int
   u.name = "table";
   u.parameters = std::move(params);
   u.spec = spec;
-  return UserPotential(std::move(u));
+  UserPotential p(std::move(u));
+  check_finite(p, r);
+  return p;
 }
 
 }  // namespace
@@ -204,36 +353,15 @@ Potential tabulated_potential(const std::vector<double>& r, const std::vector<do
 }
 
 Potential load_tabulated_potential(const std::string& path, int dim, TabulatedPotentialInfo* info) {
-  std::ifstream in(path);
-  if (!in) throw InvalidArgument(kFn, "file", path, "cannot be read");
   std::vector<double> r, phi;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream ss(line);
-    double a, b;
-    if (!(ss >> a >> b)) throw InvalidArgument(kFn, "file", path + ":" + std::to_string(n), "expected two numbers r phi");
-    r.push_back(a), phi.push_back(b);
-  }
+  read_table(path, read_bounded(path), r, phi);
   return make(r, phi, dim, info, {{"dim", dim}}, "table:file=" + path + ",dim=" + std::to_string(dim));
 }
 
 Potential parse_table_spec(const std::string& spec, int default_dim) {
-  const std::string body = spec.substr(spec.find(':') == std::string::npos ? spec.size() : spec.find(':') + 1);
-  std::string file;
-  int dim = default_dim;
-  std::stringstream ss(body);
-  for (std::string item; std::getline(ss, item, ',');) {
-    const auto eq = item.find('=');
-    const std::string key = item.substr(0, eq), val = eq == std::string::npos ? "" : item.substr(eq + 1);
-    double x = 0;
-    if (key == "file") file = val;
-    else if (key == "dim" && parse_finite_number(val, x) && (x == 2 || x == 3)) dim = static_cast<int>(x);
-    else throw InvalidArgument("parse_potential", key, "\"" + val + "\"", "table takes file=PATH and dim=2|3");
-  }
-  if (file.empty()) throw InvalidArgument("parse_potential", "file", "\"\"", "table needs file=PATH");
-  return load_tabulated_potential(file, dim);
+  if (spec.compare(0, spec.find(':'), "table") != 0)
+    throw InvalidArgument("parse_table_spec", "spec", quote_input(spec), "not a table:file=PATH[,dim=D] spec");
+  return parse_potential(spec, default_dim);
 }
 
 }  // namespace ktc
