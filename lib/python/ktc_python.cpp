@@ -272,6 +272,7 @@ struct MdSettings {
     if (!use_lammps()) return;
     if (base.boltzmann != 1)
       throw ktc::InvalidArgument("ktc", "engine", "lammps", "runs in LAMMPS' lj units: k_B must be 1");
+    ktc::validate("ktc", lammps);
     if (!ktc::lammps_available(lammps))
       throw ktc::InvalidArgument("ktc", "lmp", lammps.executable, "not found (apt-get install lammps)");
   }

@@ -108,7 +108,9 @@ def enum(*extra):
 
 POT = [bad("lucy", T_), bad(None, T_), bad(1.0, T_)]
 SEED = INT_TYPES + [bad(-1, V), bad(2**64, V)]
-RTOL = positive_real()  # > 0 and < 1 (the apps' --rtol): see the per-function lists
+RTOL = positive_real() + [bad(1.0, V), bad(2.0, V)]  # a relative tolerance: in (0, 1), as the apps' --rtol
+# Bird's rtol is the χ table's tolerance in radians: ktc-bird refuses --rtol outside (0, 1), the library does not.
+BIRD_RTOL = positive_real() + [bad(2.0, V, PENDING)]
 MD_COMMON = {
     "pot": POT + [bad(ktc.potential("hard-disk"), V), bad(ktc.potential("lj"), V)],
     "rho": positive_array(), "T": positive_array(), "N": positive_int() + [bad(1, V), bad(10**12, V)],
@@ -129,28 +131,28 @@ BAD = {
     "deflection": {"pot": POT, "E": positive_array(), "b": ARRAY_TYPES + [bad(-0.5, V), bad(math.nan, V)],
                    "abs_tol": positive_real(), "threads": threads()},
     "cross_section": {"pot": POT, "E": positive_array(), "l": positive_int() + [bad(100, V)],
-                      "rtol": RTOL + [bad(2.0, V, PENDING)], "threads": threads()},
+                      "rtol": RTOL, "threads": threads()},
     "omega": {"pot": POT, "T": positive_array(), "l": positive_int() + [bad(100, V)], "s": positive_int() + [bad(100, V)],
-              "rtol": RTOL + [bad(2.0, V, PENDING)], "m": positive_real(), "k_B": positive_real(),
+              "rtol": RTOL, "m": positive_real(), "k_B": positive_real(),
               "max_evaluations": INT_TYPES, "threads": threads()},
     "transport": {"pot": POT, "T": positive_array(),
                   "order": [bad(0.5, V), bad("nosuch", V), bad("", V), bad(12, V), bad(-1, V), bad(None, T_), bad(True, T_),
                             bad(math.nan, V), bad(2**70, V), bad("2", V)],
-                  "rtol": RTOL + [bad(2.0, V, PENDING)], "tol": positive_real(),
+                  "rtol": RTOL, "tol": positive_real(),
                   "m": positive_real(), "k_B": positive_real(), "max_evaluations": INT_TYPES, "threads": threads()},
-    "virial": {"pot": POT, "T": positive_array(), "rtol": RTOL + [bad(2.0, V, PENDING)], "k_B": positive_real(),
+    "virial": {"pot": POT, "T": positive_array(), "rtol": RTOL, "k_B": positive_real(),
                "max_evaluations": INT_TYPES, "threads": threads()},
     "interpolation_formula": {"T": positive_array(), "h": positive_real(), "m": positive_real()},
     "limits": {"pot": POT},
     "bird_equilibrium": {"pot": POT + [bad(ktc.potential("lj"), V)], "T": positive_array(),
                          "particles": positive_int() + [bad(1, V), bad(2**40, V)], "collisions": positive_int(),
                          "seed": SEED, "m": positive_real(), "k_B": positive_real(),
-                         "rtol": RTOL + [bad(2.0, V, PENDING)], "threads": threads()},
+                         "rtol": BIRD_RTOL, "threads": threads()},
     "bird_shear": {"pot": POT + [bad(ktc.potential("lj"), V)], "T": positive_array(),
                    "rate": positive_array(),
                    "particles": positive_int() + [bad(1, V)], "collisions": positive_int(), "step": positive_real(),
                    "seed": SEED, "m": positive_real(), "k_B": positive_real(),
-                   "rtol": RTOL + [bad(2.0, V, PENDING)], "threads": threads()},
+                   "rtol": BIRD_RTOL, "threads": threads()},
     "refit": {"T": ARRAY_TYPES + [bad([], V), bad([1.0], V), bad([1.0, math.nan, 3.0], V), bad([-1.0, 1.0, 2.0], V)],
               "eta": ARRAY_TYPES + [bad([1.0, 2.0], V), bad([1.0, math.nan, 3.0], V), bad([0.0, 1.0, 2.0], V)],
               "h": positive_real()},
