@@ -146,7 +146,7 @@ void validate(const char* fn, double T, int lmax, int smax, const CollisionOptio
     throw InvalidArgument(fn, "lmax", format_value(lmax),
                           "must be in [1, " + std::to_string(max_cross_section_order) + "]");
   if (smax < 1 || smax > 30) throw InvalidArgument(fn, "smax", format_value(smax), "must be in [1, 30]");
-  require_positive(fn, "opt.rel_tol", opt.rel_tol);
+  require_relative_tolerance(fn, "opt.rel_tol", opt.rel_tol);
   require_positive(fn, "opt.mass", opt.mass);
   require_positive(fn, "opt.boltzmann", opt.boltzmann);
   if (opt.max_intervals < 1) throw InvalidArgument(fn, "opt.max_intervals", format_value(opt.max_intervals), "must be ≥ 1");

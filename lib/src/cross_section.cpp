@@ -105,7 +105,7 @@ DirectCrossSections::DirectCrossSections(Potential p, int lmax, const CrossSecti
     : p_(std::move(p)), lmax_(lmax), opt_(opt), breaks_(cross_section_breaks(p_)) {
   if (lmax < 1 || lmax > L)
     throw InvalidArgument("DirectCrossSections", "lmax", format_value(lmax), "must be in [1, " + std::to_string(L) + "]");
-  require_positive("DirectCrossSections", "opt.rel_tol", opt.rel_tol);
+  require_relative_tolerance("DirectCrossSections", "opt.rel_tol", opt.rel_tol);
 }
 
 double hard_sphere_cross_section(int dim, int l, double sigma) {
@@ -413,7 +413,7 @@ CrossSections cross_sections(const Potential& p, double E, int lmax, const Cross
   require_positive(fn, "E", E);
   if (lmax < 1 || lmax > L)
     throw InvalidArgument(fn, "lmax", format_value(lmax), "must be in [1, " + std::to_string(L) + "]");
-  require_positive(fn, "opt.rel_tol", opt.rel_tol);
+  require_relative_tolerance(fn, "opt.rel_tol", opt.rel_tol);
   if (opt.max_intervals < 1) throw InvalidArgument(fn, "opt.max_intervals", format_value(opt.max_intervals), "must be ≥ 1");
   return CrossSectionIntegral(p, E, lmax, opt).run();
 }

@@ -35,6 +35,11 @@ void require_positive(const char* function, const char* argument, double x) {
     throw InvalidArgument(function, argument, format_value(x), "must be finite and > 0");
 }
 
+void require_relative_tolerance(const char* function, const char* argument, double x) {
+  if (!std::isfinite(x) || !(x > 0) || !(x < 1))
+    throw InvalidArgument(function, argument, format_value(x), "a relative tolerance must be in (0, 1)");
+}
+
 void require_nonnegative(const char* function, const char* argument, double x) {
   if (!std::isfinite(x) || !(x >= 0))
     throw InvalidArgument(function, argument, format_value(x), "must be finite and >= 0");

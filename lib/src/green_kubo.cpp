@@ -284,6 +284,7 @@ void summarise_blocks(const std::vector<double>& t, const std::vector<std::vecto
   res.kappa = value_at_cut(res.kappa_t, t_cut);
   for (double q : {res.eta.value, res.kappa.value, res.temperature})
     if (!std::isfinite(q)) res.status = Status::degenerate;
+  res.status = check_error(check_error(res.status, res.eta.value, res.eta.error), res.kappa.value, res.kappa.error);
 }
 
 }  // namespace ktc

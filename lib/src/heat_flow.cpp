@@ -71,6 +71,7 @@ void summarise_heat_blocks(const std::vector<HeatBlock>& blocks, const HeatFlowO
   r.temperature = mv2 / (dk * cnt);
   r.T_cold = r.slab_T.front(), r.T_hot = r.slab_T[S / 2];
   if (!std::isfinite(r.kappa) || !(gs.mean > 0)) r.status = Status::degenerate;
+  r.status = check_error(r.status, r.kappa, r.kappa_err);
 }
 
 namespace {

@@ -97,6 +97,7 @@ SllodResult simulate(const Potential& p, const SllodOptions& opt) {
   r.list_builds = sim.engine().builds();
   for (double q : {r.P_xy, r.temperature, r.PV_pot})
     if (!std::isfinite(q)) r.status = Status::degenerate;
+  if (opt.rate != 0) r.status = check_error(r.status, r.eta, r.eta_err);
   return r;
 }
 

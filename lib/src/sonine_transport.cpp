@@ -101,7 +101,7 @@ int sonine_smax(int dim, int order) {
 SonineTransport sonine_transport(const CollisionIntegrals& om, int order, double tol, const CollisionOptions& opt) {
   static const char* fn = "sonine_transport";
   check_order(fn, order, SonineBrackets::max_order);
-  require_positive(fn, "tol", tol);
+  require_relative_tolerance(fn, "tol", tol);
   require_dimension(fn, om.dim, "omega.dim");
   const int lmax = sonine_lmax(om.dim, order), smax = sonine_smax(om.dim, order);
   if (om.lmax < lmax || om.smax < smax)

@@ -156,7 +156,7 @@ class Cumulative {
 
 void validate(const char* fn, double T, const VirialOptions& opt) {
   require_positive(fn, "T", T);
-  require_positive(fn, "opt.rel_tol", opt.rel_tol);
+  require_relative_tolerance(fn, "opt.rel_tol", opt.rel_tol);
   require_positive(fn, "opt.boltzmann", opt.boltzmann);
   if (opt.max_intervals < 1) throw InvalidArgument(fn, "opt.max_intervals", format_value(opt.max_intervals), "must be ≥ 1");
 }
@@ -167,6 +167,7 @@ double surface(int dim) { return dim == 2 ? 2 * pi : 4 * pi; }
 
 VirialCoefficient second_virial(const Potential& p, double T, const VirialOptions& opt) {
   validate("second_virial", T, opt);
+  throw_if_interrupted();
   WorkBudget own(opt.max_evaluations);
   WorkBudget& budget = opt.budget ? *opt.budget : own;
   const Mayer m{p, opt.boltzmann * T, T, 0, &budget};
@@ -333,6 +334,7 @@ VirialCoefficient third_virial_scaled(const Potential& p, double T, const Virial
 
 VirialCoefficient third_virial(const Potential& p, double T, const VirialOptions& opt) {
   validate("third_virial", T, opt);
+  throw_if_interrupted();
   // The relative target refers to max(|B3|, 1e-3 B2²): a coarse pass (1e-4) finds |B3| first.
   const VirialCoefficient b2 = second_virial(p, T, opt);
   const double floor3 = std::max(1e-300, 1e-3 * b2.value * b2.value);

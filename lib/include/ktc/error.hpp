@@ -36,6 +36,8 @@ std::string format_value(double x);
 void require_positive(const char* function, const char* argument, double x);
 /// Throws InvalidArgument unless x is finite and >= 0.
 void require_nonnegative(const char* function, const char* argument, double x);
+/// Throws InvalidArgument unless x is a relative tolerance: finite, > 0 and < 1.
+void require_relative_tolerance(const char* function, const char* argument, double x);
 /// Throws InvalidArgument unless x is finite.
 void require_finite(const char* function, const char* argument, double x);
 /// Throws InvalidArgument unless the space dimension `dim` is 2 or 3 (`argument` names it).
