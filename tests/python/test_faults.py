@@ -69,9 +69,9 @@ def bad(value, error, pending=False):
 # Type and integrality (Python's rules) first, then the values the library judges.
 INT_TYPES = [bad(1.5, V), bad("2", T_), bad(None, T_), bad(True, T_), bad(math.nan, V), bad(math.inf, V), bad(2**70, V),
              bad(2 + 0j, T_), bad([2], T_)]
-REAL_TYPES = [bad("x", T_), bad("1.0", T_), bad(None, T_), bad(True, T_), bad(1j, T_), bad([1.0], T_)]
+REAL_TYPES = [bad("x", T_), bad("1.0", T_), bad(None, T_), bad(True, T_), bad(1j, T_), bad([1.0], T_), bad(10**400, V)]
 ARRAY_TYPES = [bad("x", T_), bad(["1", "2"], T_), bad([1.0, None], T_), bad(None, T_), bad([True], T_),
-               bad([1 + 1j], T_), bad([[1.0, 2.0], [3.0]], V)]
+               bad([1 + 1j], T_), bad([[1.0, 2.0], [3.0]], V), bad([1, 10**400], V)]
 TEXT_TYPES = [bad(3, T_), bad(None, T_), bad(b"rk4", T_)]
 NONFINITE = [bad(math.nan, V), bad(math.inf, V), bad(-math.inf, V)]
 
@@ -289,17 +289,23 @@ def test_a_status_other_than_ok_warns_and_returns_the_values(call, status):
 CTRL_C = """
 import sys, time, ktc
 print("started", flush=True)
-t = time.monotonic()
 try:
-    ktc.green_kubo(ktc.potential("lucy"), 4, 1, N=256, steps=10**8, threads=1)
+    CALL
     print("finished")
-except KeyboardInterrupt:
-    print("KeyboardInterrupt", flush=True)
+except KeyboardInterrupt:  # and the next call runs: the request was withdrawn
+    print("KeyboardInterrupt", ktc.transport(ktc.potential("lucy"), 1.0, threads=1).status, flush=True)
 """
+LONG_CALLS = {  # each runs for minutes unless stopped
+    "green_kubo": 'ktc.green_kubo(ktc.potential("lucy"), 4, 1, N=256, steps=10**8, threads=1)',
+    "transport": 'ktc.transport(ktc.potential("lj", dim=3), [0.6, 0.8, 1, 2, 3, 5, 8, 10] * 10, rtol=1e-13, '
+                 'order="converged", threads=1)',
+}
 
 
-def test_ctrl_c_stops_a_long_md_call_with_keyboard_interrupt():
-    child = subprocess.Popen([sys.executable, "-c", CTRL_C], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+@pytest.mark.parametrize("name", sorted(LONG_CALLS))
+def test_ctrl_c_stops_a_long_call_with_keyboard_interrupt(name):
+    child = subprocess.Popen([sys.executable, "-c", CTRL_C.replace("CALL", LONG_CALLS[name])], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
     try:
         assert child.stdout.readline().strip() == "started"
         time.sleep(1.0)
@@ -311,7 +317,7 @@ def test_ctrl_c_stops_a_long_md_call_with_keyboard_interrupt():
         if child.poll() is None:
             child.kill()
             child.wait()
-    assert out.strip() == "KeyboardInterrupt", (out, err)
+    assert out.strip() == "KeyboardInterrupt ok", (out, err)
     assert latency < 2.0, f"KeyboardInterrupt {latency:.2f} s after SIGINT"
 
 

@@ -110,7 +110,10 @@ def _real(v):
     v = _scalar(v)
     if _is_bool(v) or not isinstance(v, _numbers.Real):
         raise _Refusal(f"must be a real number, not {type(v).__name__}", TypeError)
-    return float(v)
+    try:
+        return float(v)
+    except OverflowError:  # an int beyond the doubles
+        raise _Refusal("must be within the range of a double") from None
 
 
 def _integer(lo, hi):
@@ -181,7 +184,10 @@ def _array(v):
             raise _Refusal(f"must be real numbers, not {type(bad[0]).__name__} elements", TypeError)
     elif a.dtype.kind not in "iuf":
         raise _Refusal(f"must be real numbers, not {a.dtype} elements", TypeError)
-    return a.astype(_np.float64)
+    try:
+        return a.astype(_np.float64)
+    except OverflowError:  # ints beyond the doubles
+        raise _Refusal("must be within the range of a double") from None
 
 
 def _potential(v):
