@@ -210,13 +210,19 @@ class OutputFile {
   bool read_line(std::string& s) {
     s.clear();
     std::streambuf& b = *in_.rdbuf();
-    for (auto c = b.sbumpc(); c != std::char_traits<char>::eof(); c = b.sbumpc()) {
-      if (c == '\n') return ++line_, true;
-      if (s.size() == max_line) ++line_, fail("a line longer than " + std::to_string(max_line) + " characters");
+    for (;;) {
+      const auto c = b.sbumpc();
+      if (c == std::char_traits<char>::eof()) {
+        if (s.empty()) return false;
+        fail_at(path_, line_ + 1, "the last line has no end (a cut write?)");
+      }
+      if (c == '\n') {
+        ++line_;
+        return true;
+      }
+      if (s.size() == max_line) fail_at(path_, line_ + 1, "a line longer than " + std::to_string(max_line) + " characters");
       s.push_back(static_cast<char>(c));
     }
-    if (!s.empty()) ++line_, fail("the last line has no end (a cut write?)");
-    return false;
   }
   fs::path path_;
   std::ifstream in_;

@@ -115,7 +115,11 @@ class Child {
   explicit Child(pid_t pid) : pid_(pid) {}
   ~Child() {
     if (pid_ <= 0) return;
-    signal_all(SIGKILL);
+    try {
+      signal_all(SIGKILL);
+    } catch (...) {  // the /proc scan failed (memory): the group at least
+      ::kill(-pid_, SIGKILL);
+    }
     int status;
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }

@@ -1,9 +1,10 @@
 #pragma once
 // Another program run as untrusted (docs/md_transport.md, "LAMMPS as an untrusted program"):
-// started without a shell from an argument vector, in its own process group, with its output in a
-// file, waited for under a time limit, and stopped together with its children — SIGTERM to the
-// whole group, SIGKILL after a grace period — on the time limit, on the caller's cancel flag or on
-// ktc::interrupt_requested(). Private to the library (the LAMMPS engine is its one user).
+// started without a shell from an argument vector, in a session and process group of its own,
+// with its output in a file, waited for under a time limit, and stopped together with its
+// children — SIGTERM to the group and every process of the session (mpirun's ranks, each in a
+// group of its own), SIGKILL after a grace period — on the time limit, on the caller's cancel
+// flag or on ktc::interrupt_requested(). Private to the library (the LAMMPS engine is its one user).
 #include <atomic>
 #include <string>
 #include <vector>
@@ -35,8 +36,9 @@ struct ProgramEnd {
 };
 
 /// Runs `run` to its end (polling every ≤ 50 ms). On an interrupt request it stops the process
-/// group, reaps it and throws ktc::Interrupted; no child is left behind on any path (a throw
-/// included). Throws Error only when the child cannot be waited for.
+/// group and session, reaps the child and throws ktc::Interrupted; nothing of the session is left
+/// behind on any path (a throw included, and stragglers of a program that ended by itself).
+/// Throws Error only when the child cannot be waited for.
 ProgramEnd run_program(const ProgramRun& run);
 
 /// The end in words, after the program's name: "exited with status 0", "failed (exit status 1)",
