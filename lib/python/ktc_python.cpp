@@ -461,6 +461,8 @@ PYBIND11_MODULE(_ktc, m) {
     return std::string(ktc::InvalidArgument(function, argument, value, why).what());
   }, py::arg("function"), py::arg("argument"), py::arg("value"), py::arg("why"),
         "ktc's message for a refused argument (the Python layer's type and integer rules use it)");
+  m.def("validate_threads", [](int threads) { ktc::validate_threads("threads", threads); return threads; },
+        py::arg("threads"), "the library's rule for a thread count (1 … ktc::max_threads), InvalidArgument otherwise");
   bind_potential(m);
   m.def("deflection", &deflection, py::arg("pot"), py::arg("E"), py::arg("b"), py::arg("abs_tol"), py::arg("threads"));
   m.def("cross_section", &cross_section, py::arg("pot"), py::arg("E"), py::arg("l"), py::arg("rtol"), py::arg("threads"));

@@ -233,6 +233,10 @@ void validate_gk(const GreenKuboOptions& o, const Potential& p) {
   if (o.runs * o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "runs × blocks must be ≥ 2 for an error");
   require_positive(fn, "opt.t_max", o.t_max);
   require_nonnegative(fn, "opt.t_cut", o.t_cut);
+  if (o.t_cut > o.t_max) throw InvalidArgument(fn, "opt.t_cut", format_value(o.t_cut), "is beyond t_max (" + format_value(o.t_max) + ")");
+  if (o.runs > max_runs || o.blocks > max_runs)
+    throw InvalidArgument(fn, "opt.runs", std::to_string(o.runs) + " × " + std::to_string(o.blocks),
+                          "runs and blocks must each be at most " + std::to_string(max_runs));
   const double block = o.state.dt * static_cast<double>(o.state.steps / o.blocks);
   if (o.t_max > block)
     throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block (" + format_value(block) + ")");

@@ -37,13 +37,16 @@ void validate(const char* fn, const MdState& s) {
 }
 
 namespace {
-/// max |φ″| over [core, range) by central differences of φ′ on a uniform grid.
-double max_curvature(const Potential& p) {
+/// max |φ″| over the radii of [core, range) that a pair reaches at this temperature (φ ≤
+/// accessible_energy · kT; a steep repulsion's inner wall is never visited), by central differences
+/// of φ′ on a uniform grid.
+double max_curvature(const Potential& p, double kT) {
   const double a = p.core(), b = p.range(), h = (b - a) * 1e-6;
   constexpr int n = 2000;
   double c = 0;
   for (int k = 0; k < n; ++k) {
     const double r = a + (b - a) * (k + 0.5) / n;
+    if (!(p.phi(r) <= accessible_energy * kT)) continue;
     c = std::max(c, std::abs(p.dphi(r + h) - p.dphi(r - h)) / (2 * h));
   }
   return c;
@@ -53,7 +56,7 @@ double max_curvature(const Potential& p) {
 void validate_time_step(const char* fn, const MdState& s, const Potential& p) {
   if (!std::isfinite(p.range())) return;  // the engines refuse such a potential themselves
   const double crossing = p.range() / std::sqrt(s.boltzmann * s.temperature / s.mass);
-  const double curvature = max_curvature(p), bend = curvature > 0 ? std::sqrt(s.mass / curvature) : crossing;
+  const double curvature = max_curvature(p, s.boltzmann * s.temperature), bend = curvature > 0 ? std::sqrt(s.mass / curvature) : crossing;
   const double tau = std::min(crossing, bend);
   if (!(s.dt <= max_step_fraction * tau))
     throw InvalidArgument(fn, "state.dt", format_value(s.dt),

@@ -98,8 +98,8 @@ def positive_array():
 
 
 def threads():
-    # The library clamps threads < 1 to one worker (ktc::parallel_for) instead of refusing.
-    return optional(INT_TYPES) + [bad(0, V, PENDING), bad(-1, V, PENDING)]
+    # The library's validate_threads: 1 … ktc::max_threads (1024).
+    return optional(INT_TYPES) + [bad(0, V), bad(-1, V), bad(100000, V)]
 
 
 def enum(*extra):
@@ -109,8 +109,8 @@ def enum(*extra):
 POT = [bad("lucy", T_), bad(None, T_), bad(1.0, T_)]
 SEED = INT_TYPES + [bad(-1, V), bad(2**64, V)]
 RTOL = positive_real() + [bad(1.0, V), bad(2.0, V)]  # a relative tolerance: in (0, 1), as the apps' --rtol
-# Bird's rtol is the χ table's tolerance in radians: ktc-bird refuses --rtol outside (0, 1), the library does not.
-BIRD_RTOL = positive_real() + [bad(2.0, V, PENDING)]
+# Bird's rtol is the χ table's tolerance in radians: in (0, 1) like ktc-bird's --rtol (the library's check).
+BIRD_RTOL = positive_real() + [bad(1.0, V), bad(2.0, V)]
 MD_COMMON = {
     "pot": POT + [bad(ktc.potential("hard-disk"), V), bad(ktc.potential("lj"), V)],
     "rho": positive_array(), "T": positive_array(), "N": positive_int() + [bad(1, V), bad(10**12, V)],
@@ -157,9 +157,9 @@ BAD = {
               "eta": ARRAY_TYPES + [bad([1.0, 2.0], V), bad([1.0, math.nan, 3.0], V), bad([0.0, 1.0, 2.0], V)],
               "h": positive_real()},
     "md_eos": {**MD_COMMON, "integrator": enum(bad("RK4", V), bad("gaussian", V))},
-    "green_kubo": {**MD_TRANSPORT, "runs": positive_int() + [bad(2**31 - 1, V, PENDING)],
-                   "t_max": positive_real() + [bad(100.0, V)], "t_cut": nonnegative_real() + [bad(10.0, V, PENDING)], "diffusion": [bad(1, T_), bad("yes", T_), bad(None, T_), bad(1.0, T_)]},
-    "sllod_shear": {**MD_TRANSPORT, "rate": ARRAY_TYPES + [bad(math.nan, V), bad(math.inf, V), bad(0.0, V, PENDING)],
+    "green_kubo": {**MD_TRANSPORT, "runs": positive_int() + [bad(2**31 - 1, V)],
+                   "t_max": positive_real() + [bad(100.0, V)], "t_cut": nonnegative_real() + [bad(10.0, V)], "diffusion": [bad(1, T_), bad("yes", T_), bad(None, T_), bad(1.0, T_)]},
+    "sllod_shear": {**MD_TRANSPORT, "rate": ARRAY_TYPES + [bad(math.nan, V), bad(math.inf, V)],  # rate 0 is equilibrium SLLOD (eta NaN by definition, documented)
                     "thermostat": enum(bad("nose-hoover", V))},
     "heat_flow": {**MD_TRANSPORT, "elongation": positive_real(), "slabs": positive_int() + [bad(13, V), bad(2, V)],
                   "swap_every": positive_int(), "blocks": positive_int() + [bad(1, V)]},

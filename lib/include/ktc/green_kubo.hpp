@@ -51,6 +51,10 @@ struct TransportEstimate {
   double t_cut = 0;  ///< the cut-off the value is taken at
 };
 
+/// The most runs, and the most blocks per run, of one Green–Kubo call (each block holds its own
+/// correlators: beyond this the memory, not the statistics, is the limit).
+inline constexpr int max_runs = 100'000;
+
 struct GreenKuboResult {
   double density = 0, temperature = 0;  ///< mean 2K/(D N k) over production
   long particles = 0;
@@ -78,8 +82,8 @@ void summarise_blocks(const std::vector<double>& t, const std::vector<std::vecto
                       const std::vector<std::vector<double>>& kappa, const std::vector<double>& T,
                       const std::vector<double>& pv_pot, double t_cut, GreenKuboResult& res);
 
-/// Throws InvalidArgument for a bad state (ktc/md_state.hpp), runs or blocks < 1 (2 in all), a
-/// non-positive t_max, t_max longer than a block, or a potential the engine cannot integrate.
+/// Throws InvalidArgument for a bad state (ktc/md_state.hpp), runs or blocks < 1 (2 in all) or
+/// beyond max_runs, a non-positive t_max, t_max longer than a block, t_cut beyond t_max, or a potential the engine cannot integrate.
 GreenKuboResult green_kubo(const Potential& p, const GreenKuboOptions& opt);
 
 }  // namespace ktc

@@ -73,12 +73,14 @@ inline constexpr double max_md_memory = 4.0 * 1024 * 1024 * 1024;
 /// The most steps (equilibration + production) of one run: 10¹² (hours per thousand particles).
 inline constexpr long max_md_steps = 1'000'000'000'000L;
 
-/// The time step against the potential's fastest time scales at the state, before a run starts:
-/// the thermal crossing time range/(kT/m)^{1/2} and the curvature time (m/max|φ″|)^{1/2} over
-/// [0, range). Throws InvalidArgument when dt exceeds `max_step_fraction` of the shorter (the
-/// integration would not resolve a collision; docs/faults.md, "MD that knows when it failed").
+/// The time step against the potential's fastest time scales at the state, before a run starts
+/// (a coarse check; the run's own health checks catch the rest): the thermal crossing time
+/// range/(kT/m)^{1/2} and the curvature time (m/max|φ″|)^{1/2} over the radii a pair reaches
+/// (φ ≤ accessible_energy · kT). Throws InvalidArgument when dt exceeds `max_step_fraction` of
+/// the shorter (the integration would not resolve a collision; docs/faults.md).
 void validate_time_step(const char* function, const MdState& s, const Potential& p);
 inline constexpr double max_step_fraction = 0.5;
+inline constexpr double accessible_energy = 10;  ///< in kT: the pair energies the curvature is taken over
 
 /// Bytes an MD run of this state and potential will hold: the particle arrays (positions,
 /// velocities, forces, unwrapping shifts, list reference, ids, sort keys) and the half pair list

@@ -145,8 +145,8 @@ def _optional(convert):
 
 
 def _threads(v):
-    """None: every core; else an integer (the library judges it)."""
-    return _DEFAULT_THREADS if v is None else _int(v)
+    """None: every core; else an integer, judged by the library's validate_threads."""
+    return _DEFAULT_THREADS if v is None else _ktc.validate_threads(_int(v))
 
 
 def _order(v):
