@@ -570,8 +570,9 @@ SllodResult lammps_shear(const Potential& p, const SllodOptions& opt, const Lamm
   r.N2 = p.dim() == 3 ? c.mean : nan_value, r.N2_err = p.dim() == 3 ? c.stderr_ : nan_value;
   r.PV_pot = q.mean, r.PV_pot_err = q.stderr_, r.momentum = nan_value;
   r.steps = opt.state.equilibration + per * nfine;
-  for (double x : {r.P_xy, r.temperature})
+  for (double x : {r.P_xy, r.temperature, r.PV_pot})
     if (!std::isfinite(x)) r.status = Status::degenerate;
+  r.status = check_error(r.status, r.eta, r.eta_err);  // as the native engine (shear.cpp)
   return r;
 }
 
