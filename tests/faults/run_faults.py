@@ -17,7 +17,8 @@ A case: {"args": [...], "expect": 0|2|3|4|"contract", "category": "...", "why": 
          "base": false (do not prepend the file's base), "timeout": s,
          "stdout": "/dev/full" | "closed", "files": {"name": "text"}, "signal": ["TERM", after_s],
          "status": "unstable" (some row has it), "stderr_has": "...", "stdout_has": "...",
-         "not_stdout_has": "...", "env": {...}, "then": [further args, run after in the same tmp]}
+         "not_stdout_has": "...", "env": {...}, "then": [further args, run after in the same tmp],
+         "same_stdout_as": [another full argument list that must print exactly the same]}
 In args and files, {tmp} is the case's own temporary folder, {faults} this folder.
 """
 import argparse
@@ -182,6 +183,10 @@ def run_case(spec, case, apps, default_timeout):
         for name, text in case.get("files", {}).items():
             with open(os.path.join(tmp, name), "w") as f:
                 f.write(expand(text, tmp))
+        if "same_stdout_as" in case:  # determinism: another command line must print the same
+            other = [apps[app]] + case.get("subcommand", spec.get("subcommand", [])) + \
+                    [expand(a, tmp) for a in case["same_stdout_as"]]
+            _, reference, _ = run_once(other, case, tmp, case.get("timeout", default_timeout))
         steps = [case["args"]] + case.get("then", [])
         for k, args in enumerate(steps):
             sub = case.get("subcommand", spec.get("subcommand", []))
@@ -191,6 +196,8 @@ def run_case(spec, case, apps, default_timeout):
             if k + 1 < len(steps):
                 continue
             check(case, rc, out, err, app)
+            if "same_stdout_as" in case and out != reference:
+                raise Failure(f"stdout differs from that of {' '.join(case['same_stdout_as'])}")
         return rc
 
 

@@ -279,6 +279,8 @@ def test_the_status_names_are_the_librarys():
     (lambda: ktc.bird_shear(DISK, 1.0, 0.05, particles=200, collisions=2000, threads=1), "max_iterations"),
     # at the largest dt the library lets through, the unthermostatted stretch drifts
     (lambda: ktc.green_kubo(LUCY, 4, 1, N=64, steps=2000, dt=0.113, blocks=4, t_max=0.2, threads=1), "unstable"),
+    # issue 20: a non-finite position became a cell index and killed the interpreter (SIGSEGV)
+    (lambda: ktc.sllod_shear(LUCY, 4, 1, 1e10, N=64, steps=200, threads=1), "unstable"),
 ])
 def test_a_status_other_than_ok_warns_and_returns_the_values(call, status):
     with pytest.warns(ktc.ConvergenceWarning, match=status):
