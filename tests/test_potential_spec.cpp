@@ -106,7 +106,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 
 TEST_CASE("potential spec: numbers are parsed whole and finite", "[potential_spec]") {
   double x = -7;
-  for (const char* bad : {"", " 1", "1 ", "1x", "1.2abc", "abc", "nan", "inf", "-inf", "1e400", "-1e400", "1e", "+", ".", "1,2", "0x"}) {
+  for (const char* bad : {"", " 1", "1 ", "1x", "1.2abc", "abc", "nan", "inf", "-inf", "1e400", "-1e400", "1e", "+", ".", "1,2", "0x", "0x10", "0x1p-3", "infinity"}) {
     INFO(bad);
     CHECK_FALSE(parse_finite_number(bad, x));
     CHECK(number_problem(bad, x) != nullptr);
@@ -117,6 +117,7 @@ TEST_CASE("potential spec: numbers are parsed whole and finite", "[potential_spe
   CHECK(std::string(number_problem(" 1", x)) == "contains blanks");
   CHECK(std::string(number_problem("nan", x)) == "not finite");
   CHECK(std::string(number_problem("", x)) == "empty");
+  CHECK(std::string(number_problem("0x10", x)) == "not in decimal notation");
   CHECK(std::string(number_problem(std::string("1\0" "2", 3), x)) == "trailing characters");  // an embedded NUL
   CHECK((parse_finite_number("2.5", x) && x == 2.5));
   CHECK((parse_finite_number("-0", x) && x == 0));
@@ -136,6 +137,7 @@ TEST_CASE("potential spec: every malformed item is refused, naming the key and t
   CHECK(has(spec_error("lucy:h=1x"), "h = \"1x\" (not a finite number: trailing characters)"));
   CHECK(has(spec_error("lucy:h=1e400"), "h = \"1e400\" (not a finite number: overflows a double)"));
   CHECK(has(spec_error("lucy:h=NaN"), "not finite"));
+  CHECK(has(spec_error("lucy:h=0x10"), "h = \"0x10\" (not a finite number: not in decimal notation)"));
   CHECK(has(spec_error("lucy:h= 1"), "blanks"));
   CHECK(has(spec_error("lucy: h=1"), "key = \" h\" (contains blanks)"));
   CHECK(has(spec_error("lucy:h=1 "), "blanks"));
@@ -221,9 +223,9 @@ TEST_CASE("potential spec: generated malformed specs parse to a valid potential 
                                          {"", " ", "h ", " h", "H", "x", "file", "=", "h=h", "k", "\t"});
   const std::vector<Piece> values = pieces(
       {"1", "2", "3", "0.5", "12", "-1", "0", "-0", "2.5", "4", "1e-400", "1e-320", "4.9e-324", "1e-300", "1e-200",
-       "1e-150", "1e-100", "1e100", "1e150", "1e300", "1e308", "1.7976931348623157e308", "0x10", "0x1p-3", "1e-5",
+       "1e-150", "1e-100", "1e100", "1e150", "1e300", "1e308", "1.7976931348623157e308", "1e-5",
        "2e0", "3.0", "0.999999999999", std::string(300, '9'), "1", "2", "0.5", "3"},
-      {"", "1x", "1e400", "-1e400", "nan", "NaN", "inf", "-inf", " 1", "1 ", "abc", "1e", ".", "+", "1.0.0", "=1", "1=2",
+      {"", "1x", "1e400", "-1e400", "nan", "NaN", "inf", "-inf", " 1", "1 ", "abc", "1e", ".", "+", "1.0.0", "=1", "1=2", "0x10", "0x1p-3",
        "\x01", "\t", "\xc3\xa9", "1" + std::string(400, '0')});
   const std::vector<Piece> seps = pieces({":", ":", ":", ":"}, {"", "::", ": ", ";"});
   const std::vector<Piece> joins = pieces({",", ",", ",", ",", ",", ","}, {",,", ", ", ";", ""});

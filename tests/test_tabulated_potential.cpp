@@ -330,7 +330,7 @@ std::vector<Mutation> dressings() {
 
 /// Extreme but finite values: the table may be kept or refused.
 std::vector<Mutation> extremes() {
-  const std::vector<std::string> extreme{"1e-320", "4.9e-324", "1e300", "-1e300", "1e308", "1.7976931348623157e308", "-0", "0x1p-3", "1e-300"};
+  const std::vector<std::string> extreme{"1e-320", "4.9e-324", "1e300", "-1e300", "1e308", "1.7976931348623157e308", "-0", "1e-300"};
   return {
       [=](auto& rows, auto& rng) {  // an extreme φ (not at the range)
         std::size_t i = data_row(rows, rng);
@@ -351,7 +351,7 @@ std::vector<Mutation> extremes() {
 
 /// Faults: each must be refused.
 std::vector<Mutation> faults() {
-  const std::vector<std::string> junk{"1.2abc", "nan", "inf", "-inf", "1e400", "abc", "0x", "1e", "1,5", "\xc3\xa9", "--1", "1..2"};
+  const std::vector<std::string> junk{"1.2abc", "nan", "inf", "-inf", "1e400", "abc", "0x", "1e", "1,5", "\xc3\xa9", "--1", "1..2", "0x1p-3"};
   auto last_data = [](const std::vector<std::string>& rows) {
     std::size_t i = rows.size() - 1;
     while (!is_data(rows[i])) --i;

@@ -65,6 +65,7 @@ const char* number_problem(const std::string& text, double& out) {
   if (end != text.c_str() + text.size()) return "trailing characters";
   if (errno == ERANGE && std::isinf(x)) return "overflows a double";
   if (!std::isfinite(x)) return "not finite";
+  if (text.find_first_not_of("0123456789+-.eE") != std::string::npos) return "not in decimal notation";  // hex floats
   out = x;  // an underflow (ERANGE, |x| tiny) is a finite number, rounded as strtod rounds it
   return nullptr;
 }

@@ -7,8 +7,8 @@
 /// The grammar is strict, since a typo must not silently become another potential: after a known
 /// name (or alias), either nothing or ':' and one or more items `key=value` separated by single
 /// commas; every key known to that potential and given once; every value non-empty. A number is
-/// the whole value in strtod syntax (`parse_finite_number`): no blanks, no trailing characters, not
-/// nan or inf, no overflow; `dim` is 2 or 3. The value of `file=` is a path taken as written (it may
+/// the whole value in decimal notation (`parse_finite_number`): no blanks, no trailing characters,
+/// not nan or inf, no overflow, no hex; `dim` is 2 or 3. The value of `file=` is a path taken as written (it may
 /// hold blanks, not commas). No control characters anywhere. Anything else throws InvalidArgument
 /// naming the key and the value. A parsed potential is checked once more: φ and φ′ finite where
 /// the potential is finite (a value such as h = 1e-150 that overflows φ′ is refused).
@@ -30,9 +30,10 @@ struct PotentialInfo {
   bool soft = false;
 };
 
-/// Why `text` is not, as a whole, a finite double in strtod syntax: "is empty", "contains blanks",
-/// "is not a number", "has trailing characters", "overflows a double", "is not finite" (nan, inf);
-/// nullptr when it is one, and then `out` is set. A value that underflows is accepted (rounded to a
+/// Why `text` is not, as a whole, a finite double in decimal notation (strtod's, without its hex
+/// floats and its nan and inf): "empty", "contains blanks", "not a number", "trailing characters",
+/// "overflows a double", "not finite" (nan, inf), "not in decimal notation" (0x10); nullptr when
+/// it is one, and then `out` is set. A value that underflows is accepted (rounded to a
 /// subnormal or 0 as strtod rounds it): it is a finite number, and tables hold such tails.
 const char* number_problem(const std::string& text, double& out);
 
