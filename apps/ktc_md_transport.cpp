@@ -19,6 +19,7 @@
 #include <ktc/shear.hpp>
 #include <ktc/sonine_transport.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -103,7 +104,10 @@ std::vector<StatePoint> state_points(const StateOptions& o) {
 /// Counts MD steps across runs and threads into the progress line.
 class StepCounter {
  public:
-  StepCounter(ktc::app::Progress& p, long total) : progress_(p), total_(total) {}
+  /// `runs` runs of `per_run` steps each (counted in double: a product of counts may not fit a long).
+  StepCounter(ktc::app::Progress& p, double runs, const ktc::MdState& per_run)
+      : progress_(p),
+        total_(static_cast<long>(std::min(9e18, runs * (static_cast<double>(per_run.equilibration) + static_cast<double>(per_run.steps))))) {}
   std::function<void(long)> hook() {
     return [this](long n) { progress_.steps(done_ += n, total_); };
   }
@@ -123,6 +127,7 @@ ktc::MdState md_state(const StateOptions& o, const StatePoint& sp) {
   s.seed = o.seed, s.mass = o.co.mass, s.skin = o.skin, s.boltzmann = o.co.boltzmann();
   if (!(o.elongation > 0)) throw BadInput("--elongation must be > 0");
   s.elongation = o.elongation;
+  ktc::validate("ktc-md-transport", s);  // the library's rules, before any count is multiplied
   return s;
 }
 
@@ -175,7 +180,7 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
   const int runs = g.runs;  // not the thread count: the result depends on the seed and the options only
   const ktc::MdState first = md_state(o, points.front());
-  StepCounter counter(progress, static_cast<long>(points.size()) * runs * (first.equilibration + first.steps));
+  StepCounter counter(progress, static_cast<double>(points.size()) * runs, first);
   for (std::size_t k = 0; k < points.size(); ++k) {
     ktc::GreenKuboOptions opt;
     opt.state = md_state(o, points[k]);
@@ -236,7 +241,7 @@ int shear_main(const StateOptions& o, const ShearCli& c, const CLI::App& sub) {
   ktc::app::Outcome outcome;
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size() * rates.size()), ktc::app::progress_wanted(o.co.quiet));
   const ktc::MdState first = md_state(o, points.front());
-  StepCounter counter(progress, static_cast<long>(points.size() * rates.size()) * (first.equilibration + first.steps));
+  StepCounter counter(progress, static_cast<double>(points.size() * rates.size()), first);
   for (const StatePoint& sp : points) {
     std::vector<ktc::SllodResult> res(rates.size());
     ktc::parallel_for(rates.size(), o.co.threads, [&](std::size_t k) {
@@ -287,7 +292,7 @@ int heat_main(StateOptions o, const HeatCli& c, const CLI::App& sub) {
   std::vector<ktc::Status> statuses(points.size(), ktc::Status::ok);
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
   const ktc::MdState first = md_state(o, points.front());
-  StepCounter counter(progress, static_cast<long>(points.size()) * (first.equilibration + first.steps));
+  StepCounter counter(progress, static_cast<double>(points.size()), first);
   ktc::parallel_for(points.size(), o.co.threads, [&](std::size_t k) {
     ktc::HeatFlowOptions h;
     h.state = md_state(o, points[k]);
