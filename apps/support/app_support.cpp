@@ -28,12 +28,6 @@ namespace {
 
 double parse_number(const std::string& s, const std::string& option) { return parse_real(s, option); }
 
-/// Only the characters of a decimal number: strtod's hexadecimal, "inf", "nan" and leading
-/// whitespace are not numbers on a command line.
-bool decimal_characters(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("0123456789+-.eE") == std::string::npos;
-}
-
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -76,15 +70,15 @@ std::string& tolerance() {  // the run's --rtol / --tol, for the JSON meta
 
 double parse_real(const std::string& text, const std::string& option) {
   double x = 0;
-  if (!decimal_characters(text) || !ktc::parse_finite_number(text, x))
-    throw BadInput(option + ": \"" + text + "\" is not a finite number");
+  if (const char* why = ktc::number_problem(text, x))  // the library's one rule for a number in text
+    throw BadInput(option + ": " + ktc::quote_input(text) + " is not a finite number (" + why + ")");
   return x;
 }
 
 long long parse_integer(const std::string& text, const std::string& option, long long min, long long max) {
   double x = 0;
-  const bool number = decimal_characters(text) && ktc::parse_finite_number(text, x);
-  if (!number || x != std::floor(x)) throw BadInput(option + ": \"" + text + "\" is not a whole number");
+  if (ktc::number_problem(text, x) || x != std::floor(x))
+    throw BadInput(option + ": " + ktc::quote_input(text) + " is not a whole number");
   constexpr double exact = 9007199254740992.0;  // 2^53: beyond it a double is not every integer
   long long v = 0;
   if (text.find_first_of(".eE") == std::string::npos) {  // plain digits: exact, range-checked
@@ -100,11 +94,11 @@ long long parse_integer(const std::string& text, const std::string& option, long
 }
 
 unsigned long long parse_unsigned(const std::string& text, const std::string& option) {
-  if (text.find('-') != std::string::npos) throw BadInput(option + ": \"" + text + "\" must not be negative");
+  if (text.find('-') != std::string::npos) throw BadInput(option + ": " + ktc::quote_input(text) + " must not be negative");
   if (text.find_first_of(".eE") != std::string::npos)
     return static_cast<unsigned long long>(parse_integer(text, option, 0, std::numeric_limits<long long>::max()));
   if (text.empty() || text.find_first_not_of("0123456789+") != std::string::npos)
-    throw BadInput(option + ": \"" + text + "\" is not a whole number");
+    throw BadInput(option + ": " + ktc::quote_input(text) + " is not a whole number");
   errno = 0;
   const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
   if (errno == ERANGE) throw BadInput(option + ": " + text + " is out of range");
@@ -142,13 +136,13 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
       parts.erase(parts.begin());
     }
     if (parts.size() != 3)
-      throw BadInput(option + ": range \"" + text + "\" must be start:stop:n or log:start:stop:n");
+      throw BadInput(option + ": range " + ktc::quote_input(text) + " must be start:stop:n or log:start:stop:n");
     const double a = parse_number(parts[0], option), b = parse_number(parts[1], option);
     const double nd = parse_number(parts[2], option);
     if (nd < 1 || nd != std::floor(nd) || nd > 1e7)
-      throw BadInput(option + ": range \"" + text + "\" needs a whole number of points n >= 1");
+      throw BadInput(option + ": range " + ktc::quote_input(text) + " needs a whole number of points n >= 1");
     const long n = static_cast<long>(nd);
-    if (geometric && !(a > 0 && b > 0)) throw BadInput(option + ": log range \"" + text + "\" needs start, stop > 0");
+    if (geometric && !(a > 0 && b > 0)) throw BadInput(option + ": log range " + ktc::quote_input(text) + " needs start, stop > 0");
     for (long i = 0; i < n; ++i) {
       const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
       out.push_back(geometric ? a * std::pow(b / a, f) : a + (b - a) * f);
@@ -164,7 +158,7 @@ Format parse_format(const std::string& text) {
   if (text == "table") return Format::table;
   if (text == "csv") return Format::csv;
   if (text == "json") return Format::json;
-  throw BadInput("--format: \"" + text + "\" is not one of table, csv, json");
+  throw BadInput("--format: " + ktc::quote_input(text) + " is not one of table, csv, json");
 }
 
 void print(const Table& t, Format f) {
@@ -234,6 +228,13 @@ void Outcome::add(Status s, const std::string& why) {
 std::string Outcome::warning(const std::string& what) const { return reason.empty() ? what : what + ": " + reason; }
 
 namespace {
+/// A message on one line, whatever text of the user's it quotes (the exit-status convention).
+std::string one_line(std::string m) {
+  std::replace(m.begin(), m.end(), '\n', ' ');
+  std::replace(m.begin(), m.end(), '\r', ' ');
+  return m;
+}
+
 /// SIGINT/SIGTERM ask the computation to stop (ktc/interrupt.hpp); a second one acts at once.
 extern "C" void on_stop_signal(int sig) {
   ktc::request_interrupt(sig);
@@ -270,10 +271,10 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
     }
     return body();
   } catch (const BadInput& e) {
-    std::cerr << prog << ": error: " << e.what() << "\n";
+    std::cerr << prog << ": error: " << one_line(e.what()) << "\n";
     return exit_bad_input;
   } catch (const ktc::InvalidArgument& e) {
-    std::cerr << prog << ": error: " << e.what() << "\n";
+    std::cerr << prog << ": error: " << one_line(e.what()) << "\n";
     return exit_bad_input;
   } catch (const ktc::Interrupted& e) {
     clear_progress_line();
@@ -281,7 +282,7 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
               << " (no result)\n";
     return exit_failed;
   } catch (const std::exception& e) {  // ktc::Error and the rest: no result to print
-    std::cerr << prog << ": failed: " << e.what() << "\n";
+    std::cerr << prog << ": failed: " << one_line(e.what()) << "\n";
     return exit_failed;
   }
 }
@@ -344,7 +345,7 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
 
 int finish(const std::string& prog, const Table& t, Format f, bool ok, const std::string& warning) {
   print(t, f);
-  if (!ok) std::fprintf(stderr, "%s: warning: %s\n", prog.c_str(), warning.c_str());
+  if (!ok) std::fprintf(stderr, "%s: warning: %s\n", prog.c_str(), one_line(warning).c_str());
   return ok ? exit_ok : exit_not_converged;
 }
 

@@ -33,8 +33,8 @@ struct BadInput : std::runtime_error {
 std::vector<double> parse_list(const std::string& text, const std::string& option);
 
 /// Registers an option whose text is converted by ktc's rules, not CLI11's (docs/apps.md, "Input
-/// rules"): a real must be a finite number written whole ("1.2abc", "nan", "1e400", "0x1p3" are
-/// refused); an integer a whole number in the target's range ("1.5", "0x10", "99999999999999999999"
+/// rules"): a real must be a finite number written whole, the library's ktc::number_problem
+/// ("1.2abc", "nan", "1e400", "0x1p3", " 1" are refused); an integer a whole number in the target's range ("1.5", "0x10", "99999999999999999999"
 /// refused; "2e6" is 2000000); a string must not be empty. A std::optional target stays empty
 /// unless the option is given, so that a computed default is never taken from a sentinel value.
 /// Bad text throws BadInput naming the option (exit 2).
