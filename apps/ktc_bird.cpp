@@ -93,6 +93,12 @@ int main(int argc, char** argv) {
       for (double T : Ts) rows.emplace_back(T, 0.0);
     }
 
+    ktc::BirdOptions options;  // checked by the library before the χ table is built (seconds)
+    options.particles = *particles, options.collisions = *collisions;
+    options.equilibration = equilibration.value_or(ktc::automatic_equilibration);
+    options.blocks = blocks, options.seed = seed, options.mass = co.mass, options.boltzmann = co.boltzmann();
+    ktc::validate("ktc-bird", options);
+
     // One χ table for every row (exact χ outside its energies).
     const auto [t_lo, t_hi] = std::minmax_element(Ts.begin(), Ts.end());
     ktc::ChiTableOptions to;
@@ -114,14 +120,8 @@ int main(int argc, char** argv) {
     ktc::app::Progress progress("ktc-bird", static_cast<long>(rows.size()), ktc::app::progress_wanted(co.quiet));
     ktc::parallel_for(rows.size(), co.threads, [&](std::size_t k) {
       const auto [T, rate] = rows[k];
-      ktc::BirdOptions bo;
-      bo.particles = *particles;
-      bo.collisions = *collisions;
-      bo.equilibration = equilibration.value_or(ktc::automatic_equilibration);
-      bo.blocks = blocks;
+      ktc::BirdOptions bo = options;
       bo.seed = seed + k;
-      bo.mass = co.mass;
-      bo.boltzmann = co.boltzmann();
       if (shear) {
         ktc::ShearOptions so;
         so.bird = bo;

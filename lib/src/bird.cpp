@@ -157,6 +157,12 @@ using detail::fine_blocks;
 
 void validate(const char* fn, double T, const BirdOptions& o) {
   require_positive(fn, "T", T);
+  validate(fn, o);
+}
+
+}  // namespace
+
+void validate(const char* fn, const BirdOptions& o) {
   require_positive(fn, "opt.mass", o.mass);
   require_positive(fn, "opt.boltzmann", o.boltzmann);
   if (o.particles < 2) throw InvalidArgument(fn, "opt.particles", format_value(static_cast<double>(o.particles)), "must be ≥ 2");
@@ -173,8 +179,6 @@ void validate(const char* fn, double T, const BirdOptions& o) {
   if (o.collisions < o.blocks)
     throw InvalidArgument(fn, "opt.collisions", format_value(static_cast<double>(o.collisions)), "must be ≥ blocks");
 }
-
-}  // namespace
 
 ChiTable bird_chi_table(const Potential& p, double T_min, double T_max, double boltzmann, const ChiTableOptions& opt) {
   static const char* fn = "bird_chi_table";

@@ -221,7 +221,7 @@ def main():
     ap.add_argument("files", nargs="+")
     a = ap.parse_args()
     apps = {k: os.path.abspath(v) for k, v in (x.split("=", 1) for x in a.app)}
-    failures, counts = [], {}
+    failures, counts, slow = [], {}, []
     for path in a.files:
         with open(path) as f:
             spec = json.load(f)
@@ -232,12 +232,16 @@ def main():
             cat = case.get("category", "bad input")
             tried, handled = counts.get(cat, (0, 0))
             label = f"{os.path.basename(path)}: {' '.join(case['args'])}"
+            t0 = time.monotonic()
             try:
                 run_case(spec, case, apps, a.timeout)
                 counts[cat] = (tried + 1, handled + 1)
             except Failure as e:
                 counts[cat] = (tried + 1, handled)
                 failures.append(f"{label}\n    {case.get('why', '')}\n    {e}")
+            slow.append((time.monotonic() - t0, label))
+    for seconds, label in sorted(slow, reverse=True)[:5]:  # where the suite's time goes
+        print(f"slowest: {seconds:6.2f} s  {label}")
     for cat, (tried, handled) in sorted(counts.items()):
         print(f"{cat}: {handled}/{tried} handled")
     if a.report:

@@ -61,6 +61,10 @@ struct BirdOptions {
   double mass = 1, boltzmann = 1;
 };
 
+/// Throws InvalidArgument for bad options (the checks every Bird function makes first; a caller
+/// that builds a χ table may make them before it, since the table costs seconds).
+void validate(const char* function, const BirdOptions& opt);
+
 struct BirdEquilibrium {
   double T = 0;
   double eta = 0, eta_stderr = 0;
