@@ -41,8 +41,9 @@ const char* number_problem(const std::string& text, double& out);
 /// spec parser, the table reader and the apps.
 bool parse_finite_number(const std::string& text, double& out);
 
-/// `text` in double quotes for an error message: control bytes and '"' escaped (\xNN, \"), cut
-/// to its first 120 bytes with "..." (so that a message stays one readable line).
+/// `text` in double quotes for an error message: control bytes as backslash-x and two hex
+/// digits, double quotes and backslashes preceded by a backslash, cut to its first 120 bytes with
+/// "..." (so that a message stays one readable line).
 std::string quote_input(const std::string& text);
 
 /// Every potential `parse_potential` understands.
