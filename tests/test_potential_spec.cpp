@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "spec_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -87,20 +89,8 @@ TEST_CASE("potential spec: the truncated inverse power is continuous, finite-ran
 
 namespace {
 
-/// The message of the InvalidArgument that parsing `spec` throws ("no exception", or the other
-/// exception's type, otherwise).
-std::string spec_error(const std::string& spec) {
-  try {
-    parse_potential(spec);
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("another exception: ") + e.what();
-  }
-  return "no exception";
-}
-
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using ktc_test::has;
+using ktc_test::spec_error;
 
 }  // namespace
 

@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "spec_error.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -152,20 +154,8 @@ std::string joined(const std::vector<std::string>& rows, const std::string& end 
   return text;
 }
 
-/// The message of the InvalidArgument that loading `spec` throws ("no exception", or the other
-/// exception's type, otherwise).
-std::string load_error(const std::string& spec) {
-  try {
-    parse_potential(spec);
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("another exception: ") + e.what();
-  }
-  return "no exception";
-}
-
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using ktc_test::has;
+std::string load_error(const std::string& spec) { return ktc_test::spec_error(spec); }
 
 }  // namespace
 
