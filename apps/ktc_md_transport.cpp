@@ -62,11 +62,11 @@ void add_engine_options(CLI::App& sub, StateOptions& o) {
 
 /// True for --engine lammps (checked to be runnable), false for native.
 bool use_lammps(const StateOptions& o, ktc::LammpsOptions& lo) {
-  if (o.ranks < 1) throw BadInput("--ranks must be >= 1");  // given with either engine: never ignored
+  lo.executable = o.lmp, lo.ranks = o.ranks, lo.workdir = o.lammps_dir, lo.timeout = o.lmp_timeout;
+  ktc::validate("ktc-md-transport", lo);  // with either engine: --ranks or --lmp-timeout is never ignored
   if (o.engine == "native") return false;
   if (o.engine != "lammps") throw BadInput("--engine must be native or lammps");
   if (o.co.units == "si") throw BadInput("--engine lammps runs in LAMMPS' lj units: use --units reduced");
-  lo.executable = o.lmp, lo.ranks = o.ranks, lo.workdir = o.lammps_dir, lo.timeout = o.lmp_timeout;  // checked by ktc::validate
   if (!ktc::lammps_available(lo)) throw BadInput("--engine lammps: `" + o.lmp + "`" + (o.ranks > 1 ? " or mpirun" : "") + " not found (apt-get install lammps)");
   return true;
 }

@@ -30,6 +30,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <functional>
@@ -263,16 +264,17 @@ struct MdSettings {
       integrator = enum_from_string("integrator", get("integrator").cast<std::string>(), {ktc::Integrator::rk4, ktc::Integrator::verlet});
     if (!get("engine").is_none()) engine = get("engine").cast<std::string>();
     if (!get("lmp").is_none()) lammps.executable = get("lmp").cast<std::string>();
+    if (!get("lmp_timeout").is_none()) lammps.timeout = get("lmp_timeout").cast<double>();  // judged by ktc::validate
     check_engine();
   }
   /// engine="lammps": LAMMPS' lj units (k_B = 1) and an lmp that runs, else ValueError.
   void check_engine() const {
     if (engine != "native" && engine != "lammps")
       throw ktc::InvalidArgument("ktc", "engine", "\"" + engine + "\"", "must be native or lammps");
+    ktc::validate("ktc", lammps);  // with either engine: a bad lmp_timeout is never ignored
     if (!use_lammps()) return;
     if (base.boltzmann != 1)
       throw ktc::InvalidArgument("ktc", "engine", "lammps", "runs in LAMMPS' lj units: k_B must be 1");
-    ktc::validate("ktc", lammps);
     if (!ktc::lammps_available(lammps))
       throw ktc::InvalidArgument("ktc", "lmp", lammps.executable, "not found (apt-get install lammps)");
   }
@@ -417,12 +419,23 @@ py::array_t<double> elementwise(const Array& r, F&& f) {
   return out;
 }
 
+/// f at a radius from the caller: the potential types take r ≥ 0 as given (their hot path), so the
+/// boundary checks it — NaN in, NaN out; a negative r is refused.
+template <class F>
+auto at_radius(const char* name, F f) {
+  return [name, f](double r) {
+    if (std::isnan(r)) return r;
+    if (r < 0) throw ktc::InvalidArgument(std::string("Potential.") + name, "r", ktc::format_value(r), "must be >= 0");
+    return f(r);
+  };
+}
+
 void bind_potential(py::module_& m) {
   py::class_<ktc::Potential>(m, "Potential", "A ktc pair potential (see ktc.potential).")
-      .def("phi", [](const ktc::Potential& p, const Array& r) { return elementwise(r, [&](double x) { return p.phi(x); }); },
-           py::arg("r"), "φ(r), elementwise over an array")
-      .def("dphi", [](const ktc::Potential& p, const Array& r) { return elementwise(r, [&](double x) { return p.dphi(x); }); },
-           py::arg("r"), "φ′(r), elementwise over an array")
+      .def("phi", [](const ktc::Potential& p, const Array& r) { return elementwise(r, at_radius("phi", [&](double x) { return p.phi(x); })); },
+           py::arg("r"), "φ(r), elementwise over an array (NaN gives NaN; r < 0 is a ValueError)")
+      .def("dphi", [](const ktc::Potential& p, const Array& r) { return elementwise(r, at_radius("dphi", [&](double x) { return p.dphi(x); })); },
+           py::arg("r"), "φ′(r), elementwise over an array (NaN gives NaN; r < 0 is a ValueError)")
       .def_property_readonly("range", &ktc::Potential::range)
       .def_property_readonly("phi0", &ktc::Potential::phi0)
       .def_property_readonly("core", &ktc::Potential::core)

@@ -24,7 +24,6 @@ import ktc
 
 LUCY = ktc.potential("lucy")
 DISK = ktc.potential("hard-disk")  # Bird's chain on hard disks: a χ table in milliseconds
-PENDING = "library validator pending"
 
 _R = np.linspace(0, 1, 16)
 _PHI = np.where(_R < 1, LUCY.phi(_R), 0.0)
@@ -48,12 +47,12 @@ BASE = {
     "md_eos": dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=20, dt=0.02, equilibration=None, integrator="rk4", seed=1, m=1.0,
                    k_B=1.0, threads=1),
     "green_kubo": dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=200, dt=0.01, equilibration=None, runs=2, blocks=4,
-                       t_max=0.2, t_cut=0.0, diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp",
+                       t_max=0.2, t_cut=0.0, diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", lmp_timeout=None,
                        threads=1),
     "sllod_shear": dict(pot=LUCY, rho=4.0, T=1.0, rate=0.5, N=64, steps=100, dt=0.01, equilibration=None, blocks=4,
-                        thermostat="gaussian", seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=1),
+                        thermostat="gaussian", seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", lmp_timeout=None, threads=1),
     "heat_flow": dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=200, dt=0.01, equilibration=None, elongation=4.0, slabs=12,
-                      swap_every=5, blocks=2, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=1),
+                      swap_every=5, blocks=2, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", lmp_timeout=None, threads=1),
     "enskog_ratios": dict(dim=2, b_rho=0.5, chi=1.5),
     "equivalent_hard_body": dict(dim=2, rho=2.5, thermal_pressure_ratio=1.5),
 }
@@ -118,6 +117,7 @@ MD_COMMON = {
     "seed": SEED, "m": positive_real(), "k_B": positive_real(), "threads": threads(),
 }
 MD_TRANSPORT = {**MD_COMMON, "skin": nonnegative_real(), "engine": enum(bad("LAMMPS", V)), "lmp": TEXT_TYPES,
+                "lmp_timeout": [bad(-1.0, V), bad(math.nan, V), bad(math.inf, V), bad("1", T_)],
                 "blocks": positive_int()}
 
 BAD = {
@@ -323,7 +323,16 @@ def test_ctrl_c_stops_a_long_call_with_keyboard_interrupt(name):
     assert latency < 2.0, f"KeyboardInterrupt {latency:.2f} s after SIGINT"
 
 
-@pytest.mark.xfail(strict=True, reason=PENDING)
 def test_a_potential_at_nan_is_nan():
-    # Potential::phi(nan) returns 0 (and phi(-1) a value of the polynomial outside its domain).
+    # It returned 0 (and phi(-1) a value of the polynomial outside its domain): the binding checks r.
     assert np.all(np.isnan(LUCY.phi([math.nan]))) and np.all(np.isnan(LUCY.dphi([math.nan])))
+    with pytest.raises(ValueError, match="must be >= 0"):
+        LUCY.phi([0.5, -1.0])
+
+
+def test_lmp_timeout_is_the_librarys():
+    for bad in (-1.0, math.nan):
+        with pytest.raises(ValueError):
+            ktc.green_kubo(LUCY, 4, 1, N=64, steps=400, t_max=0.2, engine="lammps", lmp_timeout=bad, threads=1)
+    with pytest.raises(TypeError):
+        ktc.heat_flow(LUCY, 4, 1, N=256, steps=400, slabs=16, engine="lammps", lmp_timeout="1", threads=1)

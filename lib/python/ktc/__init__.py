@@ -207,7 +207,7 @@ _KINDS = {
     "equilibration": _optional(_long), "seed": _seed,
     "abs_tol": _real, "rtol": _real, "tol": _real, "m": _real, "k_B": _real, "h": _real, "dt": _real, "t_max": _real,
     "t_cut": _real, "step": _real, "skin": _real, "elongation": _real, "b_rho": _real, "chi": _real,
-    "thermal_pressure_ratio": _real,
+    "thermal_pressure_ratio": _real, "lmp_timeout": _optional(_real),
     "diffusion": _flag,
     "spec": _text, "integrator": _text, "thermostat": _text, "engine": _text, "lmp": _text,
 }
@@ -431,40 +431,41 @@ def md_eos(pot, rho, T, N=256, steps=5000, dt=0.02, equilibration=None, integrat
 
 @_checked()
 def green_kubo(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=None, runs=2, blocks=8, t_max=4.0, t_cut=0.0,
-               diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
+               diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", lmp_timeout=None,
+               threads=None):
     """η, κ, D of the dense fluid by Green–Kubo (ktc-md-transport green-kubo): ``.eta, .eta_err,
     .kappa, .kappa_err, .D, .D_err, .D_msd, .D_msd_err, .t_cut_eta, .t_cut_kappa, .T_measured,
     .PV_pot, .energy_drift, .status``. State points one after the other, the runs of each on
     ``threads``. ``engine="lammps"`` runs each run in LAMMPS (``lmp``; reduced units, D not
-    computed: NaN). See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
+    computed: NaN; ``lmp_timeout`` seconds, None: the library's default, 0: no limit). See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
     shape, (d, t) = _broadcast("green_kubo", rho=rho, T=T)
     o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=runs, blocks=blocks, t_max=t_max,
-                    t_cut=t_cut, diffusion=diffusion, engine=engine, lmp=lmp)
+                    t_cut=t_cut, diffusion=diffusion, engine=engine, lmp=lmp, lmp_timeout=lmp_timeout)
     return Result(_ktc.green_kubo(pot, d, t, o, threads), shape, "green_kubo")
 
 
 @_checked()
 def sllod_shear(pot, rho, T, rate, N=1024, steps=20000, dt=0.01, equilibration=None, blocks=16, thermostat="gaussian",
-                seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
+                seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", lmp_timeout=None, threads=None):
     """η(γ̇), N1, N2 by SLLOD with Lees–Edwards boundaries (ktc-md-transport shear): ``.eta,
     .eta_err, .P_xy, .P_xy_err, .N1, .N1_err, .N2, .N2_err, .T_measured, .PV_pot, .status``
     (rho, T, rate broadcast; ``thermostat`` gaussian, rescale or none). ``engine="lammps"``: LAMMPS'
     deforming box (docs/md_transport.md)."""
     shape, (d, t, g) = _broadcast("sllod_shear", rho=rho, T=T, rate=rate)
     o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, blocks=blocks, thermostat=thermostat,
-                    engine=engine, lmp=lmp)
+                    engine=engine, lmp=lmp, lmp_timeout=lmp_timeout)
     return Result(_ktc.sllod_shear(pot, d, t, g, o, threads), shape, "sllod_shear")
 
 
 @_checked()
 def heat_flow(pot, rho, T, N=1024, steps=20000, dt=0.01, equilibration=None, elongation=4.0, slabs=32, swap_every=20,
-              blocks=8, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", threads=None):
+              blocks=8, seed=1, m=1.0, k_B=1.0, skin=0.3, engine="native", lmp="lmp", lmp_timeout=None, threads=None):
     """κ by Müller-Plathe's heat flow (ktc-md-transport heat): ``.kappa, .kappa_err, .flux,
     .flux_err, .gradient, .gradient_err, .T_hot, .T_cold, .T_measured, .status``.
     ``engine="lammps"``: LAMMPS' fix thermal/conductivity."""
     shape, (d, t) = _broadcast("heat_flow", rho=rho, T=T)
     o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, slabs=slabs, swap_every=swap_every,
-                    blocks=blocks, engine=engine, lmp=lmp)
+                    blocks=blocks, engine=engine, lmp=lmp, lmp_timeout=lmp_timeout)
     return Result(_ktc.heat_flow(pot, d, t, o, threads), shape, "heat_flow")
 
 
