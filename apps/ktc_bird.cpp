@@ -26,6 +26,32 @@ const std::vector<double> kTable4Rate{0.2, 0.1, 0.05, 0.03, 0.01, 0.001, 0.0001}
 
 }  // namespace
 
+namespace {
+
+/// The rows, (T, rate) pairs: every T at rate 0 (equilibrium); for shear every T at every --rate,
+/// or Table 4's rate for each of Table 4's temperatures.
+std::vector<std::pair<double, double>> state_rows(bool shear, const std::string& t_list, const std::vector<double>& Ts,
+                                                  const std::string& rate_list) {
+  std::vector<std::pair<double, double>> rows;
+  if (!shear) {
+    for (double T : Ts) rows.emplace_back(T, 0.0);
+    return rows;
+  }
+  if (rate_list.empty()) {
+    if (!t_list.empty() && Ts != kTable4T) throw ktc::app::BadInput("--rate is needed unless --T is Table 4's temperatures");
+    for (std::size_t i = 0; i < Ts.size(); ++i) rows.emplace_back(Ts[i], kTable4Rate[i]);
+    return rows;
+  }
+  const auto rates = ktc::app::parse_list(rate_list, "--rate");
+  for (double r : rates)
+    if (!(r > 0)) throw ktc::app::BadInput("--rate: rates must be > 0");
+  for (double T : Ts)
+    for (double r : rates) rows.emplace_back(T, r);
+  return rows;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App cli{"ktc-bird: Bird's stochastic estimators of the dilute-gas shear viscosity (and heat conductivity)\n"
                "by simulated binary collisions. Default: Lucy's 2D potential at the temperatures (and, for shear,\n"
@@ -67,31 +93,12 @@ int main(int argc, char** argv) {
     const std::vector<double> Ts = t_list.empty() ? kTable4T : ktc::app::parse_list(t_list, "--T");
     for (double T : Ts)
       if (!(T > 0)) throw ktc::app::BadInput("--T: temperatures must be > 0");
-    if (blocks < 2) throw ktc::app::BadInput("--blocks must be >= 2");
     if (!particles) particles = shear ? 2000 : 100000;
     if (!collisions) collisions = shear ? 20000000 : 2000000;
-    if (*particles < 2) throw ktc::app::BadInput("--N must be >= 2");
-    if (*collisions < blocks) throw ktc::app::BadInput("--collisions must be >= --blocks");
     if (equilibration && *equilibration < 0) throw ktc::app::BadInput("--equilibration must be >= 0");
     if (!(step > 0)) throw ktc::app::BadInput("--step must be > 0");
 
-    // Rows: (T, rate) pairs.
-    std::vector<std::pair<double, double>> rows;
-    if (shear) {
-      if (rate_list.empty()) {
-        if (!t_list.empty() && Ts != kTable4T)
-          throw ktc::app::BadInput("--rate is needed unless --T is Table 4's temperatures");
-        for (std::size_t i = 0; i < Ts.size(); ++i) rows.emplace_back(Ts[i], kTable4Rate[i]);
-      } else {
-        const auto rates = ktc::app::parse_list(rate_list, "--rate");
-        for (double r : rates)
-          if (!(r > 0)) throw ktc::app::BadInput("--rate: rates must be > 0");
-        for (double T : Ts)
-          for (double r : rates) rows.emplace_back(T, r);
-      }
-    } else {
-      for (double T : Ts) rows.emplace_back(T, 0.0);
-    }
+    const std::vector<std::pair<double, double>> rows = state_rows(shear, t_list, Ts, rate_list);
 
     ktc::BirdOptions options;  // checked by the library before the χ table is built (seconds)
     options.particles = *particles, options.collisions = *collisions;

@@ -1,6 +1,5 @@
 #include <ktc/md.hpp>
 
-#include <ktc/constants.hpp>
 
 #include "blocking.hpp"
 #include "lattice.hpp"
@@ -272,17 +271,13 @@ void validate_md(const char* fn, const MdOptions& opt) {
 
 /// Bytes this engine holds: per particle x, v, f, the list's reference, RK4's nine stage arrays
 /// and the build's sorted copies (3 doubles each), keys and permutation; per listed pair two
-/// 4-byte indices and a frozen 3-double shift (pairs within range + skin at the density).
+/// 4-byte indices and a frozen 3-double shift.
 double memory_estimate(const MdOptions& opt, const Potential& p) {
-  const double n = static_cast<double>(opt.particles), rc = p.range() * (1 + opt.skin);
-  const double ball = p.dim() == 2 ? pi * rc * rc : 4 * pi / 3 * rc * rc * rc;
-  const double per_particle = (3 + 1 + 9 + 2) * 24 + 16;
-  const double pairs = 0.5 * n * std::min(n, opt.density * ball + 1);
-  return n * per_particle + 32 * pairs;
+  return md_memory(p, opt.particles, opt.density, opt.skin, (3 + 1 + 9 + 2) * 24 + 16, 32);
 }
 
 /// The options as the transport MD's state, for the checks every MD run shares (md_state.hpp):
-/// step counts, particles, memory, the time step at temperature `kT_over_k`.
+/// step counts, particles, memory, the time step at `temperature`.
 MdState as_state(const MdOptions& opt, double temperature) {
   MdState s;
   s.particles = opt.particles, s.density = opt.density, s.temperature = temperature, s.dt = opt.dt;
@@ -514,10 +509,7 @@ MdResult molecular_dynamics(const Potential& p, const MdOptions& opt) {
   validate_md(fn, opt);
   const MdState st = as_state(opt, opt.ensemble == Ensemble::isokinetic ? opt.temperature : 1.0);
   validate(fn, st);
-  if (std::isfinite(p.range()) && memory_estimate(opt, p) > max_md_memory)
-    throw InvalidArgument(fn, "opt.particles", std::to_string(opt.particles),
-                          "the run would need about " + format_value(std::round(memory_estimate(opt, p) / 1e6)) +
-                              " MB, more than the " + format_value(max_md_memory / 1e6) + " MB limit");
+  if (std::isfinite(p.range())) require_md_memory(fn, memory_estimate(opt, p), opt.particles);
   return MdRun(p, opt).run();
 }
 

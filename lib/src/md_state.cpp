@@ -65,13 +65,24 @@ void validate_time_step(const char* fn, const MdState& s, const Potential& p) {
                               format_value(bend) + "); at most " + format_value(max_step_fraction * tau));
 }
 
+double md_memory(const Potential& p, long particles, double density, double skin, double per_particle, double per_pair) {
+  const double n = static_cast<double>(particles), rc = p.range() * (1 + skin);
+  const double ball = p.dim() == 2 ? pi * rc * rc : 4 * pi / 3 * rc * rc * rc;
+  const double pairs = 0.5 * n * std::min(n, density * ball + 1);  // the half list within range + skin
+  return n * per_particle + per_pair * pairs;
+}
+
 double md_memory_estimate(const MdState& s, const Potential& p) {
-  const int dim = p.dim();
-  const double n = static_cast<double>(s.particles), rc = p.range() * (1 + s.skin);
-  const double ball = dim == 2 ? pi * rc * rc : 4 * pi / 3 * rc * rc * rc;
-  const double per_particle = 6 * 3 * 8 + 4 + 8 + 8;  // x, v, f, unwrap, ref, trial copy; id; key; start
-  const double pairs = 0.5 * n * std::min(n, s.density * ball + 1);  // half list: 4-byte partner + 1-byte image
-  return n * per_particle + 5 * pairs;
+  // x, v, f, unwrap, ref, trial copy (3 doubles each); id; key; start — and per pair a 4-byte
+  // partner and a 1-byte image code.
+  return md_memory(p, s.particles, s.density, s.skin, 6 * 3 * 8 + 4 + 8 + 8, 5);
+}
+
+void require_md_memory(const char* fn, double bytes, long particles) {
+  if (bytes > max_md_memory)
+    throw InvalidArgument(fn, "particles", std::to_string(particles),
+                          "the run would need about " + format_value(std::round(bytes / 1e6)) + " MB, more than the " +
+                              format_value(max_md_memory / 1e6) + " MB limit");
 }
 
 void validate_run(const char* fn, const MdState& s, const Potential& p) {
@@ -81,10 +92,7 @@ void validate_run(const char* fn, const MdState& s, const Potential& p) {
 }
 
 void validate_memory(const char* fn, const MdState& s, const Potential& p) {
-  if (std::isfinite(p.range()) && md_memory_estimate(s, p) > max_md_memory)
-    throw InvalidArgument(fn, "state.particles", std::to_string(s.particles),
-                          "the run would need about " + format_value(std::round(md_memory_estimate(s, p) / 1e6)) +
-                              " MB, more than the " + format_value(max_md_memory / 1e6) + " MB limit");
+  if (std::isfinite(p.range())) require_md_memory(fn, md_memory_estimate(s, p), s.particles);
 }
 
 void box_sides(const MdState& s, int dim, double out[3]) {

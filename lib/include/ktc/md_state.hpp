@@ -87,6 +87,13 @@ inline constexpr double accessible_energy = 10;  ///< in kT: the pair energies t
 /// within range + skin at the state's density.
 double md_memory_estimate(const MdState& s, const Potential& p);
 
+/// Bytes of `particles` particles at `per_particle` bytes each and of a half pair list within
+/// range·(1 + skin) at `density`, `per_pair` bytes a pair — the shape of every MD engine's memory
+/// (md_memory_estimate: the transport engine's; md.cpp: the EOS engine's).
+double md_memory(const Potential& p, long particles, double density, double skin, double per_particle, double per_pair);
+/// Throws InvalidArgument (naming `particles`) when `bytes` exceeds max_md_memory.
+void require_md_memory(const char* function, double bytes, long particles);
+
 /// Throws InvalidArgument when md_memory_estimate exceeds max_md_memory.
 void validate_memory(const char* function, const MdState& s, const Potential& p);
 
