@@ -62,7 +62,8 @@ endif()
 # the sanitizers, whose job (memory and UB) the shorter MD tests already exercise on the same code.
 # The same holds for the DSMC shear of hard disks against the converged Boltzmann viscosity (40
 # million collisions: 5 s in Release, 15 s under the sanitizers): bird_shear runs under the
-# sanitizers in "homogeneous shear: shear thinning ..." (4 million) and app_bird_shear.
+# sanitizers in "homogeneous shear: shear thinning ..." (4 million) and app_bird_shear. And the
+# Lennard-Jones table in SI-sized against reduced units (2 x 6.7e8 evaluations, 10 s in Release).
 if(KTC_SANITIZE)
   catch_discover_tests(ktc_tests TEST_SPEC "~[long]")
 else()

@@ -52,6 +52,29 @@ TEST_CASE("cross-section table: Lennard-Jones across the orbiting onset", "[tabl
   }
 }
 
+// Units must not change a table (issue 31): LJ argon in SI ended max_intervals, 9 panels, where the
+// same table in reduced units was ok with 11 — an absolute floor on the panel variable √|E − E_b|
+// stopped the SI panels from splitting. The same potential in units with ε = 1e-21, σ = 1e-10
+// must give the same panels, the same status and Q scaled by σ². [long]: 2 × 6.7e8 evaluations.
+TEST_CASE("cross-section table: the same panels in SI-sized and reduced units", "[table][lj][units][long]") {
+  const double eps = 1e-21, sigma = 1e-10;
+  CrossSectionTableOptions opt;
+  opt.rel_tol = 1e-9;
+  opt.controlled = {1, 2};
+  opt.threads = 2;
+  const CrossSectionTable reduced(LennardJones(3), 3.13189e-4, 45.0, 2, opt);
+  const CrossSectionTable si(LennardJones(3, eps, sigma), 3.13189e-4 * eps, 45.0 * eps, 2, opt);
+  CHECK(reduced.status() == Status::ok);
+  CHECK(si.status() == reduced.status());
+  CHECK(si.panels() == reduced.panels());
+  for (double E : {1e-3, 0.5, 0.8001, 3.0, 40.0})
+    for (int l = 1; l <= 2; ++l) {
+      INFO("E = " << E << ", l = " << l);
+      CHECK(std::abs(si.Q(l, E * eps) / (sigma * sigma * reduced.Q(l, E)) - 1) <=
+            reduced.error(l, E) / reduced.Q(l, E) + si.error(l, E * eps) / si.Q(l, E * eps));
+    }
+}
+
 TEST_CASE("many temperatures through one table equal the direct path", "[table][chapman_enskog]") {
   const std::vector<double> T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
   const Potential lucy = Lucy(2, 1.0);

@@ -211,10 +211,18 @@ class TableBuilder {
     return fit.ok;
   }
 
+  /// Whether a panel may still be bisected: within the panel budget and wider than what x can
+  /// resolve — judged in units-free terms, so that a potential in SI and in reduced units is cut
+  /// into the same panels (an absolute floor on x once stopped SI tables ~10⁻¹¹ J^{1/2} wide:
+  /// argon's table ended max_intervals in SI and ok in reduced units). ln E: a relative energy
+  /// width of 10⁻⁶; √|E − E_b|: 10⁻⁶ of x and 10⁻¹² of √E_b.
   bool can_split(const Panel& pn, std::size_t panels) const {
     const double width = pn.x_hi - pn.x_lo;
-    return static_cast<int>(panels) + 2 <= opt_.max_panels &&
-           width > 1e-6 * std::max(std::abs(pn.x_lo), std::abs(pn.x_hi)) && width > 1e-12;
+    const bool resolvable = pn.variable == PanelVariable::log_energy
+                                ? width > 1e-6
+                                : width > 1e-6 * std::max(std::abs(pn.x_lo), std::abs(pn.x_hi)) &&
+                                      width > 1e-12 * std::sqrt(std::abs(pn.e_break));
+    return static_cast<int>(panels) + 2 <= opt_.max_panels && resolvable;
   }
 
   std::vector<CrossSectionResult> evaluate(const std::vector<double>& E) {
