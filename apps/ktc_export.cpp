@@ -86,14 +86,19 @@ ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const 
 }
 
 /// Exit 3: the temperatures and their statuses on stdout, nothing written.
-int unconverged(const ktc::TransportData& d, const std::string& why, ktc::app::Format fmt) {
+/// The refusal of doubtful data: every point with each value's status, and what to try.
+int unconverged(const ktc::TransportData& d, const std::string& why, const ktc::app::CommonOptions& co, ktc::app::Format fmt) {
   ktc::app::Table t;
   t.meta = {{"potential", d.potential}};
-  t.columns = {"T", "status"};
-  for (const auto& r : d.transport) t.rows.push_back({r.T, std::string(ktc::to_string(r.status))});
-  for (const auto& r : d.collision) t.rows.push_back({r.T, std::string(ktc::to_string(r.status))});
-  for (const auto& r : d.cross_sections) t.rows.push_back({r.energy, std::string(ktc::to_string(r.status))});
-  return ktc::app::finish("ktc-export", t, fmt, false, "the values at " + why + " did not reach their tolerance: nothing is written");
+  auto name = [](ktc::Status s) { return std::string(ktc::to_string(s)); };
+  if (!d.transport.empty()) t.columns = {"T", "eta_status", "kappa_status", "nD_status"};
+  else t.columns = {d.cross_sections.empty() ? "T" : "E", "status"};
+  for (const auto& r : d.transport) t.rows.push_back({r.T, name(r.eta.status), name(r.kappa.status), name(r.nD.status)});
+  for (const auto& r : d.collision) t.rows.push_back({r.T, name(r.status)});
+  for (const auto& r : d.cross_sections) t.rows.push_back({r.energy, name(r.status)});
+  return ktc::app::finish("ktc-export", t, fmt, false,
+                          why + " did not reach its tolerance: nothing is written (a looser --rtol than " +
+                              ktc::format_value(co.rtol) + " or a larger --max-evaluations may reach it)");
 }
 
 std::string command_line(int argc, char** argv) {
@@ -130,8 +135,8 @@ int mixture_export(const ktc::ExportFormatInfo& format, const CLI::App& cli, con
   ktc::check_export_request(format, o.exp, mix.dim(), co.units == "si", Ts.size());
   const ktc::MixtureTransportData data = ktc::compute_mixture_transport_data(mix, Ts, o.sonine, opt, co.units == "si", co.threads);
   for (std::size_t i = 0; i < data.species.size(); ++i)
-    if (const std::string why = ktc::unconverged_values(data.species[i]); !why.empty())
-      return unconverged(data.species[i], data.names[i] + " at " + why, fmt);
+    if (const std::string why = ktc::unconverged_values(data.species[i], format); !why.empty())
+      return unconverged(data.species[i], data.names[i] + ": " + why, co, fmt);
   ktc::app::Table t;
   t.columns = {"T", "pairs_status"};
   bool ok = true;
@@ -174,7 +179,7 @@ int main(int argc, char** argv) {
     ktc::check_export_request(format, o.exp, pot.dim(), co.units == "si", Ts.size());  // before anything is computed
     const ktc::TransportData data =
         ktc::compute_transport_data(pot, Ts, format.needs, o.sonine, opt, co.units == "si", co.threads, format.checked_between);
-    if (const std::string why = ktc::unconverged_values(data); !why.empty()) return unconverged(data, why, fmt);
+    if (const std::string why = ktc::unconverged_values(data, format); !why.empty()) return unconverged(data, why, co, fmt);
     const ktc::Export e = ktc::export_transport(format.name, data, o.exp);
     return write_or_print(e, data, o, co, fmt);
   });

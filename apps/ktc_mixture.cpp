@@ -110,7 +110,7 @@ int table(const ktc::Mixture& mix, const std::vector<double>& Ts, const std::vec
     for (const auto& x : xs) {
       const ktc::MixtureTransportResult r = ktc::mixture_transport(w, x, top, o.sonine.tol, opt.boltzmann);
       for (int N = o.sequence ? 1 : top; N <= top; ++N) {
-        const ktc::MixtureValues v = ktc::mixture_values(r, o.sequence ? N : o.sonine.order);
+        const ktc::MixtureValues v = ktc::mixture_values(r, o.sequence ? N : o.sonine.order, opt.rel_tol);
         ok = ok && v.status == ktc::Status::ok;
         const std::vector<ktc::NamedValue> named = ktc::mixture_columns(mix, v);
         if (t.columns.empty()) t.columns = columns(named, mix.size(), o.sequence);

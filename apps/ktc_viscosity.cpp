@@ -70,7 +70,8 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ViscosityOptions& o
                "in log eta) and print a, c instead");
   cli.footer(ktc::potential_help() +
              "\nColumns: T,eta,eta_error,kappa,kappa_error,eta_fit,eta_over_fit,nD,nD_error,status,cross_sections,"
-             "chi_evaluations,evaluations,eta_order,kappa_order,nD_order (eta, kappa and nD at that Sonine order).\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
+             "chi_evaluations,evaluations,eta_order,kappa_order,nD_order (eta, kappa and nD at that Sonine order),\n"
+             "eta_status,kappa_status,nD_status (each value's own; status is the worst of them).\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
              "(Lucy 2D only, else nan). nD = number density x self-diffusion coefficient.\n"
              "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status), 4 a computation failed with no result (reason on stderr).");
 }
@@ -147,7 +148,8 @@ int refit_mode(const ktc::Potential& pot, const std::vector<double>& Ts, const s
 int order_table(const ktc::Potential& pot, const std::vector<ktc::SonineOrderResult>& res, const ViscosityOptions& o,
                 const ktc::app::CommonOptions& co, ktc::app::Table& t, ktc::app::Format fmt) {
   t.columns = {"T", "eta", "eta_error", "kappa", "kappa_error", "eta_fit", "eta_over_fit", "nD", "nD_error",
-               "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order", "nD_order"};
+               "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order", "nD_order",
+               "eta_status", "kappa_status", "nD_status"};
   bool ok = true;
   for (const auto& r : res) {
     ok = ok && r.status == ktc::Status::ok;
@@ -155,7 +157,8 @@ int order_table(const ktc::Potential& pot, const std::vector<ktc::SonineOrderRes
     t.rows.push_back({r.T, r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, fit, r.eta.value / fit, r.nD.value,
                       r.nD.error, std::string(ktc::to_string(r.status)), r.cross_sections, r.chi_evaluations,
                       r.evaluations, static_cast<long>(r.eta.order), static_cast<long>(r.kappa.order),
-                      static_cast<long>(r.nD.order)});
+                      static_cast<long>(r.nD.order), std::string(ktc::to_string(r.eta.status)),
+                      std::string(ktc::to_string(r.kappa.status)), std::string(ktc::to_string(r.nD.status))});
   }
   if (o.sonine.order == 1) return ktc::app::finish("ktc-viscosity", t, fmt, ok);
   return ktc::app::finish("ktc-viscosity", t, fmt, ok,

@@ -36,3 +36,21 @@ TEST_CASE("status names and ordering", "[error]") {
   CHECK(ktc::worst(ktc::Status::ok, ktc::Status::max_intervals) == ktc::Status::max_intervals);
   CHECK(ktc::worst(ktc::Status::degenerate, ktc::Status::ok) == ktc::Status::degenerate);
 }
+
+TEST_CASE("value_status: a stage's limit judged by the value's own error", "[error][status]") {
+  using ktc::Status, ktc::value_status;
+  // A limit that kept its error estimate does not matter when the value's error meets the tolerance.
+  CHECK(value_status(Status::max_intervals, 2.0, 1e-9, 1e-8) == Status::ok);
+  CHECK(value_status(Status::budget_exhausted, 2.0, 1e-9, 1e-8) == Status::ok);
+  CHECK(value_status(Status::max_intervals, 2.0, 3e-8, 1e-8) == Status::max_intervals);
+  CHECK(value_status(Status::budget_exhausted, -2.0, 3e-8, 1e-8) == Status::budget_exhausted);
+  // Without a known error the stage's status stays, however small the stated error.
+  for (Status s : {Status::max_iterations, Status::orbiting, Status::degenerate, Status::missed_root, Status::unstable,
+                   Status::interrupted, Status::inaccurate})
+    CHECK(value_status(s, 2.0, 0.0, 1e-8) == s);
+  CHECK(value_status(Status::max_intervals, 2.0, std::nan(""), 1e-8) == Status::max_intervals);
+  CHECK(value_status(Status::max_intervals, 2.0, 1e-9, 0.0) == Status::max_intervals);  // no tolerance: nothing to meet
+  // A stage that ended ok: check_error's rule.
+  CHECK(value_status(Status::ok, 2.0, 1e-3, 1e-8) == Status::ok);
+  CHECK(value_status(Status::ok, 2.0, 1e4, 1e-8) == Status::inaccurate);
+}

@@ -102,10 +102,16 @@ TEST_CASE("exports refuse what they cannot carry", "[export][errors]") {
   TransportData reduced = hs;
   reduced.si = false;
   CHECK_THROWS_AS(export_transport("sparta", reduced), InvalidArgument);
+  // Each value carries its own status, and a format judges only the values its file carries: a
+  // doubtful nD refuses Cantera's file (it carries D) but not OpenFOAM's (mu and kappa).
   TransportData doubtful = hs;
-  doubtful.transport[3].status = Status::max_intervals;
-  CHECK(unconverged_values(doubtful).find("max_intervals") != std::string::npos);
-  CHECK_THROWS_AS(export_transport("cantera", doubtful), InvalidArgument);
+  doubtful.transport[3].nD.status = doubtful.transport[3].status = Status::max_intervals;
+  CHECK(unconverged_values(doubtful, find_export_format("cantera")) == "nD at T = " + format_value(doubtful.transport[3].T) + " (max_intervals)");
+  CHECK(unconverged_values(doubtful, find_export_format("openfoam-polynomial")).empty());
+  CHECK_THROWS_WITH(export_transport("cantera", doubtful), Catch::Contains("nD at T"));
+  CHECK_NOTHROW(export_transport("openfoam-sutherland", doubtful));
+  doubtful.transport[3].kappa.status = Status::budget_exhausted;
+  CHECK_THROWS_WITH(export_transport("openfoam-sutherland", doubtful), Catch::Contains("kappa at T"));
   TransportData one = hs;
   one.transport.resize(1);
   CHECK_THROWS_AS(export_transport("cantera", one), InvalidArgument);

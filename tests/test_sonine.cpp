@@ -370,3 +370,50 @@ TEST_CASE("kinetic-model ratios (m/k) kappa/eta", "[sonine][models]") {
   CHECK(r.eucken_ratio(N) > 4.02);
   CHECK(r.eucken_ratio(N) == Approx(4 * r.kappa.ratio(N) / r.eta.ratio(N)).epsilon(1e-14));
 }
+
+// Issue 31: a limit reached by a sub-step (here the cross-section table's panel budget) is judged
+// by its effect on each final value — ok when that value's propagated error still meets the
+// tolerance, the stage's status when not — and checked against a tighter, independent computation
+// (the direct path at 1e-13): every value judged ok is within its stated error of it. (Lucy's
+// table needs a target near rounding, 3e-14, before three panels are too few.)
+TEST_CASE("per-value status: a table that ran out of panels, judged against a tighter computation",
+          "[sonine][status]") {
+  const Potential lucy = Lucy(2, 1.0);
+  const std::vector<double> T{0.01, 0.1, 1, 10};
+  const int order = 4;
+  CollisionOptions opt;
+  opt.rel_tol = 3e-13;
+  CrossSectionTableOptions to;
+  to.rel_tol = 3e-14;
+  to.max_panels = 3;  // too few: the table ends max_intervals
+  const CrossSectionTable table(lucy, collision_energy_min(T.front(), opt.rel_tol), 
+                                collision_energy_max(T.back(), sonine_smax(2, order), 2, opt.rel_tol),
+                                sonine_lmax(2, order), to);
+  REQUIRE(table.status() == Status::max_intervals);
+  int ok = 0, not_ok = 0;
+  for (double t : T) {
+    CollisionIntegralResult om = collision_integrals(table, t, sonine_lmax(2, order), sonine_smax(2, order), opt,
+                                                     sonine_omega_indices(2, order));
+    om.status = worst(om.status, table.status());  // as the many-temperature path folds it
+    const SonineTransportResult r = sonine_transport(om, order, 1e-6, opt);
+    CollisionOptions tight = opt;
+    tight.rel_tol = 1e-13;
+    const SonineTransportResult ref = sonine_transport(lucy, t, order, 1e-6, tight);
+    REQUIRE(ref.status == Status::ok);
+    for (auto [seq, exact] : {std::pair{&r.eta, &ref.eta}, std::pair{&r.kappa, &ref.kappa}}) {
+      const SonineValue v = sonine_value(*seq, order, r.first.status, opt.rel_tol);
+      INFO("T = " << t << ": " << v.value << " +- " << v.error << " (" << to_string(v.status) << ") against " << exact->at(order));
+      if (v.status == Status::ok) {
+        ++ok;
+        CHECK(v.error <= opt.rel_tol * v.value);
+        CHECK(std::abs(v.value - exact->at(order)) <= v.error + exact->error.back());
+      } else {
+        ++not_ok;
+        CHECK(v.status == Status::max_intervals);
+        CHECK(v.error > opt.rel_tol * v.value);
+      }
+    }
+  }
+  CHECK(ok > 0);      // the limit did not matter for these values: ok, and they are right
+  CHECK(not_ok > 0);  // and it did for these: not ok
+}

@@ -325,7 +325,8 @@ std::string units_description(const CommonOptions& o, int dim) {
 
 void add_budget_option(CLI::App& cli, CommonOptions& o) {
   option(cli, "--max-evaluations", o.max_evaluations,
-                 "work budget in potential (B2, B3: Mayer-function) evaluations (default 2e9; <= 0: unlimited). "
+                 "work budget in potential (B2, B3: Mayer-function) evaluations (default " +
+                     ktc::format_value(static_cast<double>(ktc::default_max_evaluations)) + "; <= 0: unlimited). "
                  "When it is spent the best values are printed with their errors, status budget_exhausted, exit 3");
 }
 

@@ -130,7 +130,7 @@ py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, double rto
 
 Columns transport_columns(std::size_t n) {
   return columns(n, {"T", "eta", "eta_error", "kappa", "kappa_error", "nD", "nD_error", "status", "eta_order", "kappa_order", "nD_order",
-                     "evaluations"});
+                     "evaluations", "eta_status", "kappa_status", "nD_status"});
 }
 
 /// η, κ and n·D at the requested order through the library's transport_at_order, as ktc-viscosity
@@ -148,6 +148,8 @@ Columns ordered_transport(const ktc::Potential& p, const std::vector<double>& t,
     c.at("nD")[i] = r[i].nD.value, c.at("nD_error")[i] = r[i].nD.error, c.at("status")[i] = status_code(r[i].status);
     c.at("eta_order")[i] = r[i].eta.order, c.at("kappa_order")[i] = r[i].kappa.order, c.at("nD_order")[i] = r[i].nD.order;
     c.at("evaluations")[i] = static_cast<double>(r[i].evaluations);
+    c.at("eta_status")[i] = status_code(r[i].eta.status), c.at("kappa_status")[i] = status_code(r[i].kappa.status);
+    c.at("nD_status")[i] = status_code(r[i].nD.status);
   }
   return c;
 }

@@ -83,6 +83,12 @@ Status check_error(Status s, double value, double error, double tolerance) {
   return s;
 }
 
+Status value_status(Status stage, double value, double error, double tolerance) {
+  if (stage == Status::ok) return check_error(stage, value, error, tolerance);
+  const bool met = std::isfinite(value) && std::isfinite(error) && error <= tolerance * std::abs(value);
+  return states_its_error(stage) && met ? Status::ok : stage;
+}
+
 void validate_threads(const char* function, int threads) {
   if (threads < 1 || threads > max_threads)
     throw InvalidArgument(function, "threads", std::to_string(threads), "must be in 1 … " + std::to_string(max_threads));

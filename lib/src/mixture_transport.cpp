@@ -344,13 +344,14 @@ MixtureTransportResult mixture_transport(const MixtureOmega& om, const std::vect
   const Galerkin H = assemble(om, x, MixtureBracketKind::tensor, order);
   for (int N = 1; N <= order; ++N) add_order(out, L, H, f, N);
   for (const CollisionIntegralResult& o : om.pairs) {
-    out.status = worst(out.status, o.status);
+    out.stage = worst(out.stage, o.status);
     out.cross_sections += o.cross_sections, out.chi_evaluations += o.chi_evaluations, out.evaluations += o.evaluations;
   }
+  out.status = out.stage;
   for (SonineSequenceResult* s : sequences(out)) {
     converge(*s, tol);
-    if (std::any_of(s->value.begin(), s->value.end(), [](double v) { return !std::isfinite(v); }))
-      out.status = worst(out.status, Status::degenerate);
+    if (std::any_of(s->value.begin(), s->value.end(), [](double v) { return !std::isfinite(v); })) s->status = Status::degenerate;
+    out.status = worst(out.status, s->status);
   }
   return out;
 }
@@ -465,15 +466,14 @@ std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mix, const 
   return out;
 }
 
-MixtureValues mixture_values(const MixtureTransportResult& r, int order) {
+MixtureValues mixture_values(const MixtureTransportResult& r, int order, double tolerance) {
   MixtureValues v;
-  v.T = r.T, v.x = r.x, v.status = r.status;
+  v.T = r.T, v.x = r.x;
   v.cross_sections = r.cross_sections, v.chi_evaluations = r.chi_evaluations, v.evaluations = r.evaluations;
-  bool converged = true;
   auto take = [&](const SonineSequenceResult& s) {
-    if (s.value.empty()) return SonineValue{nan, nan, 0, true};
-    const SonineValue x = sonine_value(s, order);
-    converged = converged && x.converged;
+    if (s.value.empty()) return SonineValue{nan, nan, 0, true, Status::ok};
+    const SonineValue x = sonine_value(s, order, r.stage, tolerance);
+    v.status = worst(v.status, x.status);
     return x;
   };
   v.eta = take(r.eta), v.kappa = take(r.kappa), v.kappa_prime = take(r.kappa_prime);
@@ -481,7 +481,6 @@ MixtureValues mixture_values(const MixtureTransportResult& r, int order) {
   for (const auto& s : r.fick_diffusion) v.fick_diffusion.push_back(take(s));
   for (const auto& s : r.thermal_diffusion) v.thermal_diffusion.push_back(take(s));
   for (const auto& s : r.thermal_diffusion_ratio) v.thermal_diffusion_ratio.push_back(take(s));
-  if (!converged) v.status = worst(v.status, Status::max_iterations);
   return v;
 }
 
@@ -498,7 +497,8 @@ std::vector<MixtureValues> mixture_transport(const Mixture& mix, const std::vect
   const std::vector<MixtureOmega> om = mixture_collision_integrals(mix, T, order, opt, threads);
   std::vector<MixtureValues> out;
   for (const MixtureOmega& o : om)
-    for (const auto& x : compositions) out.push_back(mixture_values(mixture_transport(o, x, order, so.tol, opt.boltzmann), so.order));
+    for (const auto& x : compositions)
+      out.push_back(mixture_values(mixture_transport(o, x, order, so.tol, opt.boltzmann), so.order, opt.rel_tol));
   return out;
 }
 
@@ -523,7 +523,7 @@ std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureValues&
   if (S == 2) {
     const double x12 = v.x[0] * v.x[1];
     const SonineValue& k = v.thermal_diffusion_ratio[0];
-    both("alphaT", {k.value / x12, k.error / x12, k.order, k.converged});
+    both("alphaT", {k.value / x12, k.error / x12, k.order, k.converged, k.status});
   }
   const int nd_order = S > 1 ? v.binary_diffusion[at(0, 1)].order : 0;
   out.push_back({"eta_order", static_cast<double>(v.eta.order), true});

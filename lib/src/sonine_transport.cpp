@@ -20,7 +20,7 @@ using VectorL = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
 /// The Sonine sequence of one coefficient: `scale` is its first-order value times the Ω its
 /// bracket 00 is normalised to (Ω^(2,2) for η and κ, Ω^(1,1) for nD).
 SonineSequenceResult solve_sequence(const SonineBrackets& br, const CollisionIntegralResult& om, int order, double scale,
-                              double tol, Status& status) {
+                              double tol) {
   MatrixL B(order, order), dB(order, order);
   for (int p = 0; p < order; ++p)
     for (int q = p; q < order; ++q) {
@@ -44,7 +44,7 @@ SonineSequenceResult solve_sequence(const SonineBrackets& br, const CollisionInt
       error = static_cast<double>(scale * err);
       cond = detail::scaled_condition(b);
     }
-    if (!std::isfinite(value) || !(value > 0) || !std::isfinite(error)) status = worst(status, Status::degenerate);
+    if (!std::isfinite(value) || !(value > 0) || !std::isfinite(error)) seq.status = Status::degenerate;
     seq.value.push_back(value);
     seq.error.push_back(error);
     seq.condition.push_back(cond);
@@ -115,12 +115,10 @@ SonineTransportResult sonine_transport(const CollisionIntegralResult& om, int or
   out.status = first.status;
   out.first = first;
   const double o22 = om.omega(2, 2);
-  out.eta = solve_sequence(sonine_brackets(om.dim, SonineKind::viscosity, order), om, order, first.eta * o22, tol,
-                           out.status);
-  out.kappa = solve_sequence(sonine_brackets(om.dim, SonineKind::conductivity, order), om, order,
-                             first.kappa * o22, tol, out.status);
-  out.nD = solve_sequence(sonine_brackets(om.dim, SonineKind::diffusion, order), om, order, first.nD * om.omega(1, 1),
-                          tol, out.status);
+  out.eta = solve_sequence(sonine_brackets(om.dim, SonineKind::viscosity, order), om, order, first.eta * o22, tol);
+  out.kappa = solve_sequence(sonine_brackets(om.dim, SonineKind::conductivity, order), om, order, first.kappa * o22, tol);
+  out.nD = solve_sequence(sonine_brackets(om.dim, SonineKind::diffusion, order), om, order, first.nD * om.omega(1, 1), tol);
+  out.status = worst(worst(out.status, out.eta.status), worst(out.kappa.status, out.nD.status));
   out.cross_sections = om.cross_sections;
   out.chi_evaluations = om.chi_evaluations;
   out.evaluations = om.evaluations;
@@ -146,14 +144,18 @@ std::vector<SonineTransportResult> sonine_transport(const Potential& p, const st
   return out;
 }
 
-SonineValue sonine_value(const SonineSequenceResult& s, int order) {
+SonineValue sonine_value(const SonineSequenceResult& s, int order, Status stage, double tolerance) {
   if (order < 0 || order > s.orders())
     throw InvalidArgument("sonine_value", "order", format_value(order), "must be 0 (converged) or 1 … " + format_value(s.orders()));
-  if (order > 0) return {s.at(order), s.error.at(static_cast<std::size_t>(order - 1)), order, true};
   const int top = s.orders();
-  const int n = s.converged_order > 0 ? s.converged_order : top;
-  const double tail = std::abs(s.at(top) - s.at(n)) + (top > 1 ? std::abs(s.at(top) - s.at(top - 1)) : 0.0);
-  return {s.at(n), s.error.at(static_cast<std::size_t>(n - 1)) + tail, n, s.converged_order > 0};
+  const int n = order > 0 ? order : s.converged_order > 0 ? s.converged_order : top;
+  const double propagated = s.error.at(static_cast<std::size_t>(n - 1));
+  const double tail = order > 0 ? 0.0 : std::abs(s.at(top) - s.at(n)) + (top > 1 ? std::abs(s.at(top) - s.at(top - 1)) : 0.0);
+  SonineValue v{s.at(n), propagated + tail, n, order > 0 || s.converged_order > 0};
+  // The stages' share of the error is the propagated part; the tail is the Sonine truncation's.
+  v.status = worst(value_status(stage, v.value, propagated, tolerance), s.status);
+  if (!v.converged) v.status = worst(v.status, Status::max_iterations);
+  return v;
 }
 
 std::vector<SonineOrderResult> transport_at_order(const Potential& p, const std::vector<double>& T,
@@ -167,8 +169,13 @@ std::vector<SonineOrderResult> transport_at_order(const Potential& p, const std:
     const std::vector<TransportResult> first = first_order_transport(p, T, opt, threads);
     for (std::size_t i = 0; i < T.size(); ++i) {
       const TransportResult& r = first[i];
-      out[i] = {r.T, {r.eta, r.eta_error, 1, true}, {r.kappa, r.kappa_error, 1, true},
-                {r.nD, r.nD_error, 1, true}, r.cross_sections, r.chi_evaluations, r.evaluations, r.status};
+      auto value = [&](double x, double error) {
+        return SonineValue{x, error, 1, true, value_status(r.status, x, error, opt.rel_tol)};
+      };
+      SonineOrderResult& o = out[i];
+      o.T = r.T, o.eta = value(r.eta, r.eta_error), o.kappa = value(r.kappa, r.kappa_error), o.nD = value(r.nD, r.nD_error);
+      o.cross_sections = r.cross_sections, o.chi_evaluations = r.chi_evaluations, o.evaluations = r.evaluations;
+      o.status = worst(worst(o.eta.status, o.kappa.status), o.nD.status);
     }
     return out;
   }
@@ -177,9 +184,11 @@ std::vector<SonineOrderResult> transport_at_order(const Potential& p, const std:
     const SonineTransportResult& r = seq[i];
     SonineOrderResult& o = out[i];
     o.T = r.T;
-    o.eta = sonine_value(r.eta, so.order), o.kappa = sonine_value(r.kappa, so.order), o.nD = sonine_value(r.nD, so.order);
-    o.status = r.status;
-    if (!o.eta.converged || !o.kappa.converged || !o.nD.converged) o.status = worst(o.status, Status::max_iterations);
+    const Status stage = r.first.status;  // the collision integrals' (the brackets' own are in each sequence)
+    o.eta = sonine_value(r.eta, so.order, stage, opt.rel_tol);
+    o.kappa = sonine_value(r.kappa, so.order, stage, opt.rel_tol);
+    o.nD = sonine_value(r.nD, so.order, stage, opt.rel_tol);
+    o.status = worst(worst(o.eta.status, o.kappa.status), o.nD.status);
     o.cross_sections = r.cross_sections, o.chi_evaluations = r.chi_evaluations, o.evaluations = r.evaluations;
   }
   return out;

@@ -21,10 +21,13 @@
 namespace ktc {
 
 /// The default budget of one top-level call (a collision-integral table, a transport or virial
-/// computation): 2·10⁹ potential evaluations, about 20–40 s on one core of a 2020s machine for
-/// the costliest potentials (Lennard-Jones), far above what any catalogue potential needs at the
-/// default tolerances (docs/design.md lists the measured counts).
-inline constexpr long default_max_evaluations = 2'000'000'000L;
+/// computation): 10¹⁰ potential evaluations, about 1–2 min on one core of a 2020s machine for
+/// the costliest potentials (Lennard-Jones). Sized so that every catalogue potential ends ok on the
+/// library's defaults with room to spare (docs/design.md lists the measured counts): Lennard-Jones
+/// at the converged Sonine order, T* = 0.5 … 100, costs 3.2·10⁹; a Lennard-Jones binary, one
+/// table per pair potential, about three times its one-potential cost. (It was 2·10⁹, which
+/// Lennard-Jones at first order just fitted and at the converged order did not.)
+inline constexpr long default_max_evaluations = 10'000'000'000L;
 
 class WorkBudget {
  public:

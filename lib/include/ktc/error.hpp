@@ -75,6 +75,22 @@ inline constexpr double inaccurate_factor = 1e3;
 /// a result applies before it reports ok.
 Status check_error(Status s, double value, double error, double tolerance = 0);
 
+/// Whether a stage that ended with `s` still states an honest error estimate for what it computed:
+/// ok, and the limits that stop refinement early but keep their estimate (max_intervals,
+/// budget_exhausted). The others (a failed root, orbiting, degenerate, unstable, ...) leave the
+/// error unknown.
+constexpr bool states_its_error(Status s) noexcept {
+  return s == Status::ok || s == Status::max_intervals || s == Status::budget_exhausted;
+}
+
+/// The status of one final value (η, κ, nD, a mixture's 𝒟_ij, ...) whose stages ended with `stage`
+/// (docs/design.md, "Results, errors and status"). A sub-step that reached a limit but stated its
+/// error (states_its_error) has its share in the value's propagated `error`; when that error meets
+/// `tolerance`·|value| the limit did not matter and the value is ok. Otherwise the value keeps the
+/// stage's status, and a stage that ended ok is judged by check_error. So each value carries its own
+/// status: a limit reached for one coefficient's uncontrolled integrals does not condemn the others.
+Status value_status(Status stage, double value, double error, double tolerance);
+
 /// The worse (more severe) of two statuses; ok is the best.
 constexpr Status worst(Status a, Status b) noexcept { return static_cast<int>(a) >= static_cast<int>(b) ? a : b; }
 

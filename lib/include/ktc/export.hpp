@@ -83,9 +83,19 @@ MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const st
                                                     const SonineOrderOptions& order, const CollisionOptions& opt,
                                                     bool si, int threads = 1);
 
-/// The first temperature whose values did not reach their tolerance, as "T = x (status)"; ""
-/// when all did. An export refuses such data (it never carries a value ktc doubts).
-std::string unconverged_values(const TransportData& d);
+/// One transport coefficient a format's file carries: its name and the member of SonineOrderResult.
+struct CarriedValue {
+  std::string name;
+  SonineValue SonineOrderResult::*value;
+};
+
+struct ExportFormatInfo;
+
+/// The first value the format carries that did not reach its tolerance, as "eta at T = x
+/// (status)"; "" when all did. An export refuses such data (it never carries a value ktc doubts)
+/// and judges only the values its file carries: a doubtful nD does not stop an OpenFOAM file of
+/// η and κ. The collision integrals and cross sections are judged per point.
+std::string unconverged_values(const TransportData& d, const ExportFormatInfo& format);
 
 /// The caller's choices; 0 and "" mean the format's own default.
 struct ExportOptions {
@@ -134,6 +144,7 @@ struct ExportFormatInfo {
   bool uses_T_ref = false;       ///< reads ExportOptions::T_ref (SPARTA)
   bool si_3d_only = false;       ///< its consumer's model is three-dimensional and reads SI units
   bool checked_between = true;   ///< fits or tables whose error is checked at the midpoints (plain tables: false)
+  std::vector<CarriedValue> carries;  ///< the transport coefficients its file carries (needs == transport)
 };
 
 /// Every format, in the order of the docs.

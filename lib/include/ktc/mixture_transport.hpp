@@ -61,7 +61,8 @@ struct MixtureTransportResult {
   std::vector<SonineSequenceResult> thermal_diffusion;                 ///< D_i^T
   std::vector<SonineSequenceResult> thermal_diffusion_ratio;           ///< k_T,i
   long cross_sections = 0, chi_evaluations = 0, evaluations = 0;
-  Status status = Status::ok;
+  Status stage = Status::ok;   ///< the pairs' collision integrals'
+  Status status = Status::ok;  ///< the worst of stage and every sequence's own (degenerate)
 
   const SonineSequenceResult& nD(int i, int j) const { return binary_diffusion.at(static_cast<std::size_t>(i * species + j)); }
   const SonineSequenceResult& fick(int i, int j) const { return fick_diffusion.at(static_cast<std::size_t>(i * species + j)); }
@@ -88,8 +89,9 @@ std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mixture, co
 
 /// The coefficients at the requested order (SonineOrderOptions: 1 … max_mixture_order, or 0 for
 /// the converged order of each, searched up to max_order), at every temperature and composition:
-/// result[t · compositions + c]. status: the collision integrals', degenerate for a matrix that is
-/// not positive definite, max_iterations when order 0 found no converged order for some value.
+/// result[t · compositions + c]. Every value has its own status (SonineValue: the collision
+/// integrals' judged against its error, degenerate for a matrix that is not positive definite,
+/// max_iterations when order 0 found no converged order for it); `status` is the worst of them.
 struct MixtureValues {
   double T = 0;
   std::vector<double> x;
@@ -103,8 +105,10 @@ std::vector<MixtureValues> mixture_transport(const Mixture& mixture, const std::
                                              const SonineOrderOptions& order = {}, const CollisionOptions& opt = {},
                                              int threads = 1);
 
-/// The values of one result at `order` (0: converged), as mixture_transport above.
-MixtureValues mixture_values(const MixtureTransportResult& r, int order);
+/// The values of one result at `order` (0: converged), as mixture_transport above, each with its
+/// own status (sonine_value: the collision integrals' judged against its error at `tolerance`, the
+/// Ω's relative tolerance); the row's status is the worst of them.
+MixtureValues mixture_values(const MixtureTransportResult& r, int order, double tolerance = 0);
 
 /// The values as named numbers, in the order and with the names ktc-mixture's columns and
 /// Python's ktc.mixture_transport use: x_A … per species, then eta, kappa, kappa_prime, nD_A_B

@@ -40,6 +40,7 @@ inline constexpr int max_sonine_order = max_cross_section_order - 1;
 struct SonineSequenceResult {
   std::vector<double> value, error, condition;
   int converged_order = 0;  ///< see above; 0 if the last step is still above tol
+  Status status = Status::ok;  ///< this coefficient's own: degenerate when a bracket matrix is not positive definite
   /// The value at order N (1 ≤ N ≤ size) and its ratio to first order.
   double at(int N) const { return value.at(static_cast<std::size_t>(N - 1)); }
   double ratio(int N) const { return at(N) / value.front(); }
@@ -63,12 +64,19 @@ struct SonineTransportResult {
 /// converged order N_c, its error then adding the change up to the highest order computed and
 /// the last step there (an estimate of the tail): |x_max − x_Nc| + |x_max − x_{max−1}|.
 /// Unconverged: the highest order, `converged` false.
+///
+/// Its `status` is its own (ktc::value_status): the stages' status `stage` (the collision
+/// integrals') judged against the propagated part of the error at `tolerance` — a limit a sub-step
+/// reached is ok when the value's error still meets the tolerance —, worsened by the sequence's
+/// own (degenerate) and by max_iterations when order 0 found no converged order. A row of several
+/// values has the worst of theirs.
 struct SonineValue {
   double value = 0, error = 0;
   int order = 0;
   bool converged = false;
+  Status status = Status::ok;
 };
-SonineValue sonine_value(const SonineSequenceResult& s, int order = 0);
+SonineValue sonine_value(const SonineSequenceResult& s, int order = 0, Status stage = Status::ok, double tolerance = 0);
 
 /// The l and s the brackets of order N need (both kinds).
 int sonine_lmax(int dim, int order);
@@ -99,9 +107,11 @@ struct SonineOrderOptions {
   double tol = 1e-6;
 };
 
-/// η, κ and nD at the requested order, each with its error and the order it was taken at.
-/// `status` is the chain's, made max_iterations when order 0 found no converged order for one of
-/// the three (their values are then the highest order's).
+/// η, κ and nD at the requested order, each with its error, the order it was taken at and its own
+/// status (SonineValue: the chain's judged against that value's error at CollisionOptions::rel_tol,
+/// max_iterations when order 0 found no converged order for it — its value is then the highest
+/// order's). `status` is the worst of the three: a caller that uses only η and κ (an export of
+/// them) reads theirs.
 struct SonineOrderResult {
   double T = 0;
   SonineValue eta, kappa, nD;

@@ -59,10 +59,11 @@ class Result:
         self._shape = tuple(shape) if _np.ndim(shape) else (int(shape),)
         for name, values in columns.items():
             arr = _np.asarray(values, dtype=_np.float64).reshape(shape)
-            if name == "status":
+            if name == "status" or name.endswith("_status"):  # the row's, or one value's own
                 codes = arr.astype(int)
                 arr = _np.array(_ktc.status_names, dtype=object)[codes] if codes.size else _np.empty(shape, dtype=object)
-                setattr(self, "ok", _np.asarray(codes == 0).reshape(shape))
+                if name == "status":
+                    setattr(self, "ok", _np.asarray(codes == 0).reshape(shape))
             elif name == "stop":
                 codes = arr.astype(int)
                 arr = _np.array(_ktc.stop_names, dtype=object)[codes] if codes.size else _np.empty(shape, dtype=object)
@@ -407,8 +408,9 @@ def transport(pot, T, order=_D["transport"]["order"], rtol=_D["transport"]["rtol
               threads=None):
     """Chapman–Enskog η(T), κ(T) and n·D(T) (number density × self-diffusion) at Sonine ``order``
     (1 … 11, or ``"converged"`` or 0: per coefficient): ``.T, .eta, .eta_error, .kappa, .kappa_error, .nD,
-    .nD_error, .status, .ok, .eta_order, .kappa_order, .nD_order, .evaluations``. Many temperatures
-    share one cross-section table."""
+    .nD_error, .status, .ok, .eta_order, .kappa_order, .nD_order, .evaluations`` and each value's own
+    ``.eta_status, .kappa_status, .nD_status`` (``.status`` is the worst of the three). Many
+    temperatures share one cross-section table."""
     shape, (t,) = _broadcast("transport", T=T)
     return Result(_ktc.transport(pot, t, order, rtol, tol, m, k_B, max_evaluations, threads), shape, "transport")
 

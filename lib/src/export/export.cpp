@@ -61,6 +61,11 @@ std::vector<ExportFormatInfo> make_formats() {
   };
   f[3].write_mixture = detail::write_cantera_mixture;
   f[4].uses_T_ref = true;
+  const CarriedValue eta{"eta", &SonineOrderResult::eta}, kappa{"kappa", &SonineOrderResult::kappa},
+      nD{"nD", &SonineOrderResult::nD};
+  for (int i : {0, 1, 2}) f[static_cast<std::size_t>(i)].carries = {eta, kappa};  // OpenFOAM: mu and kappa
+  f[3].carries = {eta, kappa, nD};                                                // Cantera: and D
+  f[4].carries = {eta, nD};                                                       // SPARTA: VSS from eta and D
   for (auto& e : f) e.checked_between = e.needs != N::cross_sections && e.name.find("collision-") != 0;
   return f;
 }
@@ -116,9 +121,11 @@ TransportData compute_transport_data(const Potential& p, const std::vector<doubl
   return d;
 }
 
-std::string unconverged_values(const TransportData& d) {
+std::string unconverged_values(const TransportData& d, const ExportFormatInfo& f) {
   for (const auto& r : d.transport)
-    if (r.status != Status::ok) return "T = " + format_value(r.T) + " (" + to_string(r.status) + ")";
+    for (const CarriedValue& c : f.carries)
+      if (const Status s = (r.*c.value).status; s != Status::ok)
+        return c.name + " at T = " + format_value(r.T) + " (" + to_string(s) + ")";
   for (const auto& r : d.collision)
     if (r.status != Status::ok) return "T = " + format_value(r.T) + " (" + to_string(r.status) + ")";
   for (const auto& r : d.cross_sections)
@@ -167,7 +174,7 @@ Export export_transport(const std::string& format, const TransportData& data, co
                                                                            : data.cross_sections.size();
   const std::size_t given = f.needs == ExportNeeds::cross_sections ? points : data.fitted_temperatures().size();
   check_export_request(f, options, data.dim, data.si, given);
-  if (const std::string why = unconverged_values(data); !why.empty())
+  if (const std::string why = unconverged_values(data, f); !why.empty())
     throw InvalidArgument("export", "data", why, "did not reach its tolerance: nothing is exported");
   Export e = f.write(data, options);
   e.format = f.name;
@@ -185,7 +192,7 @@ Export export_mixture(const std::string& format, const MixtureTransportData& dat
       throw InvalidArgument("export", "data", "T = " + format_value(first.transport.at(t).T),
                             std::string("has pair values that did not reach their tolerance (") + to_string(data.pair_status[t]) + "): nothing is exported");
   for (const TransportData& d : data.species)
-    if (const std::string why = unconverged_values(d); !why.empty())
+    if (const std::string why = unconverged_values(d, f); !why.empty())
       throw InvalidArgument("export", "data", why, "did not reach its tolerance: nothing is exported");
   for (const std::string& name : data.names) require_species_name(name);
   Export e = f.write_mixture(data, options);

@@ -29,11 +29,13 @@ MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const st
     for (int j = i + 1; j < mix.size(); ++j) d.pairs.emplace_back(i, j);
   d.pair_nD.assign(d.pairs.size(), {});
   for (const MixtureValues& v : values) {
-    d.pair_status.push_back(v.status);
+    Status carried = Status::ok;  // the pairs' 𝒟_ij are what the file carries of this run
     for (std::size_t p = 0; p < d.pairs.size(); ++p) {
       const auto [i, j] = d.pairs[p];
       d.pair_nD[p].push_back(v.binary_diffusion.at(static_cast<std::size_t>(i * mix.size() + j)));
+      carried = worst(carried, d.pair_nD[p].back().status);
     }
+    d.pair_status.push_back(carried);
   }
   return d;
 }
