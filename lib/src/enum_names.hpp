@@ -1,21 +1,24 @@
 #pragma once
-// The one parser behind every X_from_string: the value of E whose to_string is `name`, else
-// InvalidArgument naming the valid spellings (private to the library).
+// The one parser behind every X_from_string: the value of E whose to_string is `name` (any case,
+// where that is unambiguous: match_word), else InvalidArgument naming the valid spellings and the
+// closest (private to the library).
 #include <ktc/error.hpp>
+#include <ktc/potential_spec.hpp>
+#include <ktc/suggest.hpp>
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace ktc::detail {
 
 template <class E>
-E enum_from_string(const char* function, const std::string& name, std::initializer_list<E> values) {
-  std::string known;
-  for (E v : values) {
-    if (name == to_string(v)) return v;
-    known += (known.empty() ? "" : ", ") + std::string(to_string(v));
-  }
-  throw InvalidArgument(function, "name", "\"" + name + "\"", "must be one of " + known);
+E enum_from_string(const char* function, const std::string& name, std::initializer_list<E> values,
+                   const char* argument = "name") {
+  std::vector<std::string> words;
+  for (E v : values) words.emplace_back(to_string(v));
+  if (const auto i = match_word(name, words)) return *(values.begin() + *i);
+  throw InvalidArgument(function, argument, quote_input(name), unknown_word_reason(name, words));
 }
 
 }  // namespace ktc::detail

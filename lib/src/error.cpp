@@ -1,6 +1,7 @@
 #include "ktc/error.hpp"
 #include "ktc/interrupt.hpp"
 #include "ktc/parallel.hpp"
+#include "enum_names.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -71,9 +72,10 @@ const char* to_string(Status s) noexcept {
 }
 
 Status status_from_string(const std::string& name) {
-  for (int k = 0; k <= static_cast<int>(Status::last); ++k)
-    if (name == to_string(static_cast<Status>(k))) return static_cast<Status>(k);
-  throw InvalidArgument("status_from_string", "name", name, "not a status");
+  return detail::enum_from_string("status_from_string", name,
+                                  {Status::ok, Status::max_intervals, Status::max_iterations, Status::budget_exhausted,
+                                   Status::orbiting, Status::degenerate, Status::missed_root, Status::inaccurate,
+                                   Status::unstable, Status::interrupted});
 }
 
 Status check_error(Status s, double value, double error, double tolerance) {

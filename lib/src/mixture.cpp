@@ -1,6 +1,7 @@
 #include <ktc/mixture.hpp>
 #include <ktc/potential_registry.hpp>
 #include <ktc/potential_spec.hpp>
+#include <ktc/suggest.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -124,13 +125,16 @@ const char* mixing_rule_name(MixingRule rule) {
   return "?";
 }
 
+std::vector<std::string> mixing_rule_names() {
+  std::vector<std::string> names;
+  for (MixingRule r : mixing_rules()) names.emplace_back(mixing_rule_name(r));
+  return names;
+}
+
 MixingRule mixing_rule(const std::string& name) {
-  std::string known;
-  for (MixingRule r : mixing_rules()) {
-    if (name == mixing_rule_name(r)) return r;
-    known += std::string(known.empty() ? "" : ", ") + mixing_rule_name(r);
-  }
-  throw InvalidArgument("mixing_rule", "rule", quote_input(name), "must be one of " + known);
+  const std::vector<std::string> names = mixing_rule_names();
+  if (const auto i = match_word(name, names)) return mixing_rules()[*i];
+  throw InvalidArgument("mixing_rule", "rule", quote_input(name), unknown_word_reason(name, names));
 }
 
 Potential mix_potentials(const Potential& a, const Potential& b, MixingRule rule) {
@@ -168,6 +172,15 @@ void check_species(const std::vector<MixtureSpecies>& species) {
   }
 }
 
+/// An unlike pair neither given nor mixed: what to give instead (the pair, or a rule and its words).
+[[noreturn]] void refuse_missing_pair(const std::string& pair) {
+  std::vector<std::string> rules = mixing_rule_names();
+  rules.erase(std::remove(rules.begin(), rules.end(), mixing_rule_name(MixingRule::none)), rules.end());
+  throw InvalidArgument("Mixture", "unlike potential", pair,
+                        "is not given and there is no mixing rule: give the pair (" + pair +
+                            "=POTENTIAL) or a rule (rule= in Python, --rule in the apps): " + word_list(rules));
+}
+
 }  // namespace
 
 Mixture::Mixture(std::vector<MixtureSpecies> species, MixingRule rule, const std::map<std::pair<int, int>, Potential>& unlike)
@@ -193,9 +206,7 @@ Mixture::Mixture(std::vector<MixtureSpecies> species, MixingRule rule, const std
       if (i == j) pairs_.push_back(like), by_rule_.push_back(false);
       else if (it != given.end()) pairs_.push_back(*it->second), by_rule_.push_back(false);
       else if (rule == MixingRule::none)
-        throw InvalidArgument("Mixture", "unlike potential", species_[static_cast<std::size_t>(i)].name + "-" +
-                                                                 species_[static_cast<std::size_t>(j)].name,
-                              "is not given and there is no mixing rule");
+        refuse_missing_pair(species_[static_cast<std::size_t>(i)].name + "-" + species_[static_cast<std::size_t>(j)].name);
       else pairs_.push_back(mix_potentials(like, species_[static_cast<std::size_t>(j)].potential, rule)), by_rule_.push_back(true);
     }
 }

@@ -1,5 +1,6 @@
 #include <ktc/mixture_spec.hpp>
 
+#include <ktc/potential_registry.hpp>
 #include <ktc/potential_spec.hpp>
 
 #include <cctype>
@@ -27,6 +28,24 @@ std::pair<std::string, std::string> split_name(const std::string& text, const ch
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
+/// "A=lucy:h=1,m=2": a mass written as a key of a potential that has no key m. Refused with the
+/// spec as it should be written ("A=lucy:h=1;m=2"), before the potential's parser calls m an unknown key.
+void check_mass_key(const std::string& name, const std::string& spec, const std::string& text) {
+  const std::size_t colon = spec.find(':');
+  const PotentialInfo* info = colon == std::string::npos ? nullptr : find_potential_info(spec.substr(0, colon));
+  if (!info || info->takes("m")) return;
+  std::string items = "," + spec.substr(colon + 1) + ",";
+  const std::size_t at = items.find(",m=");
+  if (at == std::string::npos) return;
+  const std::size_t end = items.find(',', at + 1);
+  const std::string mass = items.substr(at + 1, end - at - 1);
+  items.erase(at, end - at);
+  const std::string rest = items.size() > 1 ? ":" + items.substr(1, items.size() - 2) : "";
+  throw InvalidArgument(fn, "species", quote_input(text),
+                        info->name + " has no key m: the mass goes after a semicolon, " +
+                            quote_input(name + "=" + spec.substr(0, colon) + rest + ";" + mass));
+}
+
 }  // namespace
 
 MixtureSpecies parse_species(const std::string& text, int default_dim) {
@@ -44,6 +63,7 @@ MixtureSpecies parse_species(const std::string& text, int default_dim) {
     if (why) throw InvalidArgument(fn, "mass", quote_input(m.substr(2)), std::string("in ") + quote_input(text) + ": " + why);
     if (!(mass > 0)) throw InvalidArgument(fn, "mass", quote_input(m.substr(2)), "in " + quote_input(text) + " must be positive");
   }
+  check_mass_key(name, spec, text);
   return {name, mass, parse_potential(spec, default_dim)};
 }
 

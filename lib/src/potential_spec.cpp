@@ -1,5 +1,7 @@
 #include "ktc/potential_spec.hpp"
+#include "ktc/suggest.hpp"
 
+#include "enum_names.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -69,13 +71,28 @@ void check_characters(const std::string& spec) {
   }
 }
 
+/// With "; did you mean ...?" when one of `words` is close to `word`.
+std::string with_hint(const std::string& why, const std::string& word, const std::vector<std::string>& words) {
+  const std::string hint = did_you_mean(word, words);
+  return hint.empty() ? why : why + "; " + hint;
+}
+
+[[noreturn]] void refuse_name(const std::string& name) {
+  std::string known;
+  std::vector<std::string> words;  // every name and alias, for the hint
+  for (const auto& p : potential_catalogue()) {
+    known += (known.empty() ? "" : ", ") + p.name;
+    if (!p.aliases.empty()) known += " (" + word_list(p.aliases) + ")";
+    words.push_back(p.name);
+    words.insert(words.end(), p.aliases.begin(), p.aliases.end());
+  }
+  throw InvalidArgument(kFn, "name", quote_input(name), with_hint("unknown potential; known (aliases in parentheses): " + known, name, words));
+}
+
 const PotentialInfo& catalogue_entry(const std::string& name, const std::string& spec) {
   if (name.empty()) throw InvalidArgument(kFn, "spec", quote_input(spec), "empty potential name");
-  for (const auto& p : potential_catalogue())
-    if (p.name == name || std::find(p.aliases.begin(), p.aliases.end(), name) != p.aliases.end()) return p;
-  std::string known;
-  for (const auto& p : potential_catalogue()) known += (known.empty() ? "" : ", ") + p.name;
-  throw InvalidArgument(kFn, "name", quote_input(name), "unknown potential; known: " + known);
+  if (const PotentialInfo* p = find_potential_info(name)) return *p;
+  refuse_name(name);
 }
 
 /// One item "key=value" of `spec`, checked for everything but the key's meaning.
@@ -111,9 +128,9 @@ Items spec_items(const std::string& spec, std::size_t colon) {
 void check_keys(const PotentialInfo& info, const Items& items) {
   for (const auto& [key, val] : items) {
     if (info.takes(key)) continue;
-    std::string keys;
-    for (const auto& k : info.keys) keys += (keys.empty() ? "" : ", ") + k.name;
-    throw InvalidArgument(kFn, key, quote_input(val), "unknown key for " + info.name + "; keys: " + keys);
+    std::vector<std::string> keys;
+    for (const auto& k : info.keys) keys.push_back(k.name);
+    throw InvalidArgument(kFn, key, quote_input(val), with_hint("unknown key for " + info.name + "; keys: " + word_list(keys), key, keys));
   }
 }
 
@@ -127,9 +144,7 @@ double number(const std::string& key, const std::string& val) {
 constexpr const char* kShiftKey = "shift";  // the truncation's word (TruncatedPotential), not a number
 
 Shift shift_value(const std::string& val) {
-  for (const Shift s : {Shift::energy, Shift::force, Shift::none})
-    if (val == to_string(s)) return s;
-  throw InvalidArgument(kFn, kShiftKey, quote_input(val), "must be energy, force or none");
+  return detail::enum_from_string(kFn, val, {Shift::energy, Shift::force, Shift::none}, kShiftKey);
 }
 
 bool is_text_key(const PotentialInfo& info, const std::string& key) {

@@ -39,6 +39,8 @@ enum class MixingRule { none, lorentz_berthelot, mean_range, mean_kernel };
 const char* mixing_rule_name(MixingRule rule);
 MixingRule mixing_rule(const std::string& name);
 const std::vector<MixingRule>& mixing_rules();
+/// The names of mixing_rules(), in their order (the words of mixing_rule and its messages).
+std::vector<std::string> mixing_rule_names();
 
 /// Species, masses and the symmetric table of pair potentials.
 class Mixture {

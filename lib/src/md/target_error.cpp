@@ -2,6 +2,8 @@
 #include <ktc/error.hpp>
 #include <ktc/md/target_error.hpp>
 
+#include "../enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,9 +19,7 @@ const char* to_string(StopReason r) noexcept {
 }
 
 StopReason stop_reason_from_string(const std::string& name) {
-  for (StopReason r : {StopReason::target_reached, StopReason::max_steps})
-    if (name == to_string(r)) return r;
-  throw InvalidArgument("stop_reason_from_string", "name", name, "must be target_reached or max_steps");
+  return detail::enum_from_string("stop_reason_from_string", name, {StopReason::target_reached, StopReason::max_steps});
 }
 
 TargetErrorController::TargetErrorController(const TargetErrorOptions& opt) : opt_(opt) {
