@@ -170,7 +170,7 @@ TEST_CASE("truncation: bad cuts are refused, naming rc or shift", "[potential][t
   using ktc_test::spec_error;
   CHECK(has(spec_error("lj:shift=energy"), "shift = \"energy\" (needs rc= (the cut radius))"));
   CHECK(has(spec_error("lj:rc=2.5,shift=yes"), "shift = \"yes\" (must be one of energy, force, none)"));
-  CHECK(parse_potential("lj:rc=2.5,shift=Force").spec() == "lj:rc=2.5,shift=Force");  // enum words in any case
+  CHECK(parse_potential("lj:rc=2.5,shift=Force").spec() == parse_potential("lj:rc=2.5,shift=force").spec());  // any case
   CHECK(has(spec_error("lj:rc=0"), "rc = 0"));
   CHECK(has(spec_error("lucy:rc=1"), "must be below the range 1 of lucy"));
   CHECK(has(spec_error("lucy:rc=2"), "must be below the range 1 of lucy"));
