@@ -125,7 +125,7 @@ int mixture_export(const ktc::ExportFormatInfo& format, const CLI::App& cli, con
                    ExportAppOptions& o, const std::vector<double>& Ts, ktc::CollisionOptions opt, ktc::app::Format fmt) {
   for (const char* single : {"--potential", "--m", "--h", "--name"})
     if (cli.count(single)) throw ktc::app::BadInput(std::string(single) + " does not apply to a mixture (--species gives each species)");
-  if (!format.write_mixture) throw ktc::app::BadInput(format.name + " has no mixture form (cantera has)");
+  ktc::require_mixture_form(format);
   const ktc::Mixture mix = ktc::parse_mixture(o.species, o.pairs, o.rule, co.dim ? co.dim : ktc::default_mixture_dim);
   ktc::check_export_request(format, o.exp, mix.dim(), co.units == "si", Ts.size());
   const ktc::MixtureTransportData data = ktc::compute_mixture_transport_data(mix, Ts, o.sonine, opt, co.units == "si", co.threads);

@@ -20,6 +20,7 @@
 #include <ktc/potential_spec.hpp>
 #include <ktc/md/sllod.hpp>
 #include <ktc/sonine_transport.hpp>
+#include <ktc/suggest.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -70,8 +71,10 @@ void add_engine_options(CLI::App& sub, StateOptions& o) {
 bool use_lammps(const StateOptions& o, ktc::LammpsOptions& lo) {
   lo.executable = o.lmp, lo.ranks = o.ranks, lo.workdir = o.lammps_dir, lo.timeout = o.lmp_timeout;
   ktc::validate("ktc-md-transport", lo);  // with either engine: --ranks or --lmp-timeout is never ignored
-  if (o.engine == "native") return false;
-  if (o.engine != "lammps") throw BadInput("--engine must be native or lammps");
+  const std::vector<std::string> engines{"native", "lammps"};
+  const auto engine = ktc::match_word(o.engine, engines);
+  if (!engine) throw BadInput("--engine: " + ktc::quote_input(o.engine) + " " + ktc::unknown_word_reason(o.engine, engines));
+  if (*engine == 0) return false;
   if (o.co.units == "si") throw BadInput("--engine lammps runs in LAMMPS' lj units: use --units reduced");
   if (!ktc::lammps_available(lo)) throw BadInput("--engine lammps: `" + o.lmp + "`" + (o.ranks > 1 ? " or mpirun" : "") + " not found (apt-get install lammps)");
   return true;
@@ -253,12 +256,9 @@ struct ShearCli {
 /// --thermostat: the library's spellings; `none` (Newton, the SLLOD fluid heats) is the library's
 /// and Python's, not this app's.
 ktc::Thermostat parse_thermostat(const std::string& s) {
-  if (s == ktc::to_string(ktc::Thermostat::none)) throw BadInput("--thermostat must be gaussian or rescale");
-  try {
-    return ktc::thermostat_from_string(s);
-  } catch (const ktc::InvalidArgument&) {
-    throw BadInput("--thermostat must be gaussian or rescale");
-  }
+  const std::vector<std::string> words{ktc::to_string(ktc::Thermostat::gaussian), ktc::to_string(ktc::Thermostat::rescale)};
+  if (const auto i = ktc::match_word(s, words)) return ktc::thermostat_from_string(words[*i]);
+  throw BadInput("--thermostat: " + ktc::quote_input(s) + " " + ktc::unknown_word_reason(s, words));
 }
 
 std::vector<Cell> shear_row(const StatePoint& sp, const ktc::SllodResult& r, bool lammps) {

@@ -143,7 +143,6 @@ int main(int argc, char** argv) {
   add_options(cli, co, o);
   return ktc::app::run("ktc-mixture", cli, argc, argv, [&]() {
     resolve(o);
-    if (co.units != "reduced" && co.units != "si") throw ktc::app::BadInput("--units must be reduced or si");
     if (o.sequence && cli.count("--order"))
       throw ktc::app::BadInput("--order: --sequence prints every order 1 … --max-order; give --max-order instead");
     const ktc::Mixture mix = ktc::parse_mixture(o.species, o.pairs, o.rule, o.dim);

@@ -1,6 +1,7 @@
 add_library(ktc
   src/error.cpp
   src/suggest.cpp
+  src/si_units.cpp
   src/potential.cpp
   src/potential_spec.cpp
   src/potential_registry.cpp

@@ -1,4 +1,5 @@
 #include "app_support.hpp"
+#include "suggest_options.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <ktc/error.hpp>
 #include <ktc/interrupt.hpp>
 #include <ktc/parallel.hpp>
+#include <ktc/suggest.hpp>
 #include <ktc/version.hpp>
 
 #include <fmt/core.h>
@@ -69,7 +71,14 @@ std::string& tolerance() {  // the run's --rtol / --tol, for the JSON meta
 }  // namespace
 
 int parse_sonine_order(const std::string& text, int highest) {
-  if (text == "converged" || text == "0") return 0;
+  const std::vector<std::string> words{"converged"};
+  if (ktc::match_word(text, words) || text == "0") return 0;
+  double x = 0;
+  if (ktc::number_problem(text, x)) {
+    const std::string hint = ktc::did_you_mean(text, words);
+    throw BadInput("--order: " + ktc::quote_input(text) + " is neither a whole number 1 … " + std::to_string(highest) +
+                   " nor converged" + (hint.empty() ? "" : "; " + hint));
+  }
   return static_cast<int>(parse_integer(text, "--order", 1, highest));
 }
 
@@ -160,10 +169,9 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 }
 
 Format parse_format(const std::string& text) {
-  if (text == "table") return Format::table;
-  if (text == "csv") return Format::csv;
-  if (text == "json") return Format::json;
-  throw BadInput("--format: " + ktc::quote_input(text) + " is not one of table, csv, json");
+  const std::vector<std::string> words{"table", "csv", "json"};  // in Format's order
+  if (const auto i = ktc::match_word(text, words)) return static_cast<Format>(*i);
+  throw BadInput("--format: " + ktc::quote_input(text) + " " + ktc::unknown_word_reason(text, words));
 }
 
 void print(const Table& t, Format f) {
@@ -269,9 +277,7 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
       std::cout << v.what() << "\n";
       return exit_ok;
     } catch (const CLI::ParseError& e) {
-      std::string m = e.what();
-      std::replace(m.begin(), m.end(), '\n', ' ');
-      std::cerr << prog << ": error: " << m << " (see --help)\n";
+      std::cerr << prog << ": error: " << one_line(parse_error_message(prog, cli, e, argc, argv)) << " (see --help)\n";
       return exit_bad_input;
     }
     return body();
@@ -311,9 +317,18 @@ void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol
 }
 
 void add_units_option(CLI::App& cli, CommonOptions& o) {
-  option(cli, "--units", o.units,
+  // The library's names, in any case: o.units holds the canonical one ("SI" reads as "si").
+  auto read = [&o](const std::string& s) {
+    try {
+      o.units = ktc::to_string(ktc::unit_system_from_string(s));
+    } catch (const ktc::InvalidArgument& e) {
+      throw BadInput(std::string("--units: ") + e.what());
+    }
+  };
+  cli.add_option_function<std::string>("--units", read,
                  "reduced (default: m = k_B = 1) | si (k_B = 1.380649e-23 J/K; give the potential in m and J, --m in kg, "
-                 "--T in K; eta in Pa s, kappa in W/(m K))");
+                 "--T in K; eta in Pa s, kappa in W/(m K))")
+      ->type_name("TEXT");
 }
 
 std::string units_description(const CommonOptions& o, int dim) {
@@ -348,7 +363,6 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
   if (!(o.rtol > 0 && o.rtol < 1)) throw BadInput("--rtol must be in (0, 1)");
   ktc::validate_threads("--threads", o.threads);
   if (!(o.mass > 0) || !std::isfinite(o.mass)) throw BadInput("--m must be finite and > 0");
-  if (o.units != "reduced" && o.units != "si") throw BadInput("--units must be reduced or si");
   return resolve_potential(cli, o.spec, o.dim, o.h);
 }
 

@@ -37,7 +37,9 @@ std::optional<std::size_t> closeness(const std::string& w, const std::string& c)
   const std::size_t bound = w.size() < 2 ? 0 : std::max<std::size_t>(1, w.size() / 3);
   const std::size_t d = edit_distance(w, c);
   if (d <= bound) return d;
-  if ((w.size() >= 2 && begins(c, w)) || begins(w, c)) return bound + 1;
+  // An abbreviation: the word begins the candidate, or the candidate the word, not much shorter
+  // ("temp" → "T", but not "thermostat" → "T").
+  if ((w.size() >= 2 && begins(c, w)) || (begins(w, c) && 4 * c.size() >= w.size())) return bound + 1;
   return std::nullopt;
 }
 

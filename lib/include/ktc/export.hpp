@@ -149,6 +149,10 @@ Export export_transport(const std::string& format, const TransportData& data, co
 /// for a format without a mixture form).
 Export export_mixture(const std::string& format, const MixtureTransportData& data, const ExportOptions& options = {});
 
+/// Refuses a format without a mixture form for a mixture (InvalidArgument), saying what to do
+/// instead: one file per species, or a format that has a mixture form (cantera).
+void require_mixture_form(const ExportFormatInfo& format);
+
 /// Refuses what `format` cannot take before anything is computed: options it does not read
 /// (--coefficients, --T-ref), more coefficients than its consumer reads, fewer points than
 /// coefficients, a 2-D fluid or reduced units for an SI 3-D format, a bad name (InvalidArgument).

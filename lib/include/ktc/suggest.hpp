@@ -13,8 +13,8 @@ namespace ktc {
 /// The candidates close to `word`, best first (at most three): equal but for case, within an edit
 /// distance of max(1, |word|/3) (optimal string alignment: insertions, deletions, substitutions
 /// and swaps of neighbours, ignoring case; none for a one-letter word), or an abbreviation —
-/// `word` (two letters or more) begins the candidate ("conv" → "converged") or the candidate
-/// begins `word` ("temp" → "T"). Leading dashes are ignored on both sides, so option names compare
+/// `word` (two letters or more) begins the candidate ("conv" → "converged") or the candidate, at
+/// least a quarter as long, begins `word` ("temp" → "T", not "thermostat" → "T"). Leading dashes are ignored on both sides, so option names compare
 /// by their words ("--temp" → "--T"). Empty when nothing is close.
 std::vector<std::string> closest_words(const std::string& word, const std::vector<std::string>& candidates);
 

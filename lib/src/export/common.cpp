@@ -30,8 +30,18 @@ std::string readable(double x, int digits = 6) {
 }
 }  // namespace
 
+std::string fit_advice(FitForm form, const std::string& instead) {
+  const int fixed = fixed_coefficient_count(form);
+  if (fixed == 0)
+    return "narrow the range of T, give more coefficients (at most " + std::to_string(max_fit_coefficients) + ") or a larger tolerance";
+  return std::string(to_string(form)) + " is a " + std::to_string(fixed) +
+         "-parameter law, so more coefficients cannot help: narrow the range of T" + (instead.empty() ? "" : ", use " + instead) +
+         " or give a larger tolerance";
+}
+
 FitReport fit_or_refuse(const std::string& format, const std::string& quantity, FitForm form, const TransportData& d,
-                        const std::vector<double>& y, int coefficients, double tolerance, const std::string& note) {
+                        const std::vector<double>& y, int coefficients, double tolerance, const std::string& note,
+                        const std::string& instead) {
   const std::vector<double> T = d.temperatures();
   std::vector<double> T_fit, y_fit;
   for (std::size_t i = 0; i < T.size(); ++i)
@@ -39,10 +49,10 @@ FitReport fit_or_refuse(const std::string& format, const std::string& quantity, 
   FitReport r{quantity, measure_fit(form, fit_transport(form, T_fit, y_fit, coefficients).coefficients, T, y), note};
   r.fit.points = static_cast<int>(T_fit.size());
   if (!(r.fit.max_rel_error <= tolerance))
-    throw FitRefused(format, quantity, readable(r.fit.max_rel_error, 2) + " at T = " + readable(r.fit.T_at_max_error),
-                     "is the fit's largest relative error at the temperatures and their midpoints over " + readable(r.fit.T_min) + " … " +
-                         readable(r.fit.T_max) + ", above the tolerance " + readable(tolerance) +
-                         " (narrow the range, give more coefficients or a larger tolerance); nothing is written");
+    throw FitRefused(format, quantity, "relative error " + readable(r.fit.max_rel_error, 2) + " at T = " + readable(r.fit.T_at_max_error),
+                     "the largest of the " + std::string(to_string(form)) + " fit against ktc's values at the temperatures and their midpoints over " +
+                         readable(r.fit.T_min) + " … " + readable(r.fit.T_max) + ", above the tolerance " + readable(tolerance) + "; " +
+                         fit_advice(form, instead) + "; nothing is written");
   return r;
 }
 

@@ -88,9 +88,10 @@ const ExportFormatInfo& find_export_format(const std::string& name) {
   const auto& all = export_formats();
   const auto it = std::find_if(all.begin(), all.end(), [&](const ExportFormatInfo& f) { return f.name == name; });
   if (it != all.end()) return *it;
-  std::string names;
-  for (const auto& f : all) names += (names.empty() ? "" : ", ") + f.name;
-  throw InvalidArgument("export", "format", name, "is not a format (" + names + ")");
+  std::vector<std::string> names;
+  for (const auto& f : all) names.push_back(f.name);
+  const std::string hint = did_you_mean(name, names);
+  throw InvalidArgument("export", "format", name, "is not a format (" + word_list(names) + ")" + (hint.empty() ? "" : "; " + hint));
 }
 
 TransportData compute_transport_data(const Potential& p, const std::vector<double>& given, ExportNeeds needs,
@@ -176,7 +177,7 @@ Export export_transport(const std::string& format, const TransportData& data, co
 
 Export export_mixture(const std::string& format, const MixtureTransportData& data, const ExportOptions& options) {
   const ExportFormatInfo& f = find_export_format(format);
-  if (!f.write_mixture) throw InvalidArgument("export", "format", format, "has no mixture form (cantera has)");
+  require_mixture_form(f);
   if (data.species.empty()) throw InvalidArgument("export", "data", "no species", "a mixture export needs its species");
   const TransportData& first = data.species.front();
   check_export_request(f, options, first.dim, first.si, first.fitted_temperatures().size());

@@ -2,6 +2,7 @@
 // Private: what the export writers share (lib/src/export/*.cpp) and their declarations for the
 // registry (export.cpp).
 #include <ktc/export.hpp>
+#include <ktc/suggest.hpp>
 
 #include <string>
 #include <vector>
@@ -12,10 +13,18 @@ namespace ktc::detail {
 std::vector<double> values(const TransportData& d, SonineValue SonineOrderResult::*coefficient);
 
 /// Fits `y` in `form` at the fitted points, measures it at every point (the midpoints too) and
-/// returns the report; FitRefused (naming the format, the quantity, the
-/// error, where it is reached and the tolerance) when the fit misses the tolerance.
+/// returns the report; FitRefused (naming the format, the quantity, the relative error, where it is
+/// reached, the tolerance and what to do: fit_advice) when the fit misses the tolerance. `instead`
+/// names the format to use when a form with a fixed number of parameters misses (sutherland:
+/// openfoam-polynomial).
 FitReport fit_or_refuse(const std::string& format, const std::string& quantity, FitForm form, const TransportData& d,
-                        const std::vector<double>& y, int coefficients, double tolerance, const std::string& note = "");
+                        const std::vector<double>& y, int coefficients, double tolerance, const std::string& note = "",
+                        const std::string& instead = "");
+
+/// What to do about a fit above the tolerance: for a form with free coefficients a narrower range,
+/// more coefficients or a larger tolerance; for a fixed form (fixed_coefficient_count) a narrower
+/// range or the format `instead` — more coefficients cannot help it.
+std::string fit_advice(FitForm form, const std::string& instead);
 
 /// The comment block every file opens with: the generator, potential, units, order, range and
 /// every fit's largest error, each line starting with `comment` ("//", "#").

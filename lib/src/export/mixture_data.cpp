@@ -3,8 +3,20 @@
 #include "export_detail.hpp"
 
 #include <ktc/mixture_transport.hpp>
+#include <ktc/suggest.hpp>
 
 namespace ktc {
+
+void require_mixture_form(const ExportFormatInfo& f) {
+  if (f.write_mixture) return;
+  std::vector<std::string> with;
+  for (const ExportFormatInfo& g : export_formats())
+    if (g.write_mixture) with.push_back(g.name);
+  throw InvalidArgument("export", "format", f.name,
+                        "has no mixture form: export each species on its own, one file per species (ktc-export " + f.name +
+                            " --potential SPEC --m MASS; in Python ktc.export(\"" + f.name + "\", potential, T, m=MASS)), or use " +
+                            word_list(with) + ", which carries the whole mixture");
+}
 
 MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const std::vector<double>& T,
                                                     const SonineOrderOptions& order, const CollisionOptions& opt,

@@ -60,7 +60,8 @@ Export write_openfoam_sutherland(const TransportData& d, const ExportOptions& o)
   const std::string format = "openfoam-sutherland";
   FitReport mu;
   try {
-    mu = fit_or_refuse(format, "mu", FitForm::sutherland, d, values(d, &SonineOrderResult::eta), 2, o.tolerance);
+    mu = fit_or_refuse(format, "mu", FitForm::sutherland, d, values(d, &SonineOrderResult::eta), 2, o.tolerance, "",
+                       "openfoam-polynomial");
   } catch (const DegenerateFit&) {  // the least-squares line gives A <= 0: no Sutherland law fits
     throw FitRefused(format, "mu", "the range", "has no Sutherland law with A > 0 that fits it (eta rises too fast for "
                      "sqrt(T)/(1 + Ts/T): narrow the range or use openfoam-polynomial); nothing is written");
