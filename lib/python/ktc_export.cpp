@@ -61,7 +61,7 @@ py::dict export_mixture(const std::string& format, const ktc::Mixture& mix, cons
                         const std::string& output, bool si, int threads) {
   ktc::validate_threads("export", threads);
   const ktc::ExportFormatInfo& info = ktc::find_export_format(format);
-  if (!info.write_mixture) throw ktc::InvalidArgument("export", "format", format, "has no mixture form (cantera has)");
+  ktc::require_mixture_form(info);
   ktc::SonineOrderOptions so;
   so.order = order, so.tol = tol;
   ktc::CollisionOptions o;

@@ -21,6 +21,7 @@
 #include <ktc/scattering.hpp>
 #include <ktc/md/sllod.hpp>
 #include <ktc/sonine_transport.hpp>
+#include <ktc/suggest.hpp>
 #include <ktc/tabulated_potential.hpp>
 #include <ktc/version.hpp>
 #include <ktc/virial.hpp>
@@ -214,15 +215,19 @@ struct MdSettings {
     if (!get("target_error").is_none()) target.error = get("target_error").cast<double>();
     if (!get("max_steps").is_none()) target.max_steps = get("max_steps").cast<long>();
     if (!get("target_coefficients").is_none()) target.coefficients = get("target_coefficients").cast<std::vector<std::string>>();
-    if (!get("engine").is_none()) engine = get("engine").cast<std::string>();
+    if (!get("engine").is_none()) engine = engine_name(get("engine").cast<std::string>());
     if (!get("lmp").is_none()) lammps.executable = get("lmp").cast<std::string>();
     if (!get("lmp_timeout").is_none()) lammps.timeout = get("lmp_timeout").cast<double>();  // judged by ktc::validate
     check_engine();
   }
+  /// native or lammps, in any case (ktc::match_word); else InvalidArgument with the closest.
+  static std::string engine_name(const std::string& text) {
+    const std::vector<std::string> engines{"native", "lammps"};
+    if (const auto i = ktc::match_word(text, engines)) return engines[*i];
+    throw ktc::InvalidArgument("ktc", "engine", ktc::quote_input(text), ktc::unknown_word_reason(text, engines));
+  }
   /// engine="lammps": LAMMPS' lj units (k_B = 1) and an lmp that runs, else ValueError.
   void check_engine() const {
-    if (engine != "native" && engine != "lammps")
-      throw ktc::InvalidArgument("ktc", "engine", "\"" + engine + "\"", "must be native or lammps");
     ktc::validate("ktc", lammps);  // with either engine: a bad lmp_timeout is never ignored
     if (!use_lammps()) return;
     if (base.boltzmann != 1)
@@ -466,6 +471,15 @@ void bind_errors(py::module_& m) {
     return std::string(ktc::InvalidArgument(function, argument, value, why).what());
   }, py::arg("function"), py::arg("argument"), py::arg("value"), py::arg("why"),
         "ktc's message for a refused argument (the Python layer's type and integer rules use it)");
+  m.def("match_word", &ktc::match_word, py::arg("word"), py::arg("candidates"),
+        "the index of `word` among `candidates` (exact, else the one equal but for case), or None (ktc/suggest.hpp)");
+  m.def("did_you_mean", &ktc::did_you_mean, py::arg("word"), py::arg("candidates"), py::arg("quoted") = true,
+        "'did you mean \"x\"?' for the candidates close to `word`, or '' (ktc/suggest.hpp)");
+  m.def("unknown_word_reason", &ktc::unknown_word_reason, py::arg("word"), py::arg("candidates"),
+        "'must be one of a, b; did you mean \"b\"?' (ktc/suggest.hpp)");
+  m.def("unit_systems", [] {
+    return std::vector<std::string>{ktc::to_string(ktc::UnitSystem::reduced), ktc::to_string(ktc::UnitSystem::si)};
+  }, "the names of units= (ktc/si_units.hpp)");
   m.def("validate_threads", [](int threads) { ktc::validate_threads("threads", threads); return threads; },
         py::arg("threads"), "the library's rule for a thread count (1 … ktc::max_threads), InvalidArgument otherwise");
 }

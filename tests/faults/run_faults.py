@@ -47,8 +47,8 @@ BAD = {
     "nonneg_list": ["", ",", "nan", "-1", "inf", "abc", "1:2:0"],
     "threads": ["", "0", "-1", "1.5", "abc", "100000"],
     "seed": ["", "-1", "abc", "1.5", "99999999999999999999999"],
-    "format": ["", "xml", "TABLE", "csv,json"],
-    "units": ["", "cgs", "SI"],
+    "format": ["", "xml", "TABLES", "csv,json"],  # any case is accepted ("TABLE"), not another word
+    "units": ["", "cgs", "S.I."],  # any case is accepted ("SI")
     "potential": ["", ":", "nosuch", "lucy:", "lucy:h", "lucy:h=", "lucy:h=1,h=2", "lucy:h=nan", "lucy:h=-1",
                   "lucy:h=1e400", "lucy:=1", "lucy:h=1;dim=2", "lucy:dim=2.5", "lucy:dim=4", "lucy:foo=1",
                   "table:file=/nonexistent", "table:file=/dev/zero", "table:file=/dev/null", "table:file="],

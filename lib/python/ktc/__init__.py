@@ -183,10 +183,11 @@ def _threads(v):
 
 
 def _order(v):
-    """A Sonine order: "converged" (or 0), else an integer (the library judges its range)."""
+    """A Sonine order: "converged" (any case, or 0), else an integer (the library judges its range)."""
     if isinstance(v, str):
-        if v != "converged":
-            raise _Refusal('must be an integer order or "converged"')
+        if _ktc.match_word(v, ["converged"]) is None:
+            hint = _ktc.did_you_mean(v, ["converged"])
+            raise _Refusal('must be an integer order or "converged"' + (f"; {hint}" if hint else ""))
         return 0
     return _int(v)
 
@@ -264,6 +265,20 @@ def _shown(v):
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+def _check_keywords(name, sig, kwargs):
+    """A keyword the function does not have is a TypeError naming the function, its keywords and
+    the closest (ktc::did_you_mean): ``ktc.transport(pot, 1, oder=3)`` → did you mean "order"?"""
+    params = sig.parameters
+    if any(p.kind is _inspect.Parameter.VAR_KEYWORD for p in params.values()):
+        return  # the body judges its own keywords (ktc.potential: the spec's keys)
+    words = [k for k, p in params.items() if p.kind is not _inspect.Parameter.POSITIONAL_ONLY]
+    for key in kwargs:
+        if key not in params:
+            hint = _ktc.did_you_mean(key, words)
+            why = f"is not a keyword of ktc.{name}({', '.join(words)})" + (f"; {hint}" if hint else "")
+            raise TypeError(_ktc.invalid_argument_message(f"ktc.{name}", key, _shown(kwargs[key]), why))
+
+
 def _checked(**overrides):
     """Decorator: every argument converted by its kind (_KINDS, or `overrides` for this function)
     before the body runs; a refusal raises ktc.InvalidArgument (ValueError) or TypeError with ktc's
@@ -277,6 +292,7 @@ def _checked(**overrides):
 
         @_functools.wraps(f)
         def call(*args, **kwargs):
+            _check_keywords(f.__name__, sig, kwargs)
             bound = sig.bind(*args, **kwargs)
             bound.apply_defaults()
             for name, convert in kinds.items():
@@ -675,11 +691,19 @@ def export_formats():
     return list(_ktc.export_formats())
 
 
-def _units(v):
-    v = _text(v)
-    if v not in ("reduced", "si"):
-        raise _Refusal('must be "reduced" or "si"')
-    return v
+def _word(words):
+    """One of the library's `words`, in any case where unambiguous (ktc::match_word), as the
+    library spells it; else the words and the closest (ktc::unknown_word_reason)."""
+    def convert(v):
+        v = _text(v)
+        i = _ktc.match_word(v, words)
+        if i is None:
+            raise _Refusal(_ktc.unknown_word_reason(v, words))
+        return words[i]
+    return convert
+
+
+_units = _word(_ktc.unit_systems())
 
 
 def _potential_or_mixture(v):
