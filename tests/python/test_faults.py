@@ -126,7 +126,7 @@ MD_COMMON = {
     "steps": positive_int(), "dt": positive_real() + [bad(5.0, V)], "equilibration": optional(INT_TYPES) + [bad(-1, V), bad(-5, V)],
     "seed": SEED, "m": positive_real(), "k_B": positive_real(), "threads": threads(),
 }
-MD_TRANSPORT = {**MD_COMMON, "skin": nonnegative_real(), "engine": enum(bad("LAMMPS", V)), "lmp": TEXT_TYPES,
+MD_TRANSPORT = {**MD_COMMON, "skin": nonnegative_real(), "engine": enum(bad("lamps", V)), "lmp": TEXT_TYPES,
                 "lmp_timeout": [bad(-1.0, V), bad(math.nan, V), bad(math.inf, V), bad("1", T_)],
                 "blocks": positive_int()}
 
@@ -180,7 +180,7 @@ BAD = {
     "refit": {"T": ARRAY_TYPES + [bad([], V), bad([1.0], V), bad([1.0, math.nan, 3.0], V), bad([-1.0, 1.0, 2.0], V)],
               "eta": ARRAY_TYPES + [bad([1.0, 2.0], V), bad([1.0, math.nan, 3.0], V), bad([0.0, 1.0, 2.0], V)],
               "h": positive_real()},
-    "md_eos": {**MD_COMMON, "integrator": enum(bad("RK4", V), bad("gaussian", V))},
+    "md_eos": {**MD_COMMON, "integrator": enum(bad("rk5", V), bad("gaussian", V))},
     "green_kubo": {**MD_TRANSPORT, "runs": positive_int() + [bad(2**31 - 1, V)],
                    "t_max": positive_real() + [bad(100.0, V)], "t_cut": nonnegative_real() + [bad(10.0, V)], "diffusion": [bad(1, T_), bad("yes", T_), bad(None, T_), bad(1.0, T_)],
                    "target_error": nonnegative_real() + [bad(1.0, V), bad(1.5, V)], "max_steps": positive_int(),

@@ -254,7 +254,7 @@ def test_md_entry_points_run_in_lammps_with_the_apps_digits():
     assert np.isfinite(g.eta) and np.isnan(g.D)
     with pytest.raises(ValueError, match="k_B must be 1"):
         ktc.heat_flow(lucy, 4, 1 / ktc.k_B, N=256, steps=2000, k_B=ktc.k_B, engine="lammps")
-    with pytest.raises(ValueError, match="native or lammps"):
+    with pytest.raises(ValueError, match="must be one of native, lammps"):
         ktc.heat_flow(lucy, 4, 1, N=256, steps=2000, engine="gromacs")
 
 

@@ -65,9 +65,9 @@ std::vector<FitReport> vss_errors(const TransportData& d, const VssParameters& v
 
 void require_within(const std::string& format, const FitReport& f, double tolerance) {
   if (!(f.fit.max_rel_error <= tolerance))
-    throw FitRefused(format, f.quantity, format_value(f.fit.max_rel_error) + " at T = " + format_value(f.fit.T_at_max_error),
-                     "is the VSS model's largest relative error over the range, above the tolerance " + format_value(tolerance) +
-                         " (narrow the range or raise the tolerance); nothing is written");
+    throw FitRefused(format, f.quantity, "relative error " + format_value(f.fit.max_rel_error) + " at T = " + format_value(f.fit.T_at_max_error),
+                     "the VSS model's largest over the range, above the tolerance " + format_value(tolerance) + "; " +
+                         fit_advice(FitForm::power_law, "") + "; nothing is written");
 }
 
 }  // namespace
