@@ -1,9 +1,11 @@
 // "Did you mean": the one close-match rule (ktc/suggest.hpp) and the refusals that use it — enum
 // words, potential names and keys, mixture specs (issue 31, item 4).
 #include <ktc/error.hpp>
+#include <ktc/export.hpp>
 #include <ktc/md/state.hpp>
 #include <ktc/mixture.hpp>
 #include <ktc/mixture_spec.hpp>
+#include <ktc/si_units.hpp>
 #include <ktc/suggest.hpp>
 
 #include <catch2/catch.hpp>
@@ -81,6 +83,16 @@ TEST_CASE("enum words: any case, the accepted words and the closest", "[suggest]
     CHECK(has(e.what(), "did you mean \"lorentz-berthelot\"?"));
   }
   CHECK(mixing_rule("Mean-Range") == MixingRule::mean_range);
+  CHECK(unit_system_from_string("SI") == UnitSystem::si);
+  CHECK(unit_system_from_string("Reduced") == UnitSystem::reduced);
+  CHECK_THROWS_WITH(unit_system_from_string("cgs"), Catch::Contains("must be one of reduced, si"));
+}
+
+TEST_CASE("a format without a mixture form says what to do instead", "[suggest][export]") {
+  CHECK_NOTHROW(require_mixture_form(find_export_format("cantera")));
+  CHECK_THROWS_WITH(require_mixture_form(find_export_format("openfoam-polynomial")),
+                    Catch::Contains("export each species on its own") && Catch::Contains("or use cantera"));
+  CHECK_THROWS_WITH(find_export_format("openfoam-polynomal"), Catch::Contains("did you mean \"openfoam-polynomial\""));
 }
 
 TEST_CASE("potential names list the aliases and suggest the closest; keys too", "[suggest][spec]") {
