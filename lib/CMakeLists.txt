@@ -8,6 +8,7 @@ add_library(ktc
   src/scattering.cpp
   src/cross_section.cpp
   src/cross_section_table.cpp
+  src/cross_section_cache.cpp
   src/collision.cpp
   src/chapman_enskog.cpp
   src/sonine.cpp

@@ -7,6 +7,7 @@
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/chi_table.hpp>
 #include <ktc/collision.hpp>
+#include <ktc/cross_section_cache.hpp>
 #include <ktc/cross_section.hpp>
 #include <ktc/md/enskog.hpp>
 #include <ktc/error.hpp>
@@ -565,6 +566,14 @@ PYBIND11_MODULE(_ktc, m) {
   bind_defaults(m);
   bind_mixture(m);
   bind_export(m);
+  m.def("cache_info", [] {
+    using namespace pybind11::literals;
+    const ktc::CrossSectionCacheStats c = ktc::cross_section_cache_stats();
+    return py::dict("hits"_a = c.hits, "misses"_a = c.misses, "tables"_a = c.tables, "bytes"_a = c.bytes,
+                    "capacity"_a = c.capacity);
+  });
+  m.def("clear_cache", &ktc::clear_cross_section_cache);
+  m.def("set_cache_capacity", &ktc::set_cross_section_cache_capacity, py::arg("bytes"));
   m.attr("__version__") = ktc::version_string;
   m.attr("boltzmann_si") = ktc::boltzmann_si;  // ktc.k_B, ktc.u: the library's constants (ktc/si_units.hpp)
   m.attr("atomic_mass_unit_si") = ktc::atomic_mass_unit_si;

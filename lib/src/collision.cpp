@@ -1,4 +1,5 @@
 #include <ktc/collision.hpp>
+#include <ktc/cross_section_cache.hpp>
 #include <ktc/constants.hpp>
 #include <ktc/cross_section_table.hpp>
 #include <ktc/parallel.hpp>
@@ -252,23 +253,40 @@ CollisionIntegralResult collision_integrals(const Potential& p, double T, int lm
   return collision_integrals(direct, T, lmax, smax, o, controlled);
 }
 
-CrossSectionTable tabulate_cross_sections(const Potential& p, const std::vector<double>& T, int lmax, int smax,
-                                          const CollisionOptions& opt, const std::vector<OmegaIndex>& controlled,
-                                          int threads, WorkBudget* budget) {
+namespace {
+
+/// What tabulate_cross_sections builds: the energy range every T needs and the table's options.
+struct TableRequest {
+  double e_lo = 0, e_hi = 0;
+  CrossSectionTableOptions options;
+};
+
+TableRequest table_request(const Potential& p, const std::vector<double>& T, int lmax, int smax, const CollisionOptions& opt,
+                           const std::vector<OmegaIndex>& controlled, int threads, WorkBudget* budget) {
   static const char* fn = "tabulate_cross_sections";
   if (T.empty()) throw InvalidArgument(fn, "T", "{}", "needs at least one temperature");
   for (double t : T) validate(fn, t, lmax, smax, opt);
   const auto [t_lo, t_hi] = std::minmax_element(T.begin(), T.end());
-  CrossSectionTableOptions to;
+  TableRequest r;
+  CrossSectionTableOptions& to = r.options;
   to.rel_tol = 0.1 * opt.rel_tol;
   to.threads = threads;
   for (const OmegaIndex& c : controlled)
     if (std::find(to.controlled.begin(), to.controlled.end(), c.l) == to.controlled.end()) to.controlled.push_back(c.l);
   if (opt.cross_section.rel_tol > 0) to.cross_section = opt.cross_section;
   to.cross_section.budget = budget;
-  const double e_lo = collision_energy_min(*t_lo, opt.rel_tol, opt.boltzmann, p.dim());
-  const double e_hi = collision_energy_max(*t_hi, smax, p.dim(), opt.rel_tol, opt.boltzmann);
-  return CrossSectionTable(p, e_lo, e_hi, lmax, to);
+  r.e_lo = collision_energy_min(*t_lo, opt.rel_tol, opt.boltzmann, p.dim());
+  r.e_hi = collision_energy_max(*t_hi, smax, p.dim(), opt.rel_tol, opt.boltzmann);
+  return r;
+}
+
+}  // namespace
+
+CrossSectionTable tabulate_cross_sections(const Potential& p, const std::vector<double>& T, int lmax, int smax,
+                                          const CollisionOptions& opt, const std::vector<OmegaIndex>& controlled,
+                                          int threads, WorkBudget* budget) {
+  const TableRequest r = table_request(p, T, lmax, smax, opt, controlled, threads, budget);
+  return CrossSectionTable(p, r.e_lo, r.e_hi, lmax, r.options);
 }
 
 std::vector<CollisionIntegralResult> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax, int smax,
@@ -277,15 +295,17 @@ std::vector<CollisionIntegralResult> collision_integrals(const Potential& p, con
   // One temperature needs no table: the direct path (the same digits as the single-T overload).
   if (T.size() == 1) return {collision_integrals(p, T[0], lmax, smax, opt, controlled)};
   WorkBudget own(opt.max_evaluations);
-  const CrossSectionTable table =
-      tabulate_cross_sections(p, T, lmax, smax, opt, controlled, threads, opt.budget ? opt.budget : &own);
+  const TableRequest req = table_request(p, T, lmax, smax, opt, controlled, threads, opt.budget ? opt.budget : &own);
+  bool built = false;  // a table from the cache (ktc/cross_section_cache.hpp) cost this call nothing
+  const std::shared_ptr<const CrossSectionTable> table =
+      cached_cross_section_table(p, req.e_lo, req.e_hi, lmax, req.options, &built);
   std::vector<CollisionIntegralResult> out(T.size());
   parallel_for(T.size(), threads, [&](std::size_t i) {
-    CollisionIntegralResult r = collision_integrals(table, T[i], lmax, smax, opt, controlled);
-    r.cross_sections = table.cross_sections();
-    r.chi_evaluations = table.chi_evaluations();
-    r.evaluations = table.evaluations();
-    r.status = worst(r.status, table.status());
+    CollisionIntegralResult r = collision_integrals(*table, T[i], lmax, smax, opt, controlled);
+    r.cross_sections = built ? table->cross_sections() : 0;
+    r.chi_evaluations = built ? table->chi_evaluations() : 0;
+    r.evaluations = built ? table->evaluations() : 0;
+    r.status = worst(r.status, table->status());
     out[i] = std::move(r);
   });
   return out;

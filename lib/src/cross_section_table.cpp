@@ -322,4 +322,11 @@ double CrossSectionTable::error(int l, double E) const {
   return e[l];
 }
 
+std::size_t CrossSectionTable::bytes() const {
+  std::size_t n = sizeof *this + breaks_.capacity() * sizeof(double);
+  for (const Panel& p : panels_)
+    n += sizeof p + (p.coef.capacity() + p.err.capacity() + p.node_error.capacity()) * sizeof(double);
+  return n;
+}
+
 }  // namespace ktc

@@ -6,6 +6,8 @@
 #include "golden.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace ktc {
 namespace {
@@ -267,6 +269,32 @@ std::string Potential::spec() const {
     s += ps[i].first + "=" + format_value(ps[i].second);
   }
   return s;
+}
+
+std::string Potential::identity() const {
+  return std::visit(
+      [this](const auto& p) -> std::string {
+        if constexpr (detail::has_identity<std::decay_t<decltype(p)>>::value) return p.identity();
+        else return spec();
+      },
+      v_);
+}
+
+std::string TruncatedPotential::identity() const {
+  const std::string b = base_->identity();
+  return b.empty() ? b : b + "|rc=" + format_value(rc_) + ",shift=" + to_string(shift_);
+}
+
+std::string ChebyshevPotential::identity() const {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the bytes of every number that defines φ
+  auto mix = [&h](double x) {
+    unsigned char b[sizeof x];
+    std::memcpy(b, &x, sizeof x);
+    for (unsigned char c : b) h = (h ^ c) * 1099511628211ULL;
+  };
+  for (double c : s_->phi.coefficients()) mix(c);
+  mix(range_), mix(dim_), mix(monotone_ ? 1.0 : 0.0);
+  return "table#" + std::to_string(s_->phi.coefficients().size()) + "#" + std::to_string(h);
 }
 
 }  // namespace ktc

@@ -84,6 +84,7 @@ class CrossSectionTable final : public CrossSectionSource {
   int dim() const override { return dim_; }
   const std::vector<double>& breaks() const override { return breaks_; }
   std::size_t panels() const { return panels_.size(); }
+  std::size_t bytes() const;  ///< the memory it holds (what ktc/cross_section_cache.hpp bounds)
   long cross_sections() const { return cross_sections_; }  ///< Q evaluations used to build it
   long chi_evaluations() const { return chi_evaluations_; }
   long evaluations() const { return evaluations_; }

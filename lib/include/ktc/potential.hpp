@@ -522,6 +522,8 @@ class UserPotential {
   std::string name() const { return spec_.name; }
   std::vector<Parameter> parameters() const;
   const std::string& spec_text() const { return spec_.spec; }
+  /// Empty: a caller's callables cannot be told apart, so nothing computed from them is cached.
+  std::string identity() const { return {}; }
   static std::vector<PotentialInfo> registry();  ///< none: a caller's callables have no spec
 
  private:
@@ -559,6 +561,9 @@ class ChebyshevPotential {
   std::string name() const { return "table"; }
   std::vector<Parameter> parameters() const { return s_->parameters; }
   const std::string& spec_text() const { return s_->spec; }
+  /// The series itself (a hash of its coefficients, range, dimension and monotonicity), not the
+  /// file it was read from, which may change between two calls.
+  std::string identity() const;
   const ChebyshevSeries& series() const { return s_->phi; }
   /// The `table` entry (defined with the table reader, tabulated_potential.cpp).
   static std::vector<PotentialInfo> registry();
@@ -635,6 +640,7 @@ class TruncatedPotential {
   Knots knots() const { return knots_; }
   std::string name() const;
   std::vector<Parameter> parameters() const;  ///< the base's, then rc (the shift is a word: spec())
+  std::string identity() const;  ///< the base's identity, rc and the shift ("" when the base has none)
   const Potential& base() const { return *base_; }
   double cut() const { return rc_; }
   Shift shift() const { return shift_; }
@@ -708,6 +714,10 @@ class Potential {
   /// "name:key=value,..." — parseable by `parse_potential` (a truncated potential: its base's
   /// spec with ",rc=...,shift=..." appended).
   std::string spec() const;
+  /// What results computed from this potential may be cached under (ktc/cross_section_cache.hpp):
+  /// equal identities mean the same φ. The spec for the closed forms, a hash of the series for a
+  /// table, "" (never cached) for a caller's own callables.
+  std::string identity() const;
 
   const Variant& variant() const { return v_; }
 

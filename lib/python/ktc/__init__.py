@@ -736,3 +736,26 @@ def export(format, pot, T, units="reduced", m=_X["m"], order=_X["order"], rtol=_
                                    output or "", units == "si", threads)
     return _ktc.export(format, pot, list(t), order, tol, rtol, m, max_evaluations, fit_tol, coefficients, T_ref, name,
                        output or "", units == "si", threads)
+
+
+# ---- the cache of cross-section tables (ktc/cross_section_cache.hpp) ----------------------------
+
+def cache_info():
+    """What the process-wide cache of cross-section tables holds and has done: a dict with
+    ``hits``, ``misses``, ``tables``, ``bytes`` and ``capacity`` (bytes). Repeated calls for the same
+    potential, tolerances and temperature range reuse its table and give the same digits."""
+    return _ktc.cache_info()
+
+
+def clear_cache():
+    """Forgets every cached cross-section table (and resets the counts)."""
+    _ktc.clear_cache()
+
+
+@_checked(bytes=_integer(0, 2 ** 62))
+def set_cache_capacity(bytes):
+    """Bounds the cache's memory (0: nothing is kept); the least recently used tables go first."""
+    _ktc.set_cache_capacity(bytes)
+
+
+__all__ += ["cache_info", "clear_cache", "set_cache_capacity"]

@@ -23,4 +23,11 @@ template <class P>
 struct has_phi_increment<P, std::void_t<decltype(std::declval<const P&>().phi_increment(0.0, 0.0, nullptr))>>
     : std::true_type {};
 
+/// Whether P states its own identity (`identity()`: what its results may be cached under); the
+/// others are identified by their spec (name and exact parameters).
+template <class P, class = void>
+struct has_identity : std::false_type {};
+template <class P>
+struct has_identity<P, std::void_t<decltype(std::declval<const P&>().identity())>> : std::true_type {};
+
 }  // namespace ktc::detail
