@@ -29,3 +29,7 @@ ktc_set_warnings(ktc-bench-md-transport)
 add_executable(ktc-bench-mixture bench_mixture.cpp)
 target_link_libraries(ktc-bench-mixture PRIVATE ktc::ktc benchmark::benchmark)
 ktc_set_warnings(ktc-bench-mixture)
+
+add_executable(ktc-bench-cache bench_cache.cpp)
+target_link_libraries(ktc-bench-cache PRIVATE ktc::ktc benchmark::benchmark)
+ktc_set_warnings(ktc-bench-cache)

@@ -7,12 +7,18 @@
 #include <ktc/potential_spec.hpp>
 #include <ktc/sonine_transport.hpp>
 
+#include <ktc/cross_section_cache.hpp>
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
 namespace {
+
+// Every iteration measures the cold cost: the cache of tables (ktc/cross_section_cache.hpp) would
+// otherwise serve every iteration after the first. bench_cache.cpp measures the cache itself.
+const bool cold_tables = (ktc::set_cross_section_cache_capacity(0), true);
+
 
 /// S Lucy species in 2D, ranges 1 … 1.6 and masses 1 … 3.8, unlike potentials by mean-range.
 ktc::Mixture lucy_mixture(int S) {

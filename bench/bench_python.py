@@ -24,6 +24,7 @@ import numpy as np  # noqa: E402
 
 import ktc  # noqa: E402
 
+ktc.set_cache_capacity(0)  # cold tables in every repetition (the cache is measured by bench_cache.cpp)
 lucy = ktc.potential("lucy")
 T = 0.01 * 1000.0 ** (np.arange(1000) / 999.0)
 

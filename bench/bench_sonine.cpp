@@ -7,12 +7,18 @@
 // Run: build/bench/ktc-bench-sonine --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <ktc/sonine_transport.hpp>
 
+#include <ktc/cross_section_cache.hpp>
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
 namespace {
+
+// Every iteration measures the cold cost: the cache of tables (ktc/cross_section_cache.hpp) would
+// otherwise serve every iteration after the first. bench_cache.cpp measures the cache itself.
+const bool cold_tables = (ktc::set_cross_section_cache_capacity(0), true);
+
 
 void report(benchmark::State& state, long q, long chi, long evals, long calls) {
   state.counters["Q_evals"] = static_cast<double>(q) / static_cast<double>(calls);

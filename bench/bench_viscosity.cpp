@@ -6,12 +6,18 @@
 #include <ktc/potential_spec.hpp>
 #include <ktc/tabulated_potential.hpp>
 
+#include <ktc/cross_section_cache.hpp>
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
 namespace {
+
+// Every iteration measures the cold cost: the cache of tables (ktc/cross_section_cache.hpp) would
+// otherwise serve every iteration after the first. bench_cache.cpp measures the cache itself.
+const bool cold_tables = (ktc::set_cross_section_cache_capacity(0), true);
+
 
 const std::vector<double> kTable4{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
 

@@ -17,6 +17,7 @@ add_executable(ktc_tests
   test_transport_fit.cpp
   test_export.cpp
   test_cross_section_table.cpp
+  test_cross_section_cache.cpp
   test_virial.cpp
   test_scaling.cpp
   test_sonine.cpp
