@@ -1,0 +1,31 @@
+"""The cache of cross-section tables from Python (ktc/cross_section_cache.hpp, issue 31): a repeated
+call is served by it with the same digits and no table work; a different tolerance is a miss."""
+import numpy as np
+
+import ktc
+
+
+def test_repeated_call_reuses_the_table():
+    ktc.clear_cache()
+    lucy = ktc.potential("lucy", dim=3)
+    T = np.linspace(1, 5, 7)
+    first = ktc.transport(lucy, T, order=2, rtol=1e-6)
+    info = ktc.cache_info()
+    assert (info["misses"], info["hits"], info["tables"]) == (1, 0, 1)
+    again = ktc.transport(ktc.potential("lucy:dim=3,h=1"), T, order=2, rtol=1e-6)
+    assert ktc.cache_info()["hits"] == 1
+    assert np.array_equal(first.eta, again.eta) and np.array_equal(first.kappa_error, again.kappa_error)
+    assert (first.evaluations > 0).all() and (again.evaluations == 0).all()
+    ktc.transport(lucy, T, order=2, rtol=1e-7)
+    assert ktc.cache_info()["misses"] == 2
+
+
+def test_capacity_zero_keeps_nothing():
+    ktc.clear_cache()
+    ktc.set_cache_capacity(0)
+    try:
+        ktc.transport(ktc.potential("lucy"), [1, 2], rtol=1e-8)
+        assert ktc.cache_info()["tables"] == 0
+    finally:
+        ktc.set_cache_capacity(256 << 20)
+    assert ktc.cache_info()["capacity"] == 256 << 20
