@@ -50,7 +50,7 @@ def main():
         for g in rows:
             for fmt in a.formats.split(","):
                 p, dt = run(a.app, g, fmt, out)
-                errors = [line.split()[3] for line in p.stdout.splitlines()[1:] if len(line.split()) > 3 and not line.startswith("#")]
+                errors = [w[3] for w in map(str.split, p.stdout.splitlines()) if len(w) > 3 and w[0] != "quantity" and not w[0].startswith("#")]
                 print(f"{g['name']:3s} {fmt:20s} exit {p.returncode}  {dt:6.1f} s  fit errors {' '.join(errors)}", flush=True)
                 if p.returncode != 0:
                     failed += 1
