@@ -9,6 +9,7 @@ add_library(ktc
   src/cross_section.cpp
   src/cross_section_table.cpp
   src/cross_section_cache.cpp
+  src/unit_scales.cpp
   src/collision.cpp
   src/chapman_enskog.cpp
   src/sonine.cpp

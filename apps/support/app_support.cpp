@@ -6,6 +6,7 @@
 #include <thread>
 
 #include <ktc/potential_spec.hpp>
+#include <ktc/unit_scales.hpp>
 
 #include <ktc/error.hpp>
 #include <ktc/interrupt.hpp>
@@ -364,7 +365,9 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
   if (!(o.rtol > 0 && o.rtol < 1)) throw BadInput("--rtol must be in (0, 1)");
   ktc::validate_threads("--threads", o.threads);
   if (!(o.mass > 0) || !std::isfinite(o.mass)) throw BadInput("--m must be finite and > 0");
-  return resolve_potential(cli, o.spec, o.dim, o.h);
+  const Potential pot = resolve_potential(cli, o.spec, o.dim, o.h);
+  ktc::check_unit_scales(pot, ktc::unit_system_from_string(o.units), o.mass);  // SI-sized numbers in reduced units, Å/K in SI
+  return pot;
 }
 
 Potential resolve_potential(const CLI::App& cli, const std::string& spec_text, int dim, double h) {

@@ -30,7 +30,7 @@ def run(app, gas, fmt, out):
     eps = float(gas["eps_over_k_kelvin"]) * K_B
     m = float(gas["mass_u"]) * U
     args = [app, fmt, "--potential", f"lj:sigma={sigma!r},eps={eps!r}", "--m", repr(m), "--units", "si",
-            "--T", "200:2000:10", "--name", gas["name"], "--output", os.path.join(out, gas["name"] + "." + fmt), "--quiet"]
+            "--T", "log:200:2000:20", "--name", gas["name"], "--output", os.path.join(out, gas["name"] + "." + fmt), "--quiet"]
     t0 = time.time()
     p = subprocess.run(args, capture_output=True, text=True, timeout=900)
     return p, time.time() - t0

@@ -30,10 +30,14 @@ std::string readable(double x, int digits = 6) {
 }
 }  // namespace
 
-std::string fit_advice(FitForm form, const std::string& instead) {
+std::string fit_advice(FitForm form, const std::string& instead, int used, int most) {
   const int fixed = fixed_coefficient_count(form);
-  if (fixed == 0)
-    return "narrow the range of T, give more coefficients (at most " + std::to_string(max_fit_coefficients) + ") or a larger tolerance";
+  if (fixed == 0 && used < most)
+    return "narrow the range of T, give more coefficients (now " + std::to_string(used) + ", its consumer reads up to " +
+           std::to_string(most) + "), more temperatures or a larger tolerance";
+  if (fixed == 0)  // already the most its consumer reads: more coefficients is no advice
+    return "narrow the range of T, give more temperatures (the fit is made at them and checked between them; " +
+           std::to_string(used) + " coefficients are the most its consumer reads) or a larger tolerance";
   return std::string(to_string(form)) + " is a " + std::to_string(fixed) +
          "-parameter law, so more coefficients cannot help: narrow the range of T" + (instead.empty() ? "" : ", use " + instead) +
          " or give a larger tolerance";
@@ -52,7 +56,8 @@ FitReport fit_or_refuse(const std::string& format, const std::string& quantity, 
     throw FitRefused(format, quantity, "relative error " + readable(r.fit.max_rel_error, 2) + " at T = " + readable(r.fit.T_at_max_error),
                      "the largest of the " + std::string(to_string(form)) + " fit against ktc's values at the temperatures and their midpoints over " +
                          readable(r.fit.T_min) + " … " + readable(r.fit.T_max) + ", above the tolerance " + readable(tolerance) + "; " +
-                         fit_advice(form, instead) + "; nothing is written");
+                         fit_advice(form, instead, coefficients, find_export_format(format).max_coefficients) +
+                         "; nothing is written");
   return r;
 }
 

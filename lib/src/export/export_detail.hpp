@@ -24,7 +24,7 @@ FitReport fit_or_refuse(const std::string& format, const std::string& quantity, 
 /// What to do about a fit above the tolerance: for a form with free coefficients a narrower range,
 /// more coefficients or a larger tolerance; for a fixed form (fixed_coefficient_count) a narrower
 /// range or the format `instead` — more coefficients cannot help it.
-std::string fit_advice(FitForm form, const std::string& instead);
+std::string fit_advice(FitForm form, const std::string& instead, int used = 0, int most = 0);
 
 /// The comment block every file opens with: the generator, potential, units, order, range and
 /// every fit's largest error, each line starting with `comment` ("//", "#").

@@ -67,7 +67,7 @@ void require_within(const std::string& format, const FitReport& f, double tolera
   if (!(f.fit.max_rel_error <= tolerance))
     throw FitRefused(format, f.quantity, "relative error " + format_value(f.fit.max_rel_error) + " at T = " + format_value(f.fit.T_at_max_error),
                      "the VSS model's largest over the range, above the tolerance " + format_value(tolerance) + "; " +
-                         fit_advice(FitForm::power_law, "") + "; nothing is written");
+                         fit_advice(FitForm::power_law, "", 2, 2) + "; nothing is written");
 }
 
 }  // namespace

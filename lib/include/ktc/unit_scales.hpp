@@ -1,0 +1,27 @@
+#pragma once
+/// \file unit_scales.hpp
+/// Numbers that cannot be meant in the units they are given in (issue 31): `lj:sigma=3.405e-10,
+/// eps=1.654e-21` in reduced units gave η = 1.5e23 with status ok, and σ in Å with ε in K read as
+/// SI ran 23 s into budget_exhausted. The apps and Python check a request's scales before computing.
+#include <ktc/potential.hpp>
+#include <ktc/si_units.hpp>
+
+namespace ktc {
+
+/// The range of a length, energy or mass in reduced units (m = k_B = 1, lengths of order the
+/// potential's range) outside which it is taken for an SI number.
+inline constexpr double reduced_scale_min = 1e-6, reduced_scale_max = 1e6;
+/// In SI, the molecular potentials' (σ and ε, no kernel range h: Lennard-Jones, Mie, inverse power)
+/// σ, ε and the mass from which they are taken for Å, kelvin and atomic mass units.
+inline constexpr double si_molecular_length_max = 1e-6;   ///< m
+inline constexpr double si_molecular_energy_max = 1e-15;  ///< J (7·10⁷ K)
+inline constexpr double si_molecular_mass_max = 1e-15;    ///< kg
+
+/// Throws InvalidArgument (function "units", every refusal of the call in one message, each with
+/// its hint) when `p`'s length (its reference diameter) or energy (its ε, else a finite φ(0)) or
+/// `mass` is outside [reduced_scale_min, reduced_scale_max] in reduced units — "give --units si" —
+/// or, in SI, when a molecular potential's σ, ε or the mass is Å-, K- or u-sized — "σ in m, ε in J,
+/// m in kg". Kernels in SI are not judged: an SPH smoothing length may be metres.
+void check_unit_scales(const Potential& p, UnitSystem units, double mass);
+
+}  // namespace ktc
