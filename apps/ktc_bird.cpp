@@ -184,6 +184,7 @@ int equilibrium_mode(const ktc::ChiTable& table, const std::vector<std::pair<dou
 int shear_mode(const ktc::ChiTable& table, const std::vector<std::pair<double, double>>& rows,
                const ktc::BirdOptions& options, const BirdCli& o, const ktc::app::CommonOptions& co, ktc::app::Table& t,
                ktc::app::Format fmt) {
+  t.keys = {"T", "rate"};
   t.columns = {"T", "rate", "eta", "eta_error", "collisions", "pxy_over_p", "normal_stress",
                "relaxation_collisions", "block_relaxation_times", "exact_chi", "status"};
   const bool ok =

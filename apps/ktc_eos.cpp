@@ -186,6 +186,7 @@ ktc::app::Table eos_table(const ktc::Potential& pot, const EosCli& o, const ktc:
   t.meta = {{"potential", pot.spec()},          {"units", ktc::app::units_description(co, pot.dim())},
             {"integrator", o.integrator},       {"dt", ktc::format_value(o.dt)},
             {"steps", std::to_string(o.steps)}, {"seed", std::to_string(o.seed)}};
+  t.keys = {"rho", "T"};
   t.columns = {"rho",    "N", "ensemble", "E_pot",       "E_pot_error",  "E_kin", "PV_pot", "PV_pot_error",
                "PV_kin", "T", "E_total",  "E_kin_error", "energy_drift", "steps", "status"};
   if (with_paper) t.columns.insert(t.columns.end(), {"paper_E_pot", "paper_E_kin", "paper_PV_pot"});

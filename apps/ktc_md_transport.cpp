@@ -8,6 +8,7 @@
 // Every row is one state point (every --rho at every --T); columns begin rho,T,N,eta,eta_error.
 // green-kubo, shear and heat also run in LAMMPS (--engine lammps; ktc/md/lammps.hpp), same columns.
 #include "app_support.hpp"
+#include "threads.hpp"
 
 #include <ktc/md/enskog.hpp>
 #include <ktc/md/green_kubo.hpp>
@@ -212,6 +213,7 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
   const bool lammps = use_lammps(o, lo);
   ktc::app::Table t;
   t.meta = meta(pot, o, "green-kubo");
+  t.keys = {"rho", "T", "N"};
   t.columns = {"rho", "T", "N", "eta", "eta_error", "kappa", "kappa_error", "D", "D_error", "D_msd", "D_msd_error", "t_cut_eta",
                "t_cut_kappa", "T_measured", "PV_pot", "PV_pot_error", "energy_drift", "steps", "status", "D_inf", "D_inf_error",
                "eta_tail_slope", "eta_tail_slope_error", "kappa_tail_slope", "kappa_tail_slope_error", "stop"};
@@ -281,6 +283,7 @@ int shear_main(const StateOptions& o, const ShearCli& c, const CLI::App& sub) {
   ktc::app::Table t;
   t.meta = meta(pot, o, "shear");
   t.meta.push_back({"thermostat", c.thermostat});
+  t.keys = {"rho", "T", "N", "rate", "kind"};
   t.columns = {"rho", "T", "N", "eta", "eta_error", "rate", "kind", "chi2_dof", "N1", "N1_error", "N2", "N2_error", "T_measured",
                "PV_pot", "momentum", "steps", "status", "stop"};
   ktc::app::Outcome outcome;
@@ -330,6 +333,7 @@ int heat_main(const StateOptions& o, const HeatCli& c, const CLI::App& sub) {
   ktc::app::Table t;
   t.meta = meta(pot, o, "heat (Muller-Plathe)");
   t.meta.push_back({"elongation", ktc::format_value(o.elongation)});
+  t.keys = {"rho", "T", "N"};
   t.columns = {"rho", "T", "N", "eta", "eta_error", "kappa", "kappa_error", "flux", "flux_error", "gradient", "gradient_error",
                "T_hot", "T_cold", "T_measured", "swaps", "energy_drift", "steps", "status", "stop"};
   std::vector<std::vector<Cell>> rows(points.size());
@@ -387,6 +391,7 @@ int enskog_main(const StateOptions& o, const EnskogCli& c, const CLI::App& sub) 
   const std::vector<StatePoint> points = state_points(o);
   ktc::app::Table t;
   t.meta = meta(pot, o, "enskog");
+  t.keys = {"rho", "T", "N"};
   t.columns = {"rho", "T", "N", "eta", "eta_error", "kappa", "kappa_error", "D", "D_error", "eta0", "kappa0", "D0", "sigma",
                "packing", "chi", "thermal_pressure_ratio", "thermal_pressure_error", "status"};
   std::vector<std::vector<Cell>> rows(points.size());
@@ -440,7 +445,7 @@ void add_binary_options(CLI::App& sub, StateOptions& o, BinaryCli& b) {
   ktc::app::option(sub, "--x", b.x, "mole fractions x1,x2 (default 0.5,0.5; the counts are round(x N), each >= 1)");
   ktc::app::option(sub, "--dim", b.dim, "dimension of species specs without dim= (default 2)");
   add_run_options(sub, o);
-  ktc::app::option(sub, "--threads", o.co.threads, "worker threads (default: all cores)");
+  ktc::app::add_threads_option(sub, o.co.threads);
   ktc::app::option(sub, "--format", o.format, "table | csv | json");
   sub.add_flag("--quiet", o.co.quiet, "no progress line");
   ktc::app::option(sub, "--runs", b.gk.runs, "independent runs (default " + std::to_string(b.gk.runs) + ")");
@@ -467,6 +472,7 @@ int binary_main(const StateOptions& o, const BinaryCli& b) {
             {"pair " + A + "-" + B, mix.pair(0, 1).spec()}, {"method", "green-kubo binary"}, {"dt", ktc::format_value(o.dt)},
             {"steps", std::to_string(o.steps)}, {"seed", std::to_string(o.seed)}, {"units", ktc::app::units_description(o.co, mix.dim())}};
   t.columns = {"rho", "T", "N"};
+  t.keys = t.columns;
   for (const ktc::NamedValue& n : ktc::binary_columns(ktc::BinaryGreenKuboResult{}, A, B)) t.columns.push_back(n.name);
   t.columns.emplace_back("status");
   ktc::app::Outcome outcome;

@@ -2,8 +2,10 @@
 // with error estimates: viscosity, heat conductivity (κ without diffusion fluxes, κ' without
 // diffusion forces), Maxwell–Stefan and Fick diffusion coefficients (times n), thermal diffusion
 // coefficients D_T and ratios k_T (α_T for two species); one row per temperature and composition
-// (docs/mixtures.md). --sequence prints every order.
+// (docs/mixtures.md). --sequence prints every order; --p adds 𝒟_AB at that pressure.
 #include "app_support.hpp"
+#include "columns.hpp"
+#include "threads.hpp"
 
 #include <ktc/mixture_spec.hpp>
 #include <ktc/mixture_transport.hpp>
@@ -12,6 +14,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace {
 
@@ -20,6 +23,7 @@ struct MixtureAppOptions {
   std::string rule = "none", t_list = "0.1,0.3,1,3,10", format = "table", order_text = "1";
   int dim = ktc::default_mixture_dim, threads = 1;
   double rtol = 1e-10;
+  std::optional<double> pressure;  ///< --p: D_A_B beside nD_A_B
   bool sequence = false;
   ktc::SonineOrderOptions sonine;
 };
@@ -40,7 +44,10 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
   ktc::app::option(cli, "--max-order", o.sonine.max_order, "highest order for converged and --sequence (default " + std::to_string(ktc::max_mixture_order) + ")");
   ktc::app::option(cli, "--order-tol", o.sonine.tol, "relative agreement of successive orders for converged (default " + ktc::app::help_value(o.sonine.tol) + ")");
   ktc::app::option(cli, "--rtol", o.rtol, "relative error target on every collision integral (default 1e-10)");
-  ktc::app::option(cli, "--threads", o.threads, "worker threads (default 1)");
+  ktc::app::option(cli, "--p", o.pressure,
+                   "pressure: adds D_A_B = nD_A_B/n beside each nD_A_B, n = p/(k_B T) (SI: p in Pa, N/m in 2D; D in m^2/s)")
+      ->type_name("PRESSURE");
+  ktc::app::add_threads_option(cli, o.threads);
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
@@ -48,9 +55,11 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
   cli.add_flag("--quiet", co.quiet, "no progress line");
   cli.footer(ktc::potential_help() +
              "\nColumns: T, x_NAME per species, eta, kappa (no diffusion fluxes), kappa_prime (no diffusion forces), "
-             "nD_A_B (n x Maxwell-Stefan D_AB), fick_A_B (n x Fick D_AB, Hirschfelder-Curtiss-Bird, mass-average frame), DT_A "
-             "(thermal diffusion coefficient), kT_A (thermal diffusion ratio; > 0: A gathers on the cold side), alphaT "
-             "(two species: kT_first/(x1 x2)), each with _error; status, orders used, work.\n"
+             "nD_A_B (n x Maxwell-Stefan D_AB; with --p also D_A_B, D_AB at that pressure), fick_A_B (n x Fick D_AB, "
+             "Hirschfelder-Curtiss-Bird, mass-average frame), DT_A (thermal diffusion coefficient), kT_A (thermal diffusion "
+             "ratio), alphaT_A_B (two species: the thermal diffusion factor of A, the first, relative to B), each with "
+             "_error; status, orders used, work. --columns a,b,c prints only those (T, x_ and status always).\n"
+             "Sign convention: " + std::string(ktc::thermal_diffusion_convention) + ".\n"
              "Order N: eta and diffusion use Sonine polynomials p = 0..N-1, kappa p = 1..N, kappa_prime, DT, kT p = 0..N.\n"
              "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance or did not converge in order (see status).");
 }
@@ -100,6 +109,31 @@ std::vector<ktc::app::Cell> row(const std::vector<ktc::NamedValue>& named, const
   return r;
 }
 
+/// What the library names beside the values: D_A_B at --p.
+ktc::MixtureColumnOptions column_options(const MixtureAppOptions& o, double boltzmann) {
+  ktc::MixtureColumnOptions c;
+  c.pressure = o.pressure.value_or(0), c.boltzmann = boltzmann;
+  return c;
+}
+
+/// The columns before anything is computed (for --columns): the library's names of a row of zeros.
+std::vector<std::string> column_names(const ktc::Mixture& mix, const ktc::MixtureColumnOptions& c, bool sequence) {
+  const auto S = static_cast<std::size_t>(mix.size());
+  ktc::MixtureValues zero;
+  zero.T = 1, zero.x.assign(S, 1.0 / static_cast<double>(S));
+  zero.binary_diffusion.resize(S * S), zero.fick_diffusion.resize(S * S);
+  zero.thermal_diffusion.resize(S), zero.thermal_diffusion_ratio.resize(S);
+  return columns(ktc::mixture_columns(mix, zero, c), mix.size(), sequence);
+}
+
+/// The columns that say which row it is: T, the mole fractions and, in --sequence, the order.
+std::vector<std::string> key_columns(const ktc::Mixture& mix, bool sequence) {
+  std::vector<std::string> k{"T"};
+  for (int i = 0; i < mix.size(); ++i) k.push_back("x_" + mix.species(i).name);
+  if (sequence) k.emplace_back("order");
+  return k;
+}
+
 /// Every (T, composition), at the requested order or (--sequence) at every order.
 int table(const ktc::Mixture& mix, const std::vector<double>& Ts, const std::vector<std::vector<double>>& xs,
           const MixtureAppOptions& o, const ktc::CollisionOptions& opt, ktc::app::Table& t, ktc::app::Format fmt) {
@@ -112,7 +146,7 @@ int table(const ktc::Mixture& mix, const std::vector<double>& Ts, const std::vec
       for (int N = o.sequence ? 1 : top; N <= top; ++N) {
         const ktc::MixtureValues v = ktc::mixture_values(r, o.sequence ? N : o.sonine.order, opt.rel_tol);
         ok = ok && v.status == ktc::Status::ok;
-        const std::vector<ktc::NamedValue> named = ktc::mixture_columns(mix, v);
+        const std::vector<ktc::NamedValue> named = ktc::mixture_columns(mix, v, column_options(o, opt.boltzmann));
         if (t.columns.empty()) t.columns = columns(named, mix.size(), o.sequence);
         t.rows.push_back(row(named, v, mix.size(), o.sequence ? N : 0));
       }
@@ -130,6 +164,24 @@ void resolve(MixtureAppOptions& o) {
   if (!(o.rtol > 0) || o.rtol >= 1) throw ktc::app::BadInput("--rtol: " + ktc::format_value(o.rtol) + " must be in (0, 1)");
   ktc::validate_threads("--threads", o.threads);
   if (o.dim != 2 && o.dim != 3) throw ktc::app::BadInput("--dim: " + std::to_string(o.dim) + " must be 2 or 3");
+  if (o.pressure) ktc::validate_pressure("--p", *o.pressure);
+}
+
+/// The header: species, pairs, order, units, the pressure and the sign convention of k_T and α_T.
+void header(ktc::app::Table& t, const ktc::Mixture& mix, const MixtureAppOptions& o, const ktc::app::CommonOptions& co) {
+  for (int i = 0; i < mix.size(); ++i)
+    t.meta.emplace_back("species " + mix.species(i).name,
+                        mix.species(i).potential.spec() + "; m=" + ktc::format_value(mix.mass(i)));
+  for (int i = 0; i < mix.size(); ++i)
+    for (int j = i + 1; j < mix.size(); ++j)
+      t.meta.emplace_back("pair " + mix.species(i).name + "-" + mix.species(j).name,
+                          mix.pair(i, j).spec() + (mix.by_rule(i, j) ? std::string(" (") + ktc::mixing_rule_name(mix.rule()) + ")" : ""));
+  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.tol) + ", up to " +
+                                                        std::to_string(o.sonine.max_order) + ")"
+                                                  : std::to_string(o.sonine.order));
+  t.meta.emplace_back("units", ktc::app::units_description(co, mix.dim()) + "; DT in kg/(m s) (3D), kg/s (2D)");
+  if (o.pressure) t.meta.emplace_back("pressure", ktc::format_value(*o.pressure) + " (D_A_B = nD_A_B/n, n = p/(k_B T))");
+  t.meta.emplace_back("convention", ktc::thermal_diffusion_convention);
 }
 
 }  // namespace
@@ -149,18 +201,10 @@ int main(int argc, char** argv) {
     const auto fmt = ktc::app::parse_format(o.format);
     const auto Ts = ktc::app::parse_list(o.t_list, "--T");
     const auto xs = compositions(o, mix.size());
+    ktc::app::check_columns(column_names(mix, column_options(o, co.boltzmann()), o.sequence));
     ktc::app::Table t;
-    for (int i = 0; i < mix.size(); ++i)
-      t.meta.emplace_back("species " + mix.species(i).name,
-                          mix.species(i).potential.spec() + "; m=" + ktc::format_value(mix.mass(i)));
-    for (int i = 0; i < mix.size(); ++i)
-      for (int j = i + 1; j < mix.size(); ++j)
-        t.meta.emplace_back("pair " + mix.species(i).name + "-" + mix.species(j).name,
-                            mix.pair(i, j).spec() + (mix.by_rule(i, j) ? std::string(" (") + ktc::mixing_rule_name(mix.rule()) + ")" : ""));
-    t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.tol) + ", up to " +
-                                                          std::to_string(o.sonine.max_order) + ")"
-                                                    : std::to_string(o.sonine.order));
-    t.meta.emplace_back("units", ktc::app::units_description(co, mix.dim()) + "; DT in kg/(m s) (3D), kg/s (2D)");
+    t.keys = key_columns(mix, o.sequence);
+    header(t, mix, o, co);
     ktc::CollisionOptions opt;
     opt.rel_tol = o.rtol, opt.max_evaluations = co.max_evaluations, opt.boltzmann = co.boltzmann();
     ktc::WorkBudget budget(co.max_evaluations);

@@ -44,6 +44,7 @@ ktc::app::Table deflection_table(const ktc::Potential& pot, const ScatterOptions
   opt.abs_tol = o.tol;
   ktc::app::record_tolerance("chi abs_tol", o.tol);
   ktc::app::Table t;
+  t.keys = {"E", "b"};
   t.columns = {"E", "b", "r0", "chi", "chi_error", "status", "evaluations"};
   if (o.fig2) t.columns.push_back("E2_sin2_chi");
   if (o.small_angle) t.columns.push_back("chi_small_angle");

@@ -110,6 +110,7 @@ int sequence_mode(const ktc::Potential& pot, const std::vector<double>& Ts, cons
                   ktc::app::Format fmt) {
   const int n_max = o.sonine.max_order;
   const auto res = ktc::sonine_transport(pot, Ts, n_max, o.sonine.tol, opt, co.threads);  // one T: direct path
+  t.keys = {"T", "order"};
   t.columns = {"T", "order", "eta", "eta_error", "eta_over_first", "eta_condition", "kappa", "kappa_error",
                "kappa_over_first", "kappa_condition", "nD", "nD_error", "nD_over_first", "nD_condition",
                "mk_kappa_over_eta", "bgk", "fokker_planck", "status"};

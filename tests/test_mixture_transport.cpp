@@ -1,13 +1,16 @@
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/md/enskog.hpp>
 #include <ktc/md/enskog_mixture.hpp>
+#include <ktc/mixture_spec.hpp>
 #include <ktc/mixture_transport.hpp>
 #include <ktc/potential_spec.hpp>
 #include <ktc/sonine_transport.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 using namespace ktc;
@@ -252,4 +255,49 @@ TEST_CASE("mixture rules: the mean of two equal kernels is the kernel, mean-rang
   const Potential mk = mix_potentials(a, b, MixingRule::mean_kernel);
   CHECK(mk.phi(0.3) == Approx(std::sqrt(2.0) * b.phi(0.3)).epsilon(1e-14));
   CHECK(mk.phi_increment(0.3, 1e-9) == Approx(mk.phi(0.3 + 1e-9) - mk.phi(0.3)).epsilon(1e-6));
+}
+
+TEST_CASE("mixture columns: every value names its species, D_A_B at a pressure beside nD_A_B", "[mixture]") {
+  const Mixture mix = parse_mixture({"He=hard-sphere;m=4", "Ar=hard-sphere:sigma=1.4;m=40"}, {}, "lorentz-berthelot");
+  SonineOrderOptions so;
+  so.order = 2;
+  const MixtureValues v = mixture_transport(mix, {2.0}, {{0.3, 0.7}}, so).at(0);
+  std::vector<std::string> names;
+  for (const NamedValue& n : mixture_columns(mix, v)) names.push_back(n.name);
+  CHECK(std::count(names.begin(), names.end(), "alphaT_He_Ar") == 1);
+  CHECK(std::count(names.begin(), names.end(), "alphaT") == 0);
+  CHECK(std::count(names.begin(), names.end(), "D_He_Ar") == 0);
+  // with a pressure: 𝒟 = n𝒟 k_B T / p, right after nD_He_Ar_error, its error likewise
+  MixtureColumnOptions at_p;
+  at_p.pressure = 0.25, at_p.boltzmann = 1.5;
+  const std::vector<NamedValue> c = mixture_columns(mix, v, at_p);
+  const auto find = [&c](const std::string& n) {
+    return static_cast<std::size_t>(std::find_if(c.begin(), c.end(), [&n](const NamedValue& x) { return x.name == n; }) - c.begin());
+  };
+  REQUIRE(find("D_He_Ar") == find("nD_He_Ar_error") + 1);
+  CHECK(c[find("D_He_Ar")].value == Approx(c[find("nD_He_Ar")].value * 1.5 * 2.0 / 0.25).epsilon(1e-15));
+  CHECK(c[find("D_He_Ar_error")].value == Approx(c[find("nD_He_Ar_error")].value * 1.5 * 2.0 / 0.25).epsilon(1e-15));
+  CHECK(c.size() == names.size() + 2);
+  // the sign: the light species goes to the hot side (hard spheres), and alphaT of the other order is its negative
+  const double alpha = c[find("alphaT_He_Ar")].value;
+  CHECK(alpha < 0);
+  CHECK(alpha == Approx(v.thermal_diffusion_ratio[0].value / (0.3 * 0.7)).epsilon(1e-15));
+  CHECK(diffusion_at_pressure(2.0, 3.0, 4.0, 5.0) == Approx(7.5).epsilon(1e-15));
+  for (double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) CHECK_THROWS_AS(diffusion_at_pressure(1, 1, bad), InvalidArgument);
+}
+
+TEST_CASE("mixture text: species with masses, the pairs given and the rule read back to the same mixture", "[mixture]") {
+  const Mixture mix = parse_mixture({"A=lucy:h=1", "B=lucy:h=1.5;m=0.1", "C=lucy:h=0.8;m=3.25"}, {"C-A=lucy:h=0.7"}, "mean-range");
+  const MixtureText t = mixture_text(mix);
+  CHECK(t.species == std::vector<std::string>{"A=lucy:dim=2,h=1;m=1", "B=lucy:dim=2,h=1.5;m=0.1", "C=lucy:dim=2,h=0.8;m=3.25"});
+  CHECK(t.pairs == std::vector<std::string>{"A-C=lucy:dim=2,h=0.7"});
+  CHECK(t.rule == "mean-range");
+  const Mixture back = parse_mixture(t.species, t.pairs, t.rule);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(back.mass(i) == mix.mass(i));
+    for (int j = 0; j < 3; ++j) {
+      CHECK(back.pair(i, j).spec() == mix.pair(i, j).spec());
+      CHECK(back.by_rule(i, j) == mix.by_rule(i, j));
+    }
+  }
 }

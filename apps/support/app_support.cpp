@@ -1,9 +1,10 @@
 #include "app_support.hpp"
+#include "columns.hpp"
 #include "suggest_options.hpp"
+#include "threads.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <thread>
 
 #include <ktc/potential_spec.hpp>
 
@@ -174,7 +175,8 @@ Format parse_format(const std::string& text) {
   throw BadInput("--format: " + ktc::quote_input(text) + " " + ktc::unknown_word_reason(text, words));
 }
 
-void print(const Table& t, Format f) {
+void print(const Table& all, Format f) {
+  const Table t = chosen_columns(all);  // --columns (columns.cpp)
   clear_progress_line();
   std::string out;
   if (f == Format::csv) {
@@ -267,6 +269,7 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
   command_line().clear();
   for (int i = 0; i < argc; ++i) command_line() += (i ? " " : "") + std::string(argv[i]);
   cli.set_version_flag("--version", std::string(prog) + " (ktc) " + ktc::version_string);
+  add_columns_option(cli);  // every app's tables (columns.cpp)
   try {
     try {
       cli.parse(argc, argv);
@@ -306,13 +309,12 @@ std::string with_range(const std::string& spec, double h) {
 }
 
 void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol_help, const std::string& mass_help) {
-  o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   option(cli, "--potential", o.spec, "potential SPEC name[:key=value,...] (default lucy)");
   option(cli, "--dim", o.dim, "space dimension 2 or 3 (default: the potential's, 2 for lucy)");
   option(cli, "--h", o.h, "range of the kernel (same as the spec's h=; results in the units of that range)");
   option(cli, "--m", o.mass, mass_help);
   option(cli, "--rtol", o.rtol, rtol_help);
-  option(cli, "--threads", o.threads, "worker threads (default: all cores)");
+  add_threads_option(cli, o.threads);
   cli.add_flag("--quiet", o.quiet, "no progress line on stderr (drawn only when stderr is a terminal)");
 }
 

@@ -57,6 +57,7 @@ struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<Cell>> rows;
   std::vector<std::pair<std::string, std::string>> meta;  ///< e.g. {"potential", spec} (json only)
+  std::vector<std::string> keys;  ///< the columns that say which row it is, kept by --columns (empty: the first)
 };
 
 enum class Format { table, csv, json };
@@ -65,6 +66,7 @@ Format parse_format(const std::string& text);
 /// Writes the table to stdout: `table` aligned for people, `csv` with one header line and 17
 /// significant digits, `json` as {"meta":..., "rows": [{column: value, ...}, ...]}. The JSON meta
 /// always carries ktc_version, units and command (the command line), besides the app's own.
+/// Only the columns --columns chose (columns.hpp).
 void print(const Table& t, Format f);
 
 /// The options every state-point app shares: --potential, --dim, --h, --m, --rtol, --threads.
@@ -72,7 +74,7 @@ struct CommonOptions {
   std::string spec = "lucy";
   int dim = 0;
   double h = 0, mass = 1, rtol = 1e-10;
-  int threads = 1;
+  int threads = 1;  ///< --threads (threads.hpp: the one default, every core)
   long max_evaluations = default_max_evaluations;  ///< work budget of the run (--max-evaluations)
   bool quiet = false;                               ///< --quiet: no progress line
   std::string units = "reduced";                    ///< --units reduced|si (the apps that take it)
@@ -82,7 +84,7 @@ struct CommonOptions {
 /// unpadded (1e-8, 2e6, 0.02), so the help states the library's value without repeating it.
 std::string help_value(double x);
 
-/// Registers them on `cli` (threads defaults to all cores); `rtol_help` and `mass_help` describe
+/// Registers them on `cli` (--threads by add_threads_option); `rtol_help` and `mass_help` describe
 /// what the tolerance and the mass mean for this app.
 void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol_help, const std::string& mass_help);
 /// Registers --units reduced|si: with si, k_B = 1.380649e-23 J/K, T in kelvin, and the potential

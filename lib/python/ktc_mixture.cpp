@@ -12,6 +12,7 @@
 #include <pybind11/stl.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,18 +23,21 @@ namespace {
 /// Rows T-major: row t·C + c for temperature t and composition c.
 py::dict mixture_transport(const ktc::Mixture& mix, const std::vector<double>& T, const std::vector<std::vector<double>>& x,
                            int order, int max_order, double tol, double rtol, double boltzmann, long max_evaluations,
-                           int threads) {
+                           int threads, std::optional<double> p) {
   ktc::SonineOrderOptions so;
   so.order = order, so.max_order = max_order, so.tol = tol;
   ktc::CollisionOptions o;
   o.rel_tol = rtol, o.boltzmann = boltzmann, o.max_evaluations = max_evaluations;
   ktc::validate_threads("mixture_transport", threads);
+  ktc::MixtureColumnOptions columns;
+  columns.boltzmann = boltzmann;
+  if (p) ktc::validate_pressure("ktc.mixture_transport", *p), columns.pressure = *p;
   const std::vector<ktc::MixtureValues> r =
       ktcpy::interruptible([&] { return ktc::mixture_transport(mix, T, x, so, o, threads); });
   std::map<std::string, std::vector<double>> c;
   std::vector<std::string> names;
   for (const ktc::MixtureValues& v : r) {
-    for (const ktc::NamedValue& n : ktc::mixture_columns(mix, v)) {
+    for (const ktc::NamedValue& n : ktc::mixture_columns(mix, v, columns)) {
       if (!c.count(n.name)) names.push_back(n.name);
       c[n.name].push_back(n.value);
     }
@@ -47,10 +51,26 @@ py::dict mixture_transport(const ktc::Mixture& mix, const std::vector<double>& T
   return d;
 }
 
+/// A Python list literal of texts: ['a', 'b'] (the texts hold no quote or backslash: the spec grammar's).
+std::string list_literal(const std::vector<std::string>& texts) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < texts.size(); ++i) out += (i ? ", '" : "'") + texts[i] + "'";
+  return out + "]";
+}
+
+/// The call that makes the same mixture, from the library's text form (ktc::mixture_text): species
+/// with their masses, the pairs given, the rule.
+std::string mixture_repr(const ktc::Mixture& mix) {
+  const ktc::MixtureText t = ktc::mixture_text(mix);
+  return "ktc.mixture(" + list_literal(t.species) + (t.pairs.empty() ? "" : ", pairs=" + list_literal(t.pairs)) +
+         (t.rule == "none" ? "" : ", rule='" + t.rule + "'") + ")";
+}
+
 }  // namespace
 
 void bind_mixture(py::module_& m) {
   py::class_<ktc::Mixture>(m, "Mixture", "A ktc gas mixture (see ktc.mixture).")
+      .def("__repr__", &mixture_repr)
       .def_property_readonly("size", &ktc::Mixture::size)
       .def_property_readonly("dim", &ktc::Mixture::dim)
       .def_property_readonly("rule", [](const ktc::Mixture& x) { return ktc::mixing_rule_name(x.rule()); })
@@ -89,5 +109,6 @@ void bind_mixture(py::module_& m) {
     return n;
   });
   m.def("mixture_transport", &mixture_transport, py::arg("mixture"), py::arg("T"), py::arg("x"), py::arg("order"),
-        py::arg("max_order"), py::arg("tol"), py::arg("rtol"), py::arg("k_B"), py::arg("max_evaluations"), py::arg("threads"));
+        py::arg("max_order"), py::arg("tol"), py::arg("rtol"), py::arg("k_B"), py::arg("max_evaluations"), py::arg("threads"), py::arg("p"));
+  m.attr("thermal_diffusion_convention") = ktc::thermal_diffusion_convention;
 }

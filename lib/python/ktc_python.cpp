@@ -482,6 +482,7 @@ void bind_errors(py::module_& m) {
   m.def("unit_systems", [] {
     return std::vector<std::string>{ktc::to_string(ktc::UnitSystem::reduced), ktc::to_string(ktc::UnitSystem::si)};
   }, "the names of units= (ktc/si_units.hpp)");
+  m.def("default_threads", &ktc::default_threads, "the library's default thread count (every core)");
   m.def("validate_threads", [](int threads) { ktc::validate_threads("threads", threads); return threads; },
         py::arg("threads"), "the library's rule for a thread count (1 … ktc::max_threads), InvalidArgument otherwise");
 }

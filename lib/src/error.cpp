@@ -96,6 +96,10 @@ void validate_threads(const char* function, int threads) {
     throw InvalidArgument(function, "threads", std::to_string(threads), "must be in 1 … " + std::to_string(max_threads));
 }
 
+int default_threads() {
+  return static_cast<int>(std::clamp<unsigned>(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(max_threads)));
+}
+
 Interrupted::Interrupted(int signal)
     : Error(signal > 0 ? "interrupted by signal " + std::to_string(signal) : std::string("interrupted")), signal_(signal) {}
 

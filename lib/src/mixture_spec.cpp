@@ -95,4 +95,20 @@ Mixture parse_mixture(const std::vector<std::string>& species, const std::vector
   return Mixture(std::move(list), r, unlike);
 }
 
+std::string species_text(const MixtureSpecies& s) { return s.name + "=" + s.potential.spec() + ";m=" + format_value(s.mass); }
+
+std::string pair_text(const Mixture& mix, int i, int j) {
+  return mix.species(i).name + "-" + mix.species(j).name + "=" + mix.pair(i, j).spec();
+}
+
+MixtureText mixture_text(const Mixture& mix) {
+  MixtureText t;
+  t.rule = mixing_rule_name(mix.rule());
+  for (int i = 0; i < mix.size(); ++i) t.species.push_back(species_text(mix.species(i)));
+  for (int i = 0; i < mix.size(); ++i)
+    for (int j = i + 1; j < mix.size(); ++j)
+      if (!mix.by_rule(i, j)) t.pairs.push_back(pair_text(mix, i, j));
+  return t;
+}
+
 }  // namespace ktc

@@ -502,7 +502,15 @@ std::vector<MixtureValues> mixture_transport(const Mixture& mix, const std::vect
   return out;
 }
 
-std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureValues& v) {
+double diffusion_at_pressure(double nD, double T, double pressure, double boltzmann) {
+  validate_pressure("diffusion_at_pressure", pressure);
+  require_positive("diffusion_at_pressure", "T", T);
+  return nD * boltzmann * T / pressure;
+}
+
+void validate_pressure(const char* function, double pressure) { require_positive(function, "p", pressure); }
+
+std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureValues& v, const MixtureColumnOptions& o) {
   const int S = mix.size();
   auto name = [&](int i) { return mix.species(i).name; };
   const auto at = [S](int i, int j) { return static_cast<std::size_t>(i * S + j); };
@@ -514,7 +522,15 @@ std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureValues&
   };
   both("eta", v.eta), both("kappa", v.kappa), both("kappa_prime", v.kappa_prime);
   for (int i = 0; i < S; ++i)
-    for (int j = i + 1; j < S; ++j) both("nD_" + name(i) + "_" + name(j), v.binary_diffusion[at(i, j)]);
+    for (int j = i + 1; j < S; ++j) {
+      const std::string pair = name(i) + "_" + name(j);
+      const SonineValue& nD = v.binary_diffusion[at(i, j)];
+      both("nD_" + pair, nD);
+      if (o.pressure > 0) {
+        const double per = diffusion_at_pressure(1, v.T, o.pressure, o.boltzmann);  // 1/n
+        both("D_" + pair, {nD.value * per, nD.error * per, nD.order, nD.converged, nD.status});
+      }
+    }
   for (int i = 0; i < S; ++i)
     for (int j = 0; j < S; ++j)
       if (i != j) both("fick_" + name(i) + "_" + name(j), v.fick_diffusion[at(i, j)]);
@@ -523,7 +539,7 @@ std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureValues&
   if (S == 2) {
     const double x12 = v.x[0] * v.x[1];
     const SonineValue& k = v.thermal_diffusion_ratio[0];
-    both("alphaT", {k.value / x12, k.error / x12, k.order, k.converged, k.status});
+    both("alphaT_" + name(0) + "_" + name(1), {k.value / x12, k.error / x12, k.order, k.converged, k.status});
   }
   const int nd_order = S > 1 ? v.binary_diffusion[at(0, 1)].order : 0;
   out.push_back({"eta_order", static_cast<double>(v.eta.order), true});

@@ -312,6 +312,9 @@ def test_cantera_mixture(tmp_path):
     (pair,) = doc["pairs"]
     assert pair["species"] == ["A", "B"]
     assert "the mixture A=lucy:dim=2,h=1;m=1, B=lucy:dim=2,h=1.5;m=2, A-B=lucy:dim=2,h=1.25" in open(out).read()
+    # the header names every species' mass, never one mass for the mixture (it showed A's, "mass 1")
+    (units,) = [ln for ln in open(out).read().splitlines() if ln.startswith("# units:")]
+    assert "; masses A 1, B 2, k_B 1" in units and "mass 1," not in units
     mix = ktc.mixture(species, rule="mean-range")
     first = ktc.mixture_transport(mix, Ts, [[0.5, 0.5]], order=1, rtol=1e-9)
     D_p = Ts ** 1.5 * poly(pair["binary-diffusion"]["coefficients"])   # D_AB p, p = 1

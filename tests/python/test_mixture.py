@@ -29,7 +29,7 @@ def test_equals_the_app_to_the_last_digit():
     m = ktc.mixture(["A=lucy:h=1", "B=lucy:h=1.5;m=2"], rule="mean-range")
     r = ktc.mixture_transport(m, [0.5, 2], [[0.3, 0.7], [0.6, 0.4]], order=2, rtol=1e-8, threads=1)
     assert r.eta.shape == (2, 2)
-    for name in ["eta", "eta_error", "kappa", "kappa_prime", "nD_A_B", "fick_A_B", "DT_A", "kT_B", "alphaT"]:
+    for name in ["eta", "eta_error", "kappa", "kappa_prime", "nD_A_B", "fick_A_B", "DT_A", "kT_B", "alphaT_A_B"]:
         assert np.ravel(getattr(r, name)).tolist() == [float(x[name]) for x in rows], name
     assert list(np.ravel(r.status)) == [x["status"] for x in rows]
 
@@ -118,3 +118,55 @@ def test_green_kubo_binary_refuses_what_is_not_a_binary():
         ktc.green_kubo_binary(m, 0.2, 1.0, [0.001, 0.999], N=64, steps=100)
     with pytest.raises(ValueError, match="sum to 1"):
         ktc.green_kubo_binary(m, 0.2, 1.0, [0.3, 0.6], N=64, steps=100)
+
+
+def test_pressure_gives_the_diffusion_coefficient_in_m2_per_s():
+    # He-Ar at 300 K and 1 atm, SI: D_He_Ar = nD_He_Ar / n with n = p/(k_B T), beside nD_He_Ar, in
+    # Python (p=) and in the app (--p) to the digit; 0.75481 cm^2/s at order 2 (examples/noble_gas_mixtures.py).
+    he = f"He=lj:sigma=2.576e-10,eps={10.22 * ktc.k_B!r};m={4.0026 * ktc.u!r}"
+    ar = f"Ar=lj:sigma=3.418e-10,eps={124.0 * ktc.k_B!r};m={39.948 * ktc.u!r}"
+    m = ktc.mixture([he, ar], rule="lorentz-berthelot", dim=3)
+    r = ktc.mixture_transport(m, 300.0, [0.5, 0.5], order=2, rtol=1e-8, k_B=ktc.k_B, threads=1, p=101325.0)
+    n = 101325.0 / (ktc.k_B * 300.0)
+    assert r.D_He_Ar[0] == pytest.approx(r.nD_He_Ar[0] / n, rel=1e-15)
+    assert r.D_He_Ar_error[0] == pytest.approx(r.nD_He_Ar_error[0] / n, rel=1e-15)
+    assert r.D_He_Ar[0] * 1e4 == pytest.approx(0.75481, abs=1e-5)
+    out = subprocess.run([os.path.join(BUILD, "apps", "ktc-mixture"), "--species", he, "--species", ar, "--rule",
+                          "lorentz-berthelot", "--units", "si", "--T", "300", "--order", "2", "--rtol", "1e-8", "--p",
+                          "101325", "--format", "csv"], capture_output=True, text=True, check=True).stdout
+    header = out.splitlines()[0].split(",")
+    assert header.index("D_He_Ar") == header.index("nD_He_Ar_error") + 1  # beside nD_He_Ar
+    row = list(csv.DictReader(io.StringIO(out)))[0]
+    assert float(row["D_He_Ar"]) == r.D_He_Ar[0] and float(row["D_He_Ar_error"]) == r.D_He_Ar_error[0]
+    assert not hasattr(ktc.mixture_transport(m, 300.0, [0.5, 0.5], k_B=ktc.k_B, threads=1), "D_He_Ar")
+    for bad in [0, -1.0, float("nan"), float("inf")]:
+        with pytest.raises(ValueError, match="invalid argument p"):
+            ktc.mixture_transport(m, 300.0, [0.5, 0.5], k_B=ktc.k_B, p=bad)
+
+
+def test_alpha_T_names_its_species_and_its_sign():
+    # alphaT_A_B is the factor of A relative to B: swapping the species' order flips its sign, and the
+    # light species of a hard-sphere binary goes to the hot side (alphaT_light_heavy < 0).
+    light, heavy = "L=hard-sphere", "H=hard-sphere;m=10"
+    lh = ktc.mixture_transport(ktc.mixture([light, heavy], rule="lorentz-berthelot"), 1.0, [0.3, 0.7], order=3)
+    hl = ktc.mixture_transport(ktc.mixture([heavy, light], rule="lorentz-berthelot"), 1.0, [0.7, 0.3], order=3)
+    assert lh.alphaT_L_H[0] < 0 and lh.kT_L[0] < 0
+    assert hl.alphaT_H_L[0] == pytest.approx(-lh.alphaT_L_H[0], rel=1e-12)
+    assert not hasattr(lh, "alphaT")
+    assert ktc._ktc.thermal_diffusion_convention in ktc.mixture_transport.__doc__
+    assert "alphaT_A_B > 0: A to the cold side" in ktc.mixture_transport.__doc__
+
+
+def test_repr_is_the_mixture_as_text():
+    m = ktc.mixture(["A=lucy:h=1", "B=lucy:h=1.5;m=2", "C=lucy:h=0.8;m=0.25"], pairs=["A-C=lucy:h=0.7"], rule="mean-range")
+    text = repr(m)
+    assert text == ("ktc.mixture(['A=lucy:dim=2,h=1;m=1', 'B=lucy:dim=2,h=1.5;m=2', 'C=lucy:dim=2,h=0.8;m=0.25'], "
+                    "pairs=['A-C=lucy:dim=2,h=0.7'], rule='mean-range')")
+    back = eval(text, {"ktc": ktc})
+    assert repr(back) == text and back.masses == m.masses and back.names == m.names
+    assert [back.pair(i, j).spec for i in range(3) for j in range(3)] == [m.pair(i, j).spec for i in range(3) for j in range(3)]
+    lj = ktc.mixture([("He", "lj:sigma=2.576,eps=10.22", 4.0026), ("Ar", "lj:sigma=3.418,eps=124", 39.948)],
+                     rule="lorentz-berthelot")
+    assert repr(lj) == ("ktc.mixture(['He=lennard-jones:dim=3,eps=10.22,sigma=2.576;m=4.0026', "
+                        "'Ar=lennard-jones:dim=3,eps=124,sigma=3.418;m=39.948'], rule='lorentz-berthelot')")
+    assert repr(eval(repr(lj), {"ktc": ktc})) == repr(lj)

@@ -33,4 +33,20 @@ PairSpec parse_pair(const std::string& text, int default_dim = default_mixture_d
 Mixture parse_mixture(const std::vector<std::string>& species, const std::vector<std::string>& pairs = {},
                       const std::string& rule = "none", int default_dim = default_mixture_dim);
 
+/// A species as text, NAME=POTENTIAL;m=MASS: the potential's full spec and the mass's shortest
+/// round-trip digits, so that parse_species reads back the same species.
+std::string species_text(const MixtureSpecies& species);
+
+/// The pair (i, j) as text, NAME-NAME=POTENTIAL (the pair's potential, given or made by the rule).
+std::string pair_text(const Mixture& mixture, int i, int j);
+
+/// The text form of a mixture, which parse_mixture(species, pairs, rule) reads back to the same
+/// mixture: every species (species_text), the unlike pairs that were given (not those made by the
+/// rule) and the rule's name. Python's repr(ktc.Mixture) is written from it.
+struct MixtureText {
+  std::vector<std::string> species, pairs;
+  std::string rule;
+};
+MixtureText mixture_text(const Mixture& mixture);
+
 }  // namespace ktc

@@ -25,7 +25,8 @@
 ///     frame: V_i = (n²/(n_i ρ)) Σ_j m_j D_ij d_j − D_i^T ∇ln T/(n_i m_i); `fick_diffusion`; for
 ///     two species D_12 = 𝒟_12;
 ///   - thermal diffusion ratios: without diffusion velocities d_i = −k_T,i ∇ln T (Σ k_T,i = 0;
-///     k_T,i > 0: species i gathers on the cold side); for two species α_T = k_T,1/(x_1 x_2);
+///     k_T,i > 0: species i gathers on the cold side); for two species α_T = k_T,1/(x_1 x_2), the
+///     factor of the first species relative to the second (> 0: the first to the cold side);
 ///   - κ: q = −κ ∇T when every V_i = 0 (the steady state; what a measurement gives), and κ' the
 ///     coefficient of ∇T when every d_i = 0, beside the enthalpy flux ((D+2)/2) kT Σ n_i V_i.
 #include <ktc/collision.hpp>
@@ -110,11 +111,35 @@ std::vector<MixtureValues> mixture_transport(const Mixture& mixture, const std::
 /// Ω's relative tolerance); the row's status is the worst of them.
 MixtureValues mixture_values(const MixtureTransportResult& r, int order, double tolerance = 0);
 
+/// The sign convention of k_T and α_T, as the apps print it ("# convention:", --help) and
+/// Python's docstring states it (docs/mixtures.md).
+inline constexpr const char* thermal_diffusion_convention =
+    "kT_A > 0: species A gathers on the cold side (without diffusion velocities d_A = -kT_A grad ln T; "
+    "the kT_A sum to 0); alphaT_A_B = kT_A/(x_A x_B), the thermal diffusion factor of A relative to B "
+    "(two species): grad x_A = -alphaT_A_B x_A x_B grad ln T, so alphaT_A_B > 0: A to the cold side, B to the hot "
+    "(alphaT_B_A = -alphaT_A_B)";
+
+/// The Maxwell–Stefan diffusion coefficient at pressure p of the dilute (ideal) gas:
+/// 𝒟 = n𝒟/n with n = p/(k_B T), i.e. nD · k_B T / p. In SI, p in Pa (3D) or N/m (2D) gives 𝒟 in
+/// m²/s in either dimension; reduced units likewise (k_B = 1). Throws InvalidArgument unless p and
+/// T are finite and > 0.
+double diffusion_at_pressure(double nD, double T, double pressure, double boltzmann = 1);
+
+/// Throws InvalidArgument (naming `function`) unless p is finite and > 0: the apps' --p, Python's p=.
+void validate_pressure(const char* function, double pressure);
+
+/// What mixture_columns names besides the values themselves.
+struct MixtureColumnOptions {
+  double pressure = 0;   ///< > 0: D_A_B = 𝒟_AB at this pressure (diffusion_at_pressure) beside each nD_A_B
+  double boltzmann = 1;  ///< k_B of the pressure's n = p/(k_B T)
+};
+
 /// The values as named numbers, in the order and with the names ktc-mixture's columns and
 /// Python's ktc.mixture_transport use: x_A … per species, then eta, kappa, kappa_prime, nD_A_B
-/// (i < j), fick_A_B (i ≠ j), DT_A, kT_A, alphaT (two species only), each followed by its
+/// (i < j; with a pressure each followed by D_A_B), fick_A_B (i ≠ j), DT_A, kT_A, alphaT_A_B (two
+/// species only: A the first, B the second; thermal_diffusion_convention), each followed by its
 /// `_error`, then eta_order, kappa_order, nD_order (the first pair's), kT_order, cross_sections,
 /// evaluations. (The status is not a number: v.status.)
-std::vector<NamedValue> mixture_columns(const Mixture& mixture, const MixtureValues& v);
+std::vector<NamedValue> mixture_columns(const Mixture& mixture, const MixtureValues& v, const MixtureColumnOptions& o = {});
 
 }  // namespace ktc

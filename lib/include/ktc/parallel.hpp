@@ -21,6 +21,11 @@ inline constexpr int max_threads = 1024;
 /// Throws InvalidArgument unless 1 ≤ threads ≤ max_threads (the apps' --threads, Python's threads=).
 void validate_threads(const char* function, int threads);
 
+/// The one default thread count: every app's --threads and Python's threads=None. Every core the
+/// machine reports (std::thread::hardware_concurrency(), at least 1, at most max_threads); results
+/// do not depend on it (docs/design.md, "Threading and determinism").
+int default_threads();
+
 template <class Body>
 void parallel_for(std::size_t n, int threads, Body&& body) {
   std::atomic<std::size_t> next{0};

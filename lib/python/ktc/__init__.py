@@ -14,7 +14,6 @@ given; see docs/python.md.
 import functools as _functools
 import inspect as _inspect
 import numbers as _numbers
-import os as _os
 import warnings as _warnings
 
 import numpy as _np
@@ -32,7 +31,7 @@ InvalidArgument = _ktc.InvalidArgument  #: a ValueError: ktc refused an argument
 Error = _ktc.Error                      #: a RuntimeError: a computation failed
 k_B = _ktc.boltzmann_si      #: Boltzmann's constant, J/K (exact, SI 2019; ktc/si_units.hpp)
 u = _ktc.atomic_mass_unit_si  #: atomic mass constant, kg (CODATA 2018; ktc/si_units.hpp)
-_DEFAULT_THREADS = _os.cpu_count() or 1
+_DEFAULT_THREADS = _ktc.default_threads()  # the library's one default (ktc/parallel.hpp), the apps' too
 #: The library's defaults by function and keyword: the signatures below read theirs from it.
 _D = _ktc.defaults()
 _ALIASES = {"epsilon": "eps"}
@@ -256,7 +255,7 @@ _KINDS = {
     "diffusion": _flag,
     "spec": _text, "integrator": _text, "thermostat": _text, "engine": _text, "lmp": _text,
     "mix": lambda v: _mixture_object(v), "x": _array, "species": lambda v: _species(v), "pairs": lambda v: _pairs(v),
-    "rule": _text, "max_order": _int,
+    "rule": _text, "max_order": _int, "p": _optional(_real),
 }
 
 
@@ -516,21 +515,29 @@ def mixture(species, pairs=None, rule="none", dim=_D["mixture"]["dim"]):
 def mixture_transport(mix, T, x, order=_D["mixture_transport"]["order"], max_order=_D["mixture_transport"]["max_order"],
                       tol=_D["mixture_transport"]["tol"], rtol=_D["mixture_transport"]["rtol"],
                       k_B=_D["mixture_transport"]["k_B"], max_evaluations=_D["mixture_transport"]["max_evaluations"],
-                      threads=None):
+                      threads=None, p=None):
     """Chapman–Enskog transport of the mixture ``mix`` at temperatures ``T`` and mole fractions
     ``x`` (one composition of shape (S,), or (C, S) for C of them) at Sonine ``order`` (1 … 11, or
     ``"converged"``/0: per value up to ``max_order``). The result's arrays have the shape of T, then
     (C,) when x is 2-D, and ktc-mixture's column names: ``eta, kappa, kappa_prime, nD_A_B,
-    fick_A_B, DT_A, kT_A, alphaT`` (two species) with ``_error``, ``x_A``, ``status``, the orders
-    used and the work. Diffusion coefficients are times the number density (n·D)."""
+    fick_A_B, DT_A, kT_A, alphaT_A_B`` (two species: A the first, B the second) with ``_error``,
+    ``x_A``, ``status``, the orders used and the work. Diffusion coefficients are times the number
+    density (n·D); with a pressure ``p`` (in the units of k_B: Pa, or N/m in 2D, for SI) also
+    ``D_A_B`` = n𝒟_AB/n with n = p/(k_B T) (m²/s in SI).
+
+    Sign convention: CONVENTION."""
     t = _np.atleast_1d(T)
     xs = _np.atleast_2d(x)
     if xs.ndim != 2:
         raise InvalidArgument(_ktc.invalid_argument_message("ktc.mixture_transport", "x", _shown(x), "must be 1-D or 2-D"))
     cols = _ktc.mixture_transport(mix, t.ravel().tolist(), xs.tolist(), order, max_order, tol, rtol, k_B, max_evaluations,
-                                  threads)
+                                  threads, p)
     shape = _np.shape(T) + ((xs.shape[0],) if _np.ndim(x) == 2 else ())
     return Result(cols, shape if shape else (1,), "mixture_transport")
+
+
+# The sign convention of k_T and α_T is the library's text (ktc::thermal_diffusion_convention).
+mixture_transport.__doc__ = mixture_transport.__doc__.replace("CONVENTION", _ktc.thermal_diffusion_convention)
 
 
 @_checked()

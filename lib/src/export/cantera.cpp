@@ -125,10 +125,12 @@ Export write_cantera_mixture(const MixtureTransportData& m, const ExportOptions&
          << m.names[static_cast<std::size_t>(m.pairs[p].second)] << "]\n  " << nested(fit_entry("binary-diffusion", f, diffusion_unit(first)));
     all.push_back(f);
   }
-  TransportData described = first;  // the comment names the whole mixture, not its first species
+  TransportData described = first;  // the comment names the whole mixture and every mass, not the first species'
   described.potential = "the mixture " + m.spec;
+  std::string masses = "masses";
+  for (std::size_t i = 0; i < m.species.size(); ++i) masses += (i ? ", " : " ") + m.names[i] + " " + format_value(m.species[i].mass);
   std::ostringstream s;
-  s << provenance(format, described, o, all, "#") << loading_comment() << header(first, all[0]) << body.str();
+  s << provenance(format, described, o, all, "#", masses) << loading_comment() << header(first, all[0]) << body.str();
   return {format, {{"", s.str()}}, all};
 }
 

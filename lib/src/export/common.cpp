@@ -61,7 +61,7 @@ std::string eta_unit(const TransportData& d) { return d.si ? (d.dim == 3 ? "Pa s
 std::string kappa_unit(const TransportData& d) { return d.si ? (d.dim == 3 ? "W/(m K)" : "W/K (2-D)") : "reduced"; }
 
 std::string provenance(const std::string& format, const TransportData& d, const ExportOptions& o,
-                       const std::vector<FitReport>& fits, const std::string& comment) {
+                       const std::vector<FitReport>& fits, const std::string& comment, const std::string& masses) {
   std::ostringstream s;
   std::vector<double> T = d.temperatures();
   for (const auto& r : d.cross_sections) T.push_back(r.energy);
@@ -70,7 +70,7 @@ std::string provenance(const std::string& format, const TransportData& d, const 
   const std::string unit = d.cross_sections.empty() ? temperature_unit(d) : d.si ? "J" : "(reduced)";
   s << comment << " " << format << ", written by ktc from " << d.potential << " (" << d.dim << "-D)\n";
   s << comment << " units: " << (d.si ? "SI" : "reduced: m = k_B = 1, lengths in the potential's range")
-    << "; mass " << format_value(d.mass) << ", k_B " << format_value(d.boltzmann) << "\n";
+    << "; " << (masses.empty() ? "mass " + format_value(d.mass) : masses) << ", k_B " << format_value(d.boltzmann) << "\n";
   s << comment;
   if (!d.transport.empty()) s << " Sonine order " << (d.order == 0 ? std::string("converged") : std::to_string(d.order)) << ";";
   const std::size_t given = d.cross_sections.empty() ? d.fitted_temperatures().size() : T.size();

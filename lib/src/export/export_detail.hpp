@@ -26,10 +26,11 @@ FitReport fit_or_refuse(const std::string& format, const std::string& quantity, 
 /// range or the format `instead` — more coefficients cannot help it.
 std::string fit_advice(FitForm form, const std::string& instead);
 
-/// The comment block every file opens with: the generator, potential, units, order, range and
-/// every fit's largest error, each line starting with `comment` ("//", "#").
+/// The comment block every file opens with: the generator, potential, units, the mass, order,
+/// range and every fit's largest error, each line starting with `comment` ("//", "#"). `masses`
+/// replaces d's one mass for a file of several species ("masses He 4.0026, Ar 39.948").
 std::string provenance(const std::string& format, const TransportData& d, const ExportOptions& o,
-                       const std::vector<FitReport>& fits, const std::string& comment);
+                       const std::vector<FitReport>& fits, const std::string& comment, const std::string& masses = "");
 
 /// The units of η, κ, n·D and T for the data (SI in `dim` dimensions, or reduced).
 std::string eta_unit(const TransportData& d);

@@ -2,6 +2,7 @@
 // and mass), and the unlike pairs' first-order binary diffusion from one multicomponent run.
 #include "export_detail.hpp"
 
+#include <ktc/mixture_spec.hpp>
 #include <ktc/mixture_transport.hpp>
 #include <ktc/suggest.hpp>
 
@@ -22,9 +23,9 @@ MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const st
                                                     const SonineOrderOptions& order, const CollisionOptions& opt,
                                                     bool si, int threads) {
   MixtureTransportData d;
-  for (int i = 0; i < mix.size(); ++i) d.spec += (i ? ", " : "") + mix.species(i).name + "=" + mix.species(i).potential.spec() + ";m=" + format_value(mix.mass(i));
+  for (int i = 0; i < mix.size(); ++i) d.spec += (i ? ", " : "") + species_text(mix.species(i));
   for (int i = 0; i < mix.size(); ++i)
-    for (int j = i + 1; j < mix.size(); ++j) d.spec += ", " + mix.species(i).name + "-" + mix.species(j).name + "=" + mix.pair(i, j).spec();
+    for (int j = i + 1; j < mix.size(); ++j) d.spec += ", " + pair_text(mix, i, j);
   for (int i = 0; i < mix.size(); ++i) {
     CollisionOptions own = opt;
     own.mass = mix.mass(i);
