@@ -37,16 +37,17 @@ def main():
         print(f"{t:7.2f}  {first[0][0]:.5f}   {second[0][0]:.5f}   {conv[0][0]:.5f} ({r.nD_order[0]}, {conv[0][1]:.1e})"
               f"        {trace[0][0]:.5f} ({rt.nD_order[0]})")
     r = ktc.mixture_transport(he_ar, [300.0], [[0.5, 0.5]], order="converged", rtol=1e-8, threads=2)
-    print(f"He-Ar alpha_T at 300 K, x = 0.5 (He first; < 0: He to the hot side): {r.alphaT[0, 0]:.4f} "
-          f"+- {r.alphaT_error[0, 0]:.1e} (order {r.kT_order[0, 0]})")
+    print(f"He-Ar alphaT_He_Ar at 300 K, x = 0.5 (< 0: He to the hot side, Ar to the cold): {r.alphaT_He_Ar[0, 0]:.4f} "
+          f"+- {r.alphaT_He_Ar_error[0, 0]:.1e} (order {r.kT_order[0, 0]})")
     # Isotopes: one potential, two masses.
     for name, spec, m1, m2, t in [("3He-4He", "lj:sigma=2.576,eps=10.22", 3.01603, 4.00260, 313.0),
                                    ("20Ne-22Ne", "lj:sigma=2.789,eps=35.7", 19.99244, 21.99139, 310.0)]:
         light, heavy = name.split("-")
         iso = ktc.mixture([(light, spec, m1), (heavy, spec, m2)], pairs={(light, heavy): spec})
         r = ktc.mixture_transport(iso, [t], [[0.5, 0.5]], order="converged", rtol=1e-8, threads=2)
-        print(f"{name} alpha_T at {t:.0f} K (heavy to the cold side > 0): {-r.alphaT[0, 0]:.4f} +- "
-              f"{r.alphaT_error[0, 0]:.1e} (order {r.kT_order[0, 0]})")
+        alpha = getattr(r, f"alphaT_{light}_{heavy}")[0, 0]
+        print(f"{name} alpha_T of {heavy} relative to {light} at {t:.0f} K (> 0: {heavy} to the cold side): {-alpha:.4f} +- "
+              f"{getattr(r, f'alphaT_{light}_{heavy}_error')[0, 0]:.1e} (order {r.kT_order[0, 0]})")
 
 
 if __name__ == "__main__":

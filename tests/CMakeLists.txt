@@ -258,6 +258,13 @@ if(KTC_BUILD_APPS AND NOT KTC_SANITIZE)
                    --app ktc-scatter=$<TARGET_FILE:ktc-scatter> --app ktc-viscosity=$<TARGET_FILE:ktc-viscosity>
                    --app ktc-virial=$<TARGET_FILE:ktc-virial>)
   set_tests_properties(app_defaults_catalogue PROPERTIES COST 60 TIMEOUT 600)
+  # The README's examples are what the apps print (scripts/readme_examples.py --check: every
+  # "$ ktc-..." command of its code blocks run afresh, the difference printed; ~20 s in all, each
+  # example shortened to a few seconds). Release only: the sanitizer build prints the same digits.
+  add_test(NAME readme_examples
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_examples.py --check
+                   --apps $<TARGET_FILE_DIR:ktc-viscosity> --readme ${PROJECT_SOURCE_DIR}/README.md)
+  set_tests_properties(readme_examples PROPERTIES COST 60 TIMEOUT 600)
 endif()
 
 # OpenFOAM as the client of ktc-export (tests/openfoam, docs/openfoam.md): its rhoPimpleFoam reads

@@ -138,10 +138,11 @@ def test_pressure_gives_the_diffusion_coefficient_in_m2_per_s():
     assert header.index("D_He_Ar") == header.index("nD_He_Ar_error") + 1  # beside nD_He_Ar
     row = list(csv.DictReader(io.StringIO(out)))[0]
     assert float(row["D_He_Ar"]) == r.D_He_Ar[0] and float(row["D_He_Ar_error"]) == r.D_He_Ar_error[0]
-    assert not hasattr(ktc.mixture_transport(m, 300.0, [0.5, 0.5], k_B=ktc.k_B, threads=1), "D_He_Ar")
+    hs = ktc.mixture(["A=hard-sphere", "B=hard-sphere;m=2"], rule="lorentz-berthelot")
+    assert not hasattr(ktc.mixture_transport(hs, 1.0, [0.5, 0.5]), "D_A_B")  # no pressure, no D
     for bad in [0, -1.0, float("nan"), float("inf")]:
         with pytest.raises(ValueError, match="invalid argument p"):
-            ktc.mixture_transport(m, 300.0, [0.5, 0.5], k_B=ktc.k_B, p=bad)
+            ktc.mixture_transport(hs, 1.0, [0.5, 0.5], p=bad)
 
 
 def test_alpha_T_names_its_species_and_its_sign():
