@@ -5,6 +5,7 @@
 // refused (exit 2) and nothing is written. The file goes to --output (via temporaries) or stdout; the fits'
 // report is printed as a table (to stderr when the file goes to stdout).
 #include "app_support.hpp"
+#include "columns.hpp"
 
 #include <ktc/export.hpp>
 #include <ktc/mixture_spec.hpp>
@@ -67,6 +68,13 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
              "tolerance (nothing written), 4 a write failed.");
 }
 
+/// The report's columns (--columns chooses among them; checked before anything is computed).
+const std::vector<std::string>& report_columns() {
+  static const std::vector<std::string> c{"quantity", "form", "coefficients", "max_rel_error", "T_at_max_error",
+                                          "T_min", "T_max", "points", "checked", "tolerance"};
+  return c;
+}
+
 ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const ExportAppOptions& o,
                        const ktc::app::CommonOptions& co) {
   ktc::app::Table t;
@@ -77,7 +85,7 @@ ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const 
   }
   t.meta = {{"format", e.format}, {"potential", what}, {"order", o.order_text},
             {"units", ktc::app::units_description(co, d.dim)}};
-  t.columns = {"quantity", "form", "coefficients", "max_rel_error", "T_at_max_error", "T_min", "T_max", "points", "checked", "tolerance"};
+  t.columns = report_columns();
   for (const auto& f : e.fits)
     t.rows.push_back({f.quantity, std::string(ktc::to_string(f.fit.form)), static_cast<long>(f.fit.coefficients.size()),
                       f.fit.max_rel_error, f.fit.T_at_max_error, f.fit.T_min, f.fit.T_max, static_cast<long>(f.fit.points),
@@ -89,6 +97,7 @@ ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const 
 /// The refusal of doubtful data: every point with each value's status, and what to try.
 int unconverged(const ktc::TransportData& d, const std::string& why, const ktc::app::CommonOptions& co, ktc::app::Format fmt) {
   ktc::app::Table t;
+  t.whole = true;  // the statuses of a refusal, whatever --columns chose of the report
   t.meta = {{"potential", d.potential}};
   auto name = [](ktc::Status s) { return std::string(ktc::to_string(s)); };
   if (!d.transport.empty()) t.columns = {"T", "eta_status", "kappa_status", "nD_status"};
@@ -138,6 +147,7 @@ int mixture_export(const ktc::ExportFormatInfo& format, const CLI::App& cli, con
     if (const std::string why = ktc::unconverged_values(data.species[i], format); !why.empty())
       return unconverged(data.species[i], data.names[i] + ": " + why, co, fmt);
   ktc::app::Table t;
+  t.whole = true;
   t.columns = {"T", "pairs_status"};
   bool ok = true;
   for (std::size_t k = 0; k < data.pair_status.size(); ++k) {
@@ -167,6 +177,9 @@ int main(int argc, char** argv) {
     if (cli.count(energies ? "--T" : "--E")) throw ktc::app::BadInput(std::string(energies ? "--T" : "--E") + " does not apply to " + format.name + " (give " + points + ")");
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(o.report_format);
+    ktc::app::check_columns(report_columns());
+    if (cli.count("--columns") && o.output.empty())
+      throw ktc::app::BadInput("--columns chooses the report's columns, which is printed with --output (without it the file goes to stdout)");
     o.sonine.order = ktc::app::parse_sonine_order(o.order_text, ktc::max_sonine_order);
     const auto Ts = ktc::app::parse_list(energies ? o.e_list : o.t_list, points);
     ktc::CollisionOptions opt;

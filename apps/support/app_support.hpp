@@ -58,6 +58,7 @@ struct Table {
   std::vector<std::vector<Cell>> rows;
   std::vector<std::pair<std::string, std::string>> meta;  ///< e.g. {"potential", spec} (json only)
   std::vector<std::string> keys;  ///< the columns that say which row it is, kept by --columns (empty: the first)
+  bool whole = false;             ///< printed whole whatever --columns chose (a refusal's statuses)
 };
 
 enum class Format { table, csv, json };

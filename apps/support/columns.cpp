@@ -72,7 +72,7 @@ void check_columns(const std::vector<std::string>& columns) {
 }
 
 Table chosen_columns(const Table& t) {
-  if (wanted().empty()) return t;
+  if (wanted().empty() || t.whole) return t;
   check_columns(t.columns);
   Table out;
   out.meta = t.meta, out.keys = t.keys;

@@ -17,6 +17,7 @@ void add_columns_option(CLI::App& cli);
 /// the table's key columns (Table::keys: what says which row it is), then the named ones in the
 /// order given, then `status` unless named — a value is never printed without its row's key and
 /// status. A name that is not a column is BadInput listing the table's columns and the closest.
+/// A table marked `whole` (the statuses of a refusal) is printed as it is.
 Table chosen_columns(const Table& t);
 
 /// BadInput unless every name of --columns is one of `columns`: an app that knows its columns

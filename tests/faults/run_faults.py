@@ -49,6 +49,7 @@ BAD = {
     "seed": ["", "-1", "abc", "1.5", "99999999999999999999999"],
     "format": ["", "xml", "TABLES", "csv,json"],  # any case is accepted ("TABLE"), not another word
     "units": ["", "cgs", "S.I."],  # any case is accepted ("SI")
+    "columns": ["", ",", "T,,eta", "nosuch", "ETA"],  # names as in the header, exactly
     "potential": ["", ":", "nosuch", "lucy:", "lucy:h", "lucy:h=", "lucy:h=1,h=2", "lucy:h=nan", "lucy:h=-1",
                   "lucy:h=1e400", "lucy:=1", "lucy:h=1;dim=2", "lucy:dim=2.5", "lucy:dim=4", "lucy:foo=1",
                   "table:file=/nonexistent", "table:file=/dev/zero", "table:file=/dev/null", "table:file="],
