@@ -40,8 +40,8 @@ def main():
     print(f"He-Ar alphaT_He_Ar at 300 K, x = 0.5 (< 0: He to the hot side, Ar to the cold): {r.alphaT_He_Ar[0, 0]:.4f} "
           f"+- {r.alphaT_He_Ar_error[0, 0]:.1e} (order {r.kT_order[0, 0]})")
     # Isotopes: one potential, two masses.
-    for name, spec, m1, m2, t in [("3He-4He", "lj:sigma=2.576,eps=10.22", 3.01603, 4.00260, 313.0),
-                                   ("20Ne-22Ne", "lj:sigma=2.789,eps=35.7", 19.99244, 21.99139, 310.0)]:
+    for name, spec, m1, m2, t in [("He3-He4", "lj:sigma=2.576,eps=10.22", 3.01603, 4.00260, 313.0),
+                                   ("Ne20-Ne22", "lj:sigma=2.789,eps=35.7", 19.99244, 21.99139, 310.0)]:
         light, heavy = name.split("-")
         iso = ktc.mixture([(light, spec, m1), (heavy, spec, m2)], pairs={(light, heavy): spec})
         r = ktc.mixture_transport(iso, [t], [[0.5, 0.5]], order="converged", rtol=1e-8, threads=2)
