@@ -45,7 +45,7 @@ BASE = {
     "mixing_rules": dict(),
     "mixture": dict(species=["A=hard-disk", "B=hard-disk:sigma=2;m=3"], pairs=None, rule="lorentz-berthelot", dim=2),
     "mixture_transport": dict(mix=HDMIX, T=1.0, x=[0.5, 0.5], order=1, max_order=11, tol=1e-6, rtol=1e-6, k_B=1.0,
-                              max_evaluations=10**8, threads=1),
+                              max_evaluations=10**8, threads=1, p=None),
     "bird_equilibrium": dict(pot=DISK, T=1.0, particles=200, collisions=2000, seed=1, m=1.0, k_B=1.0, rtol=0.1, threads=1),
     "bird_shear": dict(pot=DISK, T=1.0, rate=0.05, particles=200, collisions=2000, step=0.5, seed=1, m=1.0, k_B=1.0,
                        rtol=0.1, threads=1),
@@ -167,7 +167,8 @@ BAD = {
                           "order": [bad(0.5, V), bad("nosuch", V), bad("", V), bad(12, V), bad(-1, V), bad(None, T_),
                                     bad(True, T_), bad(math.nan, V), bad(2**70, V), bad("2", V)],
                           "max_order": INT_TYPES + [bad(0, V), bad(12, V)], "tol": positive_real(), "rtol": RTOL,
-                          "k_B": positive_real(), "max_evaluations": INT_TYPES, "threads": threads()},
+                          "k_B": positive_real(), "max_evaluations": INT_TYPES, "threads": threads(),
+                          "p": [b for b in positive_real() if b[0] is not None]},  # None: no pressure, no D_A_B
     "bird_equilibrium": {"pot": POT + [bad(ktc.potential("lj"), V)], "T": positive_array(),
                          "particles": positive_int() + [bad(1, V), bad(2**40, V)], "collisions": positive_int(),
                          "seed": SEED, "m": positive_real(), "k_B": positive_real(),
