@@ -293,6 +293,16 @@ if(KTC_PYTHON AND KTC_BUILD_APPS)
   set_tests_properties(export_consumers PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;KTC_BUILD_DIR=${CMAKE_BINARY_DIR}"
                        COST 200)
+  # The noble gases exported on ktc-export's defaults, 200-2000 K in SI (issue 31): helium and argon,
+  # the two that failed (a sub-step's status on every value; a units trap in the table), in the
+  # Release suite (~25 s of CPU each: Lennard-Jones at the converged order); the whole grid, five
+  # gases and two formats, is `tests/exports/noble_gases.py --app build/apps/ktc-export` (docs/exports.md).
+  if(NOT KTC_SANITIZE)
+    add_test(NAME export_noble_gases
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/exports/noble_gases.py
+                     --app $<TARGET_FILE:ktc-export> --gases He,Ar --formats openfoam-polynomial)
+    set_tests_properties(export_noble_gases PROPERTIES COST 500 TIMEOUT 900)
+  endif()
   # PySPH as the client (docs/sph.md): its accelerations are the pair forces of phi = 2Km^2 W from
   # ktc's kernel, its shear-wave eta ktc's Green-Kubo eta. Skipped, with a warning, without PySPH.
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pysph" RESULT_VARIABLE ktc_pysph_missing
