@@ -368,7 +368,8 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
   ktc::validate_threads("--threads", o.threads);
   if (!(o.mass > 0) || !std::isfinite(o.mass)) throw BadInput("--m must be finite and > 0");
   const Potential pot = resolve_potential(cli, o.spec, o.dim, o.h);
-  ktc::check_unit_scales(pot, ktc::unit_system_from_string(o.units), o.mass);  // SI-sized numbers in reduced units, Å/K in SI
+  // SI-sized numbers in reduced units, Å/K in SI (the mass only when given: B2 does not use it)
+  ktc::check_unit_scales(pot, ktc::unit_system_from_string(o.units), cli.count("--m") ? o.mass : 0.0);
   return pot;
 }
 

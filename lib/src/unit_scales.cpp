@@ -33,7 +33,7 @@ std::vector<std::string> reduced_refusals(const Potential& p, double mass) {
   const double d = p.reference_diameter();
   if (std::isfinite(d) && outside_reduced(d)) why.push_back("length " + format_value(d));
   if (const auto e = energy_scale(p); e && outside_reduced(*e)) why.push_back("energy " + format_value(*e));
-  if (outside_reduced(mass)) why.push_back("mass " + format_value(mass));
+  if (mass != 0 && outside_reduced(mass)) why.push_back("mass " + format_value(mass));
   return why;
 }
 

@@ -65,6 +65,9 @@ BASE = {
                       engine="native", lmp="lmp", lmp_timeout=None, threads=1),
     "enskog_ratios": dict(dim=2, b_rho=0.5, chi=1.5),
     "equivalent_hard_body": dict(dim=2, rho=2.5, thermal_pressure_ratio=1.5),
+    "cache_info": dict(),
+    "clear_cache": dict(),
+    "set_cache_capacity": dict(bytes=256 << 20),
 }
 
 V, T_ = ValueError, TypeError
@@ -204,6 +207,10 @@ BAD = {
                       "chi": positive_real()},
     "equivalent_hard_body": {"dim": INT_TYPES + [bad(1, V), bad(4, V)], "rho": positive_real(),
                              "thermal_pressure_ratio": REAL_TYPES + NONFINITE},
+    "cache_info": {},
+    "clear_cache": {},
+    "set_cache_capacity": {"bytes": [bad(-1, V), bad(1.5, V), bad("1", T_), bad(None, T_), bad(True, T_), bad(math.nan, V),
+                                     bad(2**70, V)]}
 }
 
 

@@ -21,7 +21,8 @@ inline constexpr double si_molecular_mass_max = 1e-15;    ///< kg
 /// its hint) when `p`'s length (its reference diameter) or energy (its ε, else a finite φ(0)) or
 /// `mass` is outside [reduced_scale_min, reduced_scale_max] in reduced units — "give --units si" —
 /// or, in SI, when a molecular potential's σ, ε or the mass is Å-, K- or u-sized — "σ in m, ε in J,
-/// m in kg". Kernels in SI are not judged: an SPH smoothing length may be metres.
+/// m in kg". Kernels in SI are not judged: an SPH smoothing length may be metres. A mass of 0 is
+/// not judged (a caller that did not give one).
 void check_unit_scales(const Potential& p, UnitSystem units, double mass);
 
 }  // namespace ktc
