@@ -286,7 +286,8 @@ TEST_CASE("md enums: X_from_string inverts to_string and lists the names on a ba
     CHECK(thermostat_from_string(to_string(t)) == t);
   for (Integrator i : {Integrator::rk4, Integrator::verlet}) CHECK(integrator_from_string(to_string(i)) == i);
   for (Ensemble e : {Ensemble::isokinetic, Ensemble::isoenergetic}) CHECK(ensemble_from_string(to_string(e)) == e);
-  CHECK_THROWS_WITH(integrator_from_string("RK4"), Catch::Contains("rk4, verlet"));
+  CHECK(integrator_from_string("RK4") == Integrator::rk4);  // any case, where unambiguous (issue 31)
+  CHECK_THROWS_WITH(integrator_from_string("rk5"), Catch::Contains("rk4, verlet"));
   CHECK_THROWS_AS(thermostat_from_string(""), InvalidArgument);
   CHECK_THROWS_WITH(ensemble_from_string("nvt"), Catch::Contains("isoenergetic, isokinetic"));
 }
