@@ -36,3 +36,20 @@ TEST_CASE("status names and ordering", "[error]") {
   CHECK(ktc::worst(ktc::Status::ok, ktc::Status::max_intervals) == ktc::Status::max_intervals);
   CHECK(ktc::worst(ktc::Status::degenerate, ktc::Status::ok) == ktc::Status::degenerate);
 }
+
+TEST_CASE("check_angle_error: an error beyond the angle, or beyond pi, is not ok", "[error][faults]") {
+  using ktc::Status;
+  const double tol = 1e-13;
+  // issue 31 (e): chi = 2.09 +- 5.5 at E = 1e-30 passed check_error (5.5 < 1e3 * 2.09).
+  CHECK(ktc::check_error(Status::ok, 2.0943951, 5.489, tol) == Status::ok);
+  CHECK(ktc::check_angle_error(Status::ok, 2.0943951, 5.489, tol) == Status::inaccurate);
+  CHECK(ktc::check_angle_error(Status::ok, 2.0943951, 0.0174, tol) == Status::ok);
+  // a spiral's chi = -50: an error of 4 rad says nothing about the direction
+  CHECK(ktc::check_angle_error(Status::ok, -50, 4, tol) == Status::inaccurate);
+  CHECK(ktc::check_angle_error(Status::ok, -50, 3, tol) == Status::ok);
+  // a grazing angle below the tolerance: the tolerance sets the scale
+  CHECK(ktc::check_angle_error(Status::ok, 1e-15, 5e-11, tol) == Status::ok);
+  CHECK(ktc::check_angle_error(Status::ok, 1e-15, 2e-10, tol) == Status::inaccurate);
+  CHECK(ktc::check_angle_error(Status::max_intervals, 1, 10, tol) == Status::max_intervals);
+  CHECK(ktc::check_angle_error(Status::ok, std::nan(""), 0, tol) == Status::inaccurate);
+}

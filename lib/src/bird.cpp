@@ -178,6 +178,9 @@ void validate(const char* fn, const BirdOptions& o) {
   if (o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 2");
   if (o.collisions < o.blocks)
     throw InvalidArgument(fn, "opt.collisions", format_value(static_cast<double>(o.collisions)), "must be ≥ blocks");
+  if (o.equilibration > max_bird_collisions - o.collisions)
+    throw InvalidArgument(fn, "opt.equilibration", std::to_string(o.equilibration),
+                          "equilibration + collisions exceed the " + std::to_string(max_bird_collisions) + " a chain takes");
 }
 
 ChiTable bird_chi_table(const Potential& p, double T_min, double T_max, double boltzmann, const ChiTableOptions& opt) {

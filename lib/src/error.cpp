@@ -1,4 +1,5 @@
 #include "ktc/error.hpp"
+#include "ktc/constants.hpp"
 #include "ktc/interrupt.hpp"
 #include "ktc/parallel.hpp"
 
@@ -81,6 +82,13 @@ Status check_error(Status s, double value, double error, double tolerance) {
   if (!std::isfinite(value) || !std::isfinite(error)) return Status::inaccurate;
   if (error > inaccurate_factor * std::max(std::abs(value), tolerance)) return Status::inaccurate;
   return s;
+}
+
+Status check_angle_error(Status s, double angle, double error, double tolerance) {
+  s = check_error(s, angle, error, tolerance);
+  if (s != Status::ok) return s;
+  const double scale = std::max(std::min(std::abs(angle), pi), inaccurate_factor * tolerance);
+  return error > scale ? Status::inaccurate : s;
 }
 
 void validate_threads(const char* function, int threads) {

@@ -572,7 +572,7 @@ DeflectionResult deflection(const Potential& p, double E, double b, const Scatte
   throw_if_interrupted();  // one deflection angle is the unit of work the chain polls between
   DeflectionResult d = std::visit([&](const auto& q) { return deflection_impl(q, E, b, opt); }, p.variant());
   if (opt.budget) opt.budget->charge(d.evaluations);
-  d.status = check_error(d.status, d.chi, d.error, opt.abs_tol);
+  d.status = check_angle_error(d.status, d.chi, d.error, opt.abs_tol);
   return d;
 }
 

@@ -49,7 +49,8 @@ namespace ktc {
 inline constexpr long automatic_equilibration = -1;
 /// The most particles a chain takes (about 1.6 GB of velocities and indices in 3D).
 inline constexpr long max_bird_particles = 50'000'000;
-/// The most collisions of one estimate (10¹⁴: days of work; beyond it counts would overflow).
+/// The most collisions of one estimate, equilibration included (10¹⁴: days of work; beyond it counts
+/// would overflow).
 inline constexpr long max_bird_collisions = 100'000'000'000'000L;
 
 struct BirdOptions {

@@ -75,6 +75,13 @@ inline constexpr double inaccurate_factor = 1e3;
 /// a result applies before it reports ok.
 Status check_error(Status s, double value, double error, double tolerance = 0);
 
+/// check_error for an angle (a deflection χ, in radians), whose scale is not its value's size: an
+/// error beyond the angle itself, or beyond π (it then says nothing about the direction), is
+/// inaccurate unless it is within inaccurate_factor · tolerance — an ok `s` becomes
+/// Status::inaccurate when check_error says so or error > max(min(|angle|, π), inaccurate_factor ·
+/// tolerance). E.g. χ = 2.09 ± 5.5 at E = 10⁻³⁰ (check_error alone passes it: 5.5 < 10³ · 2.09).
+Status check_angle_error(Status s, double angle, double error, double tolerance);
+
 /// The worse (more severe) of two statuses; ok is the best.
 constexpr Status worst(Status a, Status b) noexcept { return static_cast<int>(a) >= static_cast<int>(b) ? a : b; }
 
