@@ -83,17 +83,15 @@ int virial_mode(const ktc::Potential& pot, const std::vector<double>& Ts, const 
   bool ok = true;
   for (std::size_t i = 0; i < Ts.size(); ++i) {
     const ktc::VirialCoefficient &b2 = c.b2[i], &b3 = c.b3[i];
-    const ktc::Status st = ktc::worst(b2.status, b3.status);
-    ok = ok && st == ktc::Status::ok;
-    const std::vector<ktc::app::Cell> base{Ts[i], b2.value, b2.error, b3.value, b3.error, b2.dT, b3.dT,
-                                           std::string(ktc::to_string(st)), b2.evaluations + b3.evaluations};
-    if (rhos.empty()) {
-      t.rows.push_back(base);
-      continue;
-    }
+    auto base = [&](ktc::Status st) {  // the row's status: the coefficients', or with --rho the series'
+      ok = ok && st == ktc::Status::ok;
+      return std::vector<ktc::app::Cell>{Ts[i], b2.value, b2.error, b3.value, b3.error, b2.dT, b3.dT,
+                                         std::string(ktc::to_string(st)), b2.evaluations + b3.evaluations};
+    };
+    if (rhos.empty()) t.rows.push_back(base(ktc::worst(b2.status, b3.status)));
     for (double rho : rhos) {
       const ktc::VirialState s = ktc::virial_state(b2, b3, rho, co.boltzmann());
-      auto row = base;
+      auto row = base(s.status);
       for (double v : {rho, s.PV_pot_2, s.PV_pot_3, s.PV_pot_3_error, s.E_pot_2, s.E_pot_3, s.E_pot_3_error})
         row.emplace_back(v);
       t.rows.push_back(std::move(row));

@@ -42,6 +42,31 @@ TEST_CASE("a shared budget is honoured across many temperatures", "[budget][tabl
   CHECK(b.used() <= 4 * b.limit());
 }
 
+TEST_CASE("a shared budget is a hard cap: the overshoot is the unit of work in flight", "[budget][virial][faults]") {
+  // issue 31 (g): 1000 temperatures on 2e7 Mayer evaluations did 8.9e7 — each temperature after
+  // the budget ran out still made its first pass of B2 and B3.
+  const Potential lucy = parse_potential("lucy");
+  VirialOptions one;
+  one.max_evaluations = 1;  // the least a B3 does: its first pass (B2's included), the unit in flight
+  const long unit = third_virial(lucy, 0.3, one).evaluations;
+  WorkBudget b(2'000'000);
+  VirialOptions o;
+  o.budget = &b;
+  long done = 0, skipped = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double T = 0.3 * std::pow(10.0 / 0.3, k / 999.0);
+    const VirialCoefficient b2 = second_virial(lucy, T, o), b3 = third_virial(lucy, T, o);
+    done += b2.evaluations + b3.evaluations;
+    if (b3.status == Status::budget_exhausted && b3.evaluations == 0) {
+      ++skipped;
+      CHECK(std::isnan(b3.value));
+    }
+  }
+  CHECK(b.used() >= b.limit());
+  CHECK(skipped > 0);
+  CHECK(done <= b.limit() + 2 * unit + 4096);  // one unit in flight (and the Mayer counter's 4096 granularity)
+}
+
 TEST_CASE("catalogue: every potential in 2D and 3D at the app's defaults stays within the default budget",
           "[budget][catalogue]") {
   // ktc-viscosity's defaults: Table 4's temperatures, rtol 1e-10, first order. The hard-core and

@@ -69,6 +69,47 @@ TEST_CASE("green-kubo and sllod refuse bad input", "[green_kubo][sllod]") {
   CHECK_THROWS_AS(zero_rate_viscosity({}), InvalidArgument);
 }
 
+TEST_CASE("md refuses what it cannot run: a rate or a step too small to act, runs beyond the memory", "[green_kubo][sllod][faults]") {
+  const Potential p = parse_potential("lucy:dim=2");
+  SllodOptions s;
+  s.state.particles = 64, s.state.steps = 2000, s.state.equilibration = 200;
+  s.rate = 1e-300;  // issue 31 (a): eta = -2.6e299 +- 5.7e298, status ok
+  CHECK_THROWS_WITH(sllod_shear(p, s), Catch::Contains("opt.rate") && Catch::Contains("too small to shear"));
+  s.rate = 2 * min_shear_per_step / s.state.dt;
+  CHECK_NOTHROW(sllod_shear(p, s));
+  s.state.dt = 1e-300;  // issue 31 (b), (c): the particles do not move in the run
+  CHECK_THROWS_WITH(sllod_shear(p, s), Catch::Contains("state.dt") && Catch::Contains("too small"));
+  GreenKuboOptions g;
+  g.state.particles = 64, g.state.steps = 400, g.state.equilibration = 40, g.t_max = 0.5;
+  g.runs = max_runs;  // issue 31 (h): grew past 4.8 GB into bad_alloc
+  REQUIRE(g.runs * green_kubo_run_memory(g, p) > max_md_memory);
+  CHECK_THROWS_WITH(green_kubo(p, g), Catch::Contains("opt.runs") && Catch::Contains("MB"));
+  // the estimate has the size of what a run holds: its correlators dominate, 2·D·N channels
+  g.diffusion = false;
+  CHECK(green_kubo_run_memory(g, p) < 0.2 * [&] { GreenKuboOptions d = g; d.diffusion = true; return green_kubo_run_memory(d, p); }());
+}
+
+TEST_CASE("zero-rate fit: a chi^2 its errors reject is not ok", "[sllod][faults]") {
+  auto run = [](double rate, double eta, double err) {
+    SllodResult r;
+    r.rate = rate, r.eta = eta, r.eta_error = err;
+    return r;
+  };
+  // three rates on a line within their errors: ok
+  const ZeroRateFitResult good = zero_rate_viscosity({run(0.1, 1.01, 0.02), run(0.2, 0.99, 0.02), run(0.4, 0.97, 0.02)});
+  CHECK(good.status == Status::ok);
+  // issue 31 (b): the fit through rounding-level errors had chi2/dof 6e27 and status ok
+  const ZeroRateFitResult bad = zero_rate_viscosity({run(0.1, 0.39, 1.5e-15), run(0.2, 0.197, 7.6e-16), run(0.4, 0.098, 3.8e-16)});
+  CHECK(bad.chi2_per_dof > 1e20);
+  CHECK(bad.status == Status::inaccurate);
+  // chi2 = 16 on one degree of freedom: probability 6e-5 < min_fit_probability
+  const ZeroRateFitResult off = zero_rate_viscosity({run(0.1, 1.0, 0.01), run(0.2, 1.0 + 0.0653, 0.01), run(0.4, 1.0, 0.01)});
+  CHECK(off.chi2_per_dof > 10);
+  CHECK(off.status == Status::inaccurate);
+  // two rates: no chi2, the fit's own error decides
+  CHECK(zero_rate_viscosity({run(0.1, 1.0, 0.01), run(0.2, 1.0, 0.01)}).status == Status::ok);
+}
+
 TEST_CASE("enskog: contact values, hard-body inversion, ratios", "[enskog]") {
   CHECK(henderson_contact_value(0) == 1);
   CHECK(carnahan_starling_contact_value(0) == 1);

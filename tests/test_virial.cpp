@@ -1,3 +1,4 @@
+#include <ktc/tabulated_potential.hpp>
 #include <ktc/virial.hpp>
 
 #include <boost/math/special_functions/expint.hpp>
@@ -5,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -202,4 +204,35 @@ TEST_CASE("virial: bad input", "[virial][errors]") {
   const VirialCoefficient a = second_virial(lucy, 1.0), b = third_virial(lucy, 2.0);
   CHECK_THROWS_AS(virial_state(a, b, 1.0), InvalidArgument);
   CHECK_THROWS_AS(virial_state(a, third_virial(lucy, 1.0), -1.0), InvalidArgument);
+}
+
+TEST_CASE("virial series: an overflowing value is not ok", "[virial][faults]") {
+  // issue 31 (d): rho = 1e300 gave PV_pot_3 = inf with status ok
+  const Potential lucy = Lucy(2, 1.0);
+  const VirialCoefficient b2 = second_virial(lucy, 1.0), b3 = third_virial(lucy, 1.0);
+  CHECK(virial_state(b2, b3, 1.0).status == Status::ok);
+  const VirialState s = virial_state(b2, b3, 1e300);
+  CHECK(std::isinf(s.PV_pot_3));
+  CHECK(s.status == Status::inaccurate);
+}
+
+TEST_CASE("B3 of a rough table: the levels above a failed inner quadrature stop refining", "[virial][table][faults]") {
+  // issue 31 (i): a 10^5-row table of Lucy's phi with 0.1 % noise (a spline of 10^5 pieces, no smooth
+  // series) made B3's nested quadratures spend the whole default budget, 2e9 evaluations (328 s).
+  const std::size_t n = 100000;
+  std::vector<double> r(n), phi(n);
+  std::uint64_t state = 12345;
+  for (std::size_t i = 0; i < n; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;  // [-0.5, 0.5)
+    r[i] = static_cast<double>(i) / static_cast<double>(n - 1);
+    phi[i] = i + 1 == n ? 0.0 : Lucy(2, 1.0).phi(r[i]) * (1 + 2e-3 * u);
+  }
+  const Potential rough = tabulated_potential(r, phi, 2);
+  VirialOptions o;
+  o.max_evaluations = 200'000'000;  // a tenth of the default: before, B3 spent all of it
+  const VirialCoefficient b3 = third_virial(rough, 1.0, o);
+  CHECK(b3.status == Status::max_intervals);
+  CHECK(b3.evaluations < 50'000'000);
+  CHECK(std::abs(b3.value - third_virial(Lucy(2, 1.0), 1.0).value) < 1e-2 * b3.value);
 }

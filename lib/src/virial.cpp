@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -163,11 +164,22 @@ void validate(const char* fn, double T, const VirialOptions& opt) {
 
 double surface(int dim) { return dim == 2 ? 2 * pi : 4 * pi; }
 
+/// A coefficient not computed because the shared budget was spent before it started (the budget
+/// bounds the run: the overshoot is the unit in flight per thread, not every later temperature's).
+VirialCoefficient not_started(double T) {
+  VirialCoefficient out;
+  out.T = T;
+  out.value = out.error = out.dT = out.dT_error = std::numeric_limits<double>::quiet_NaN();
+  out.status = Status::budget_exhausted;
+  return out;
+}
+
 }  // namespace
 
 VirialCoefficient second_virial(const Potential& p, double T, const VirialOptions& opt) {
   validate("second_virial", T, opt);
   throw_if_interrupted();
+  if (exhausted(opt.budget)) return not_started(T);
   WorkBudget own(opt.max_evaluations);
   WorkBudget& budget = opt.budget ? *opt.budget : own;
   const Mayer m{p, opt.boltzmann * T, T, 0, &budget};
@@ -261,6 +273,7 @@ class ThirdVirialIntegral {
     qr_.rel_tol = opt.rel_tol;
     qt_.max_intervals = qs_.max_intervals = qr_.max_intervals = opt.max_intervals;
     qt_.budget = qs_.budget = qr_.budget = m_.budget;
+    qs_.abandon = qr_.abandon = &inner_failed_;
     qr_.abs_tol = opt.rel_tol * scale3 / (S_ / 3);
     const double l1r = std::max(1e-300, l1[0].value);
     qs_.abs_tol = 0.1 * qr_.abs_tol / (C_ * l1r);
@@ -287,7 +300,7 @@ class ThirdVirialIntegral {
           return (dim_ == 2 ? 1.0 : std::sin(th)) * m_.f(t);
         },
         br.data(), br.size(), qt_);
-    status_ = worst(status_, q.status);
+    record(q.status);
     return q.value;
   }
 
@@ -307,8 +320,16 @@ class ThirdVirialIntegral {
           return std::array<double, 2>{w * f, w * df};
         },
         br, r, false, qs_);
-    status_ = worst(status_, q[0].status);
+    record(q[0].status);
     return std::array<double, 2>{C_ * q[0].value, C_ * q[1].value};
+  }
+
+  /// An inner level's status. One that did not converge (rough data: a table's 10⁵ spline pieces)
+  /// ends the refinement of the levels above it — its error is their floor, and each further outer
+  /// node would cost another failing inner quadrature (B3 once spent its whole budget so).
+  void record(Status s) {
+    status_ = worst(status_, s);
+    if (s != Status::ok) inner_failed_ = true;
   }
 
   const Mayer m_;
@@ -320,6 +341,7 @@ class ThirdVirialIntegral {
   QuadratureOptions qt_, qs_, qr_;
   std::unique_ptr<Cumulative> cum_;
   Status status_ = Status::ok;
+  bool inner_failed_ = false;
 };
 
 VirialCoefficient third_virial_scaled(const Potential& p, double T, const VirialOptions& opt, double scale3,
@@ -337,13 +359,14 @@ VirialCoefficient third_virial(const Potential& p, double T, const VirialOptions
   throw_if_interrupted();
   // The relative target refers to max(|B3|, 1e-3 B2²): a coarse pass (1e-4) finds |B3| first.
   const VirialCoefficient b2 = second_virial(p, T, opt);
+  if (exhausted(opt.budget)) return not_started(T);
   const double floor3 = std::max(1e-300, 1e-3 * b2.value * b2.value);
   VirialOptions coarse = opt;
   coarse.rel_tol = std::max(opt.rel_tol, 1e-4);
   WorkBudget own(opt.max_evaluations);
   WorkBudget& budget = opt.budget ? *opt.budget : own;
   const VirialCoefficient c = third_virial_scaled(p, T, coarse, floor3, b2, &budget);
-  if (coarse.rel_tol == opt.rel_tol) return c;
+  if (coarse.rel_tol == opt.rel_tol || c.status != Status::ok) return c;  // the finer pass cannot mend a failed one
   VirialCoefficient out = third_virial_scaled(p, T, opt, std::max(floor3, std::abs(c.value)), b2, &budget);
   out.evaluations += c.evaluations;
   if (!std::isfinite(out.value) || !std::isfinite(out.dT)) out.status = worst(out.status, Status::degenerate);
@@ -363,6 +386,8 @@ VirialState virial_state(const VirialCoefficient& B2, const VirialCoefficient& B
   s.E_pot_3 = s.E_pot_2 - kT * B2.T * B3.dT * rho * rho / 2;
   s.PV_pot_3_error = kT * (B2.error * rho + B3.error * rho * rho);
   s.E_pot_3_error = kT * B2.T * (B2.dT_error * rho + B3.dT_error * rho * rho / 2);
+  s.status = check_error(check_error(worst(B2.status, B3.status), s.PV_pot_3, s.PV_pot_3_error), s.E_pot_3, s.E_pot_3_error);
+  s.status = check_error(check_error(s.status, s.PV_pot_2, 0), s.E_pot_2, 0);
   return s;
 }
 

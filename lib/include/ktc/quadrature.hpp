@@ -40,6 +40,9 @@ struct QuadratureOptions {
   double rel_tol = 1e-13;   ///< relative error target (relative to |Q|)
   int max_intervals = 200;  ///< subinterval budget
   const WorkBudget* budget = nullptr;  ///< shared work budget checked before each bisection (may be null)
+  /// Set by the caller when refining cannot help (a nested inner integral has failed: its error is
+  /// the floor of this one's): checked before each bisection, stops with Status::max_intervals.
+  const bool* abandon = nullptr;
 };
 
 /// An integrand value with its rounding uncertainty (see the file comment).
@@ -100,6 +103,10 @@ QuadratureResult integrate(F&& f, const double* breaks, std::size_t n, const Qua
       res.status = Status::budget_exhausted;
       break;
     }
+    if (opt.abandon && *opt.abandon) {
+      res.status = Status::max_intervals;
+      break;
+    }
     const std::size_t worst_i = seg.worst();
     const detail::Segment s = seg[worst_i];
     const double mid = 0.5 * (s.a + s.b);
@@ -148,6 +155,10 @@ std::vector<QuadratureResult> integrate_vector(F&& f, std::size_t K, const doubl
     }
     if (exhausted(opt.budget)) {
       status = Status::budget_exhausted;
+      break;
+    }
+    if (opt.abandon && *opt.abandon) {
+      status = Status::max_intervals;
       break;
     }
     const std::size_t worst_i = vq.worst(seg, controlled);

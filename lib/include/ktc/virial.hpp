@@ -57,6 +57,9 @@ struct VirialState {
   double PV_pot_2 = 0, PV_pot_3 = 0;  ///< per particle: kT B2 ρ, and + kT B3 ρ²
   double E_pot_2 = 0, E_pot_3 = 0;    ///< per particle: −kT² B2' ρ, and − kT² B3' ρ²/2
   double PV_pot_3_error = 0, E_pot_3_error = 0;
+  /// The worse of B2's and B3's, made inaccurate by check_error when a series value or its error
+  /// is not finite (ρ = 1e300 overflowed PV to inf with status ok).
+  Status status = Status::ok;
 };
 VirialState virial_state(const VirialCoefficient& B2, const VirialCoefficient& B3, double rho, double boltzmann = 1);
 

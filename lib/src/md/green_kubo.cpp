@@ -157,6 +157,27 @@ class GreenKuboRun {
 
 }  // namespace
 
+namespace {
+/// Bytes of one MultipleTauCorrelator (md/correlator.cpp): per level a ring of points × channels,
+/// an accumulator per channel, a sum and a count per point; and the number of its lags.
+double correlator_bytes(double channels, double max_lag, int points, double& lags) {
+  double levels = 1;
+  for (double top = points - 1; top < max_lag; top *= 2) ++levels;
+  lags = levels * points;
+  return levels * (points * channels + channels + 2.0 * points) * 8;
+}
+}  // namespace
+
+double green_kubo_run_memory(const GreenKuboOptions& o, const Potential& p) {
+  const double D = p.dim(), N = static_cast<double>(o.state.particles), nv = o.diffusion ? D * N : 1;
+  const double max_lag = std::ceil(o.t_max / o.state.dt);
+  double lags = 0;
+  const double block = correlator_bytes(D == 2 ? 3 : 6, max_lag, o.points, lags) + correlator_bytes(D, max_lag, o.points, lags) +
+                       2 * correlator_bytes(nv, max_lag, o.points, lags);
+  const double series = static_cast<double>(o.blocks) * lags * (o.diffusion ? 4 : 2) * 8;  // each block's correlations
+  return md_memory_estimate(o.state, p) + block + D * N * 8 + series;
+}
+
 MdState green_kubo_state() {
   MdState s;
   s.steps = 200'000;
@@ -276,6 +297,7 @@ void add_diffusion(int dim, const GreenKuboOptions& opt, const std::vector<doubl
 void validate_gk(const GreenKuboOptions& o, const Potential& p) {
   validate_run("green_kubo", o.state, p);
   detail::validate_gk_options("green_kubo", o);
+  if (std::isfinite(p.range())) require_runs_memory("green_kubo", green_kubo_run_memory(o, p), o.runs);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include "blocking.hpp"
 
+#include <boost/math/special_functions/gamma.hpp>
+
 #include <cmath>
 #include <limits>
 
@@ -26,6 +28,10 @@ void validate_shear(const SllodOptions& o, const Potential& p) {
   const char* fn = "sllod_shear";
   validate_run(fn, o.state, p);
   require_finite(fn, "opt.rate", o.rate);
+  if (o.rate != 0 && !(std::abs(o.rate) * o.state.dt >= min_shear_per_step))
+    throw InvalidArgument(fn, "opt.rate", format_value(o.rate),
+                          "too small to shear the fluid: |rate|·dt must be 0 or at least " + format_value(min_shear_per_step) +
+                              " (|rate| >= " + format_value(min_shear_per_step / o.state.dt) + " at dt = " + format_value(o.state.dt) + ")");
   if (o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 2");
   if (o.state.steps < o.blocks) throw InvalidArgument(fn, "opt.state.steps", format_value(static_cast<double>(o.state.steps)), "must be ≥ blocks");
   if (o.rate == 0 && o.target.error != 0)
@@ -114,7 +120,10 @@ ZeroRateFitResult zero_rate_viscosity(const std::vector<SllodResult>& runs, doub
     const double res = (r.eta - f.eta0 - f.slope * std::pow(std::abs(r.rate), exponent)) / r.eta_error;
     chi2 += res * res;
   }
-  f.chi2_per_dof = runs.size() > 2 ? chi2 / static_cast<double>(runs.size() - 2) : std::numeric_limits<double>::quiet_NaN();
+  const double dof = static_cast<double>(runs.size()) - 2;
+  f.chi2_per_dof = dof > 0 ? chi2 / dof : std::numeric_limits<double>::quiet_NaN();
+  f.status = check_error(Status::ok, f.eta0, f.eta0_error);
+  if (dof > 0 && !(boost::math::gamma_q(dof / 2, chi2 / 2) >= min_fit_probability)) f.status = Status::inaccurate;
   return f;
 }
 

@@ -78,6 +78,18 @@ double max_curvature(const Potential& p, double kT) {
   }
   return c;
 }
+
+/// The run, equilibration included, must last at least min_run_fraction of the fastest time scale
+/// tau: a shorter one (dt = 1e-300) reports its starting lattice as the fluid.
+void require_run_moves(const char* fn, const MdState& s, double tau) {
+  const double steps = static_cast<double>(s.equilibration) + static_cast<double>(s.steps);
+  if (steps * s.dt >= min_run_fraction * tau) return;
+  throw InvalidArgument(fn, "state.dt", format_value(s.dt),
+                        "too small for the run to move the particles: (equilibration + steps)·dt = " + format_value(steps * s.dt) +
+                            " is less than " + format_value(min_run_fraction) + " of the fastest time scale " + format_value(tau) +
+                            "; at least " + format_value(min_run_fraction * tau / steps) + " at these steps");
+}
+
 }  // namespace
 
 void validate_time_step(const char* fn, const MdState& s, const Potential& p) {
@@ -90,6 +102,7 @@ void validate_time_step(const char* fn, const MdState& s, const Potential& p) {
                           "too large for the potential at this temperature: the fastest time scale is " + format_value(tau) +
                               " (range/(kT/m)^1/2 = " + format_value(crossing) + ", (m/max|phi''|)^1/2 = " +
                               format_value(bend) + "); at most " + format_value(max_step_fraction * tau));
+  require_run_moves(fn, s, tau);
 }
 
 double md_memory(const Potential& p, long particles, double density, double skin, double per_particle, double per_pair) {
@@ -111,7 +124,16 @@ void require_md_memory(const char* fn, double bytes, long particles) {
   if (bytes > max_md_memory)
     throw InvalidArgument(fn, "particles", std::to_string(particles),
                           "the run would need about " + format_value(std::round(bytes / 1e6)) + " MB, more than the " +
-                              format_value(max_md_memory / 1e6) + " MB limit");
+                              format_value(std::round(max_md_memory / 1e6)) + " MB limit");
+}
+
+void require_runs_memory(const char* fn, double bytes_each, long runs) {
+  const double bytes = bytes_each * static_cast<double>(runs);
+  if (bytes > max_md_memory)
+    throw InvalidArgument(fn, "opt.runs", std::to_string(runs),
+                          "the runs held together would need about " + format_value(std::round(bytes / 1e6)) + " MB (" +
+                              format_value(std::round(bytes_each / 1e3)) + " kB each), more than the " +
+                              format_value(std::round(max_md_memory / 1e6)) + " MB limit");
 }
 
 void validate_run(const char* fn, const MdState& s, const Potential& p, Integrator integrator) {

@@ -73,6 +73,12 @@ struct TransportEstimate {
   std::string reason;           ///< why the value is not a plateau (automatic cut-off); empty otherwise
 };
 
+/// Bytes one Green–Kubo run holds (its Simulation's md_memory_estimate, a block's correlators —
+/// with diffusion 2·D·N channels of them —, its sample buffer and its blocks' correlations). All
+/// `runs` are held at once: green_kubo refuses runs × this beyond max_md_memory, before anything is
+/// allocated (--runs 100000 grew past 4.8 GB into bad_alloc).
+double green_kubo_run_memory(const GreenKuboOptions& opt, const Potential& p);
+
 /// The most runs, and the most blocks per run, of one Green–Kubo call (each block holds its own
 /// correlators: beyond this the memory, not the statistics, is the limit).
 inline constexpr int max_runs = 100'000;

@@ -27,6 +27,12 @@
 
 namespace ktc {
 
+/// The least nonzero shear per step |γ̇|·dt (√ε of a double, about 1.5e-8): the relative size of
+/// the rate's terms in a step (γ̇ c_y dt against c, γ̇ y dt against the box). Below it they carry
+/// fewer than half a double's digits — at 1e-300 none, the run is equilibrium MD and −⟨P_xy⟩/γ̇ its
+/// noise over the rate (η = −2.6e299 ± 5.7e298 was reported ok) — so sllod_shear refuses such a rate.
+inline constexpr double min_shear_per_step = 1.4901161193847656e-08;
+
 struct SllodOptions {
   MdState state;
   double rate = 0.1;  ///< γ̇ (any sign; 0 is equilibrium MD under the same integrator)
@@ -50,14 +56,21 @@ struct SllodResult {
   TargetOutcome target;  ///< how a run under a target error ended (requested false without one)
 };
 
-/// Throws InvalidArgument for a bad state or blocks < 2 or steps < blocks.
+/// Throws InvalidArgument for a bad state, blocks < 2, steps < blocks, or 0 < |rate|·dt < min_shear_per_step.
 SllodResult sllod_shear(const Potential& p, const SllodOptions& opt);
 
 struct ZeroRateFitResult {
   double eta0 = 0, eta0_error = 0, slope = 0, slope_error = 0;
   double chi2_per_dof = 0;  ///< NaN with two rates
   double exponent = 1;
+  /// ok, or inaccurate when η0 fails check_error or the fit's χ² is beyond what its errors allow:
+  /// a probability below min_fit_probability of a χ² as large (the form η0 + a γ̇^e does not
+  /// describe the rates, or their errors are too small to be true).
+  Status status = Status::ok;
 };
+
+/// The least χ² probability (upper tail, the fit's degrees of freedom) of a fit reported ok.
+inline constexpr double min_fit_probability = 1e-3;
 
 /// Needs at least two results at distinct nonzero rates with positive errors.
 ZeroRateFitResult zero_rate_viscosity(const std::vector<SllodResult>& runs, double exponent = 1);

@@ -115,9 +115,12 @@ constexpr long default_equilibration(long steps) { return steps / 10; }
 /// (a coarse check; the run's own health checks catch the rest): the thermal crossing time
 /// range/(kT/m)^{1/2} and the curvature time (m/max|φ″|)^{1/2} over the radii a pair reaches
 /// (φ ≤ accessible_energy · kT). Throws InvalidArgument when dt exceeds `max_step_fraction` of
-/// the shorter (the integration would not resolve a collision; docs/faults.md).
+/// the shorter (the integration would not resolve a collision; docs/faults.md), and when the whole
+/// run, (equilibration + steps)·dt, is shorter than `min_run_fraction` of it (the particles would
+/// not move: --dt 1e-300 reported the starting lattice's energy as the fluid's, status ok).
 void validate_time_step(const char* function, const MdState& s, const Potential& p);
 inline constexpr double max_step_fraction = 0.5;
+inline constexpr double min_run_fraction = 0.01;
 inline constexpr double accessible_energy = 10;  ///< in kT: the pair energies the curvature is taken over
 
 /// Bytes an MD run of this state and potential will hold: the particle arrays (positions,
@@ -131,6 +134,9 @@ double md_memory_estimate(const MdState& s, const Potential& p, Integrator integ
 double md_memory(const Potential& p, long particles, double density, double skin, double per_particle, double per_pair);
 /// Throws InvalidArgument (naming `particles`) when `bytes` exceeds max_md_memory.
 void require_md_memory(const char* function, double bytes, long particles);
+/// Throws InvalidArgument (naming `opt.runs`, with the estimate) when `runs` runs held at once,
+/// `bytes_each` each, exceed max_md_memory (Green–Kubo's: green_kubo_memory_estimate).
+void require_runs_memory(const char* function, double bytes_each, long runs);
 
 /// Throws InvalidArgument when md_memory_estimate exceeds max_md_memory.
 void validate_memory(const char* function, const MdState& s, const Potential& p, Integrator integrator = Integrator::verlet);
