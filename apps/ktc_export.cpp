@@ -113,7 +113,7 @@ int write_or_print(const ktc::Export& e, const ktc::TransportData& data, const E
   }
   for (const auto& f : e.files) std::cout << f.text;
   std::cout.flush();
-  if (!std::cout) ktc::app::fail_write("stdout");
+  if (!std::cout) ktc::app::fail_stdout();
   for (const auto& f : e.fits)
     std::cerr << "ktc-export: " << f.quantity << ": largest relative error " << ktc::format_value(f.fit.max_rel_error) << " at T = "
               << ktc::format_value(f.fit.T_at_max_error) << "\n";

@@ -236,9 +236,9 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
                       r.kappa.tail_slope_error, std::string(ktc::stop_name(r.target))});
     if (running) write_running(*running, points[k], r);
   }
-  const int rc = ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
-  if (running && !running->flush()) ktc::app::fail_write("--running " + g.running);
-  return rc;
+  ktc::app::print(t, fmt);  // the table first: it is not lost when the side file fails
+  if (running && !running->flush()) ktc::app::fail_write("--running " + g.running);  // then no warning line
+  return ktc::app::conclude("ktc-md-transport", outcome.ok, outcome.warning());
 }
 
 // ---- shear ---------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 add_library(ktc
   src/error.cpp
+  src/json.cpp
   src/potential.cpp
   src/potential_spec.cpp
   src/potential_registry.cpp

@@ -110,26 +110,6 @@ unsigned long long parse_unsigned(const std::string& text, const std::string& op
   return v;
 }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (const char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\b': o += "\\b"; break;
-      case '\f': o += "\\f"; break;
-      case '\n': o += "\\n"; break;
-      case '\r': o += "\\r"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (u < 0x20) o += fmt::format("\\u{:04x}", u);
-        else o += ch;
-    }
-  }
-  return o + "\"";
-}
-
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
   if (text.empty()) throw BadInput(option + ": empty list");
   std::vector<double> out;
@@ -216,12 +196,22 @@ void print(const Table& t, Format f) {
     }
   }
   std::cout << out << std::flush;
-  if (!std::cout) fail_write("stdout");
+  if (!std::cout) fail_stdout();
 }
 
 void fail_write(const std::string& what) {
   const int e = errno;
   throw ktc::Error("cannot write " + what + (e ? std::string(" (") + std::strerror(e) + ")" : std::string()));
+}
+
+namespace {
+/// Thrown when stdout's reader has gone (fail_stdout); run() ends the app quietly.
+struct ReaderGone {};
+}  // namespace
+
+void fail_stdout() {
+  if (errno == EPIPE) throw ReaderGone{};
+  fail_write("stdout");
 }
 
 void Outcome::add(Status s, const std::string& why) {
@@ -246,11 +236,17 @@ extern "C" void on_stop_signal(int sig) {
   std::signal(sig, SIG_DFL);
 }
 
+/// SIGPIPE is caught, not ignored: a write to a pipe without a reader then fails with EPIPE
+/// (fail_stdout), and a program the app starts (LAMMPS) gets the default action back at exec.
+extern "C" void on_broken_pipe(int) {}
+
 void install_stop_handlers() {
   struct sigaction a {};
   a.sa_handler = on_stop_signal;
   sigemptyset(&a.sa_mask);
   for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &a, nullptr);
+  a.sa_handler = on_broken_pipe;
+  sigaction(SIGPIPE, &a, nullptr);
 }
 }  // namespace
 
@@ -275,6 +271,8 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
       return exit_bad_input;
     }
     return body();
+  } catch (const ReaderGone&) {  // stdout's reader closed the pipe: nothing to say to anyone
+    return exit_failed;
   } catch (const BadInput& e) {
     std::cerr << prog << ": error: " << one_line(e.what()) << "\n";
     return exit_bad_input;
@@ -366,6 +364,10 @@ Potential resolve_potential(const CLI::App& cli, const std::string& spec_text, i
 
 int finish(const std::string& prog, const Table& t, Format f, bool ok, const std::string& warning) {
   print(t, f);
+  return conclude(prog, ok, warning);
+}
+
+int conclude(const std::string& prog, bool ok, const std::string& warning) {
   if (!ok) std::fprintf(stderr, "%s: warning: %s\n", prog.c_str(), one_line(warning).c_str());
   return ok ? exit_ok : exit_not_converged;
 }

@@ -3,6 +3,7 @@
 // conventions"), and the exit-status convention (0 ok, 2 bad input, 3 not converged or budget
 // exhausted).
 #include <ktc/budget.hpp>
+#include <ktc/json.hpp>
 #include <ktc/potential.hpp>
 #include <ktc/si_units.hpp>
 
@@ -105,6 +106,10 @@ Potential resolve_potential(const CLI::App& cli, const std::string& spec, int di
 /// Throws the error of a failed write (exit 4: "prog: failed: cannot write WHAT (reason)"),
 /// errno giving the reason.
 [[noreturn]] void fail_write(const std::string& what);
+/// After a failed write to stdout: when its reader has closed the pipe (EPIPE, `app | head -1`)
+/// the app ends as a Unix filter does, exit 4 with nothing on stderr (docs/faults.md); any other
+/// failure is fail_write("stdout"). SIGPIPE is caught by run(), so the write returns EPIPE.
+[[noreturn]] void fail_stdout();
 
 /// The rows' outcome: ok until a row is not, and the first row's reason for it (a result's
 /// `reason`, or its status name), for the one warning line.
@@ -120,13 +125,17 @@ struct Outcome {
 /// returns exit_ok or exit_not_converged. The common ending of every app.
 int finish(const std::string& prog, const Table& t, Format f, bool ok,
            const std::string& warning = "some rows did not reach the tolerance (see the status column)");
+/// finish's second half, for an app that checks a side file after the table (print, check, then
+/// this): the warning line when `ok` is false, so that a failed side file's "failed:" line is the
+/// only line on stderr; exit_ok or exit_not_converged.
+int conclude(const std::string& prog, bool ok, const std::string& warning);
 
 /// `spec` with its range set to h (appends `h=...`, so the potential's parser validates it: a
 /// potential without a range parameter rejects it as an unknown key).
 std::string with_range(const std::string& spec, double h);
 
-/// A JSON string literal for s: quotes, backslashes and every control character escaped (RFC 8259).
-std::string json_string(const std::string& s);
+/// A JSON string literal: the library's one escaper (ktc/json.hpp; invalid UTF-8 becomes \ufffd).
+using ktc::json_string;
 
 /// Runs `body` with the ktc exit conventions: CLI11 parse errors and ktc::InvalidArgument and
 /// BadInput become a one-line "prog: error: ..." on stderr and exit status 2.

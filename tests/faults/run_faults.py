@@ -15,7 +15,8 @@ within its time limit, not by a signal, and without a sanitizer report.
 
 A case: {"args": [...], "expect": 0|2|3|4|"contract", "category": "...", "why": "...",
          "base": false (do not prepend the file's base), "timeout": s,
-         "stdout": "/dev/full" | "closed", "files": {"name": "text"}, "signal": ["TERM", after_s],
+         "stdout": "/dev/full" | "closed" | "broken_pipe" (a pipe whose reader has gone),
+         "stderr_empty": true (exit 4 with nothing on stderr: stdout's reader went away), "files": {"name": "text"}, "signal": ["TERM", after_s],
          "status": "unstable" (some row has it), "stderr_has": "...", "stdout_has": "...",
          "not_stdout_has": "...", "env": {...}, "then": [further args, run after in the same tmp],
          "same_stdout_as": [another full argument list that must print exactly the same]}
@@ -70,6 +71,10 @@ def status_cells(out):
         return None
     if out.startswith("{"):
         try:
+            out.encode("utf-8")
+        except UnicodeEncodeError as e:
+            raise Failure(f"JSON output is not valid UTF-8 (RFC 8259): {e}")
+        try:
             rows = json.loads(out)["rows"]
         except (ValueError, KeyError) as e:
             raise Failure(f"stdout is not the JSON the app promises: {e}")
@@ -120,6 +125,9 @@ def check(case, rc, out, err, app):
                 raise Failure(f"exit 3 but every status is ok: {statuses}")
         if not one_line(err):
             raise Failure(f"exit 3 without a one-line warning on stderr: {err!r}")
+    elif rc == 4 and case.get("stderr_empty"):
+        if err.strip():
+            raise Failure(f"exit 4 with stderr, expected none: {err!r}")
     elif rc == 4:
         if not one_line(err):
             raise Failure(f"exit 4 without a one-line reason on stderr: {err!r}")
@@ -139,14 +147,19 @@ def run_once(cmd, case, tmp, timeout):
         stdout = open("/dev/full", "w")
     elif stdout_mode == "closed":
         stdout = None
+    elif stdout_mode == "broken_pipe":  # as `app | head -1` once head has exited
+        reader, stdout = os.pipe()
+        os.close(reader)
     else:
         stdout = subprocess.PIPE
-    kwargs = dict(stdout=stdout, stderr=subprocess.PIPE, cwd=tmp, env=env, text=True, start_new_session=True)
+    kwargs = dict(stdout=stdout, stderr=subprocess.PIPE, cwd=tmp, env=env, start_new_session=True)
     if stdout_mode == "closed":  # the child starts with file descriptor 1 closed
         kwargs["stdout"] = subprocess.DEVNULL
         kwargs["preexec_fn"] = lambda: os.close(1)
         del kwargs["start_new_session"]
     p = subprocess.Popen(cmd, **kwargs)
+    if stdout_mode == "broken_pipe":
+        os.close(stdout)
     try:
         if "signal" in case:
             name, after = case["signal"]
@@ -160,7 +173,8 @@ def run_once(cmd, case, tmp, timeout):
     finally:
         if stdout_mode == "/dev/full":
             stdout.close()
-    return p.returncode, out or "", err or ""
+    # bytes that are not UTF-8 (a user's path echoed in a table) kept as surrogates; JSON must have none
+    return p.returncode, (out or b"").decode("utf-8", errors="surrogateescape"), (err or b"").decode("utf-8", errors="replace")
 
 
 def without(base, args):
