@@ -1,5 +1,6 @@
 // Dense-fluid transport by MD: Green–Kubo against SLLOD, VACF against MSD, Enskog theory.
 #include <ktc/md/enskog.hpp>
+#include <ktc/md/eos.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/lammps.hpp>
@@ -87,6 +88,28 @@ TEST_CASE("md refuses what it cannot run: a rate or a step too small to act, run
   // the estimate has the size of what a run holds: its correlators dominate, 2·D·N channels
   g.diffusion = false;
   CHECK(green_kubo_run_memory(g, p) < 0.2 * [&] { GreenKuboOptions d = g; d.diffusion = true; return green_kubo_run_memory(d, p); }());
+}
+
+TEST_CASE("the production is never shorter than the steps asked: at most a sixteenth more", "[sllod][heat_flow][md][faults]") {
+  // issue 31: SLLOD and heat flow ran per · nfine steps, so --steps 400 ran 256 (36 % short)
+  const Potential p = parse_potential("lucy:dim=2");
+  for (long steps : {400L, 257L, 2000L}) {
+    SllodOptions s;
+    s.state.particles = 64, s.state.steps = steps, s.state.equilibration = 0;
+    const long run = sllod_shear(p, s).run.steps;
+    CHECK(run >= steps);
+    CHECK(run <= steps + steps / 16);
+    EosOptions e;
+    e.state = s.state;
+    const long eos = molecular_dynamics(p, e).run.steps;
+    CHECK(eos >= steps);
+    CHECK(eos <= steps + steps / 16);
+  }
+  HeatFlowOptions h;
+  h.state.particles = 512, h.state.steps = 400, h.state.equilibration = 0, h.slabs = 16;
+  const long heat = heat_flow(p, h).run.steps;
+  CHECK(heat >= 400);
+  CHECK(heat <= 400 + 400 / 16);
 }
 
 TEST_CASE("zero-rate fit: a chi^2 its errors reject is not ok", "[sllod][faults]") {

@@ -37,4 +37,24 @@ inline long fine_blocks(long items, int min_blocks) {
   return f;
 }
 
+/// The fine blocks of a production asked to be `items` long (MD steps): `count` = min_blocks · 2^k
+/// blocks (at most 64 min_blocks and `max_count`) of `per` items each, covering the request —
+/// count · per ≥ items, never shorter (fine_blocks' items / count truncation ran `--steps 400` as
+/// 256) —, the most blocks that overshoot by at most a sixteenth; min_blocks blocks of
+/// ⌈items / min_blocks⌉ when none does. The run is `total()` long and reports it in its steps.
+struct FineBlocks {
+  long count, per;
+  long total() const { return count * per; }
+};
+
+inline FineBlocks covering_blocks(long items, int min_blocks, long max_count) {
+  FineBlocks best{min_blocks, (items + min_blocks - 1) / min_blocks};
+  for (long f = 2L * min_blocks; f <= 64L * min_blocks && f <= max_count; f *= 2) {
+    const long per = (items + f - 1) / f;
+    if (f * per * 16 <= items * 17) best = {f, per};
+  }
+  return best;
+}
+inline FineBlocks covering_blocks(long items, int min_blocks) { return covering_blocks(items, min_blocks, items); }
+
 }  // namespace ktc::detail

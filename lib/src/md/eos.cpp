@@ -107,11 +107,11 @@ EosResult molecular_dynamics(const Potential& p, const EosOptions& opt) {
   validate_eos(opt, p);
   Simulation sim(p, opt.state, dynamics(opt));
   if (opt.ensemble == Ensemble::isoenergetic) check_isoenergetic_start(opt, p, sim);
-  const long nfine = detail::fine_blocks(opt.state.steps, opt.blocks), per = opt.state.steps / nfine;
-  EosSampler sampler(per * nfine, per);
+  const detail::FineBlocks fine = detail::covering_blocks(opt.state.steps, opt.blocks);
+  EosSampler sampler(fine.total(), fine.per);
   EosResult r;
   r.density = opt.state.density, r.particles = opt.state.particles, r.ensemble = opt.ensemble;
-  r.run = sim.run(opt.state.equilibration, per * nfine, sampler);
+  r.run = sim.run(opt.state.equilibration, fine.total(), sampler);
   if (r.run.status != Status::unstable) sampler.summarise(opt.blocks, p.dim(), r);
   return r;
 }

@@ -23,8 +23,9 @@ namespace {
 /// blocks · 2^k of them) and a round: one coarse block, of the stated blocks' length.
 struct HeatRounds {
   explicit HeatRounds(const HeatFlowOptions& o) : transient(o.state.steps / 5) {
-    const long nfine = detail::fine_blocks((o.state.steps - transient) / o.swap_every, o.blocks);
-    per = (o.state.steps - transient) / nfine, round = per * (nfine / o.blocks);
+    const long measured = o.state.steps - transient;  // every fine block holds at least one exchange
+    const detail::FineBlocks fine = detail::covering_blocks(measured, o.blocks, measured / o.swap_every);
+    per = fine.per, round = per * (fine.count / o.blocks);
   }
   long transient, per = 0, round = 0;
 };

@@ -18,8 +18,8 @@ namespace {
 /// block, of the stated blocks' length.
 struct Rounds {
   explicit Rounds(const SllodOptions& o) {
-    const long nfine = detail::fine_blocks(o.state.steps, o.blocks);
-    per = o.state.steps / nfine, round = per * (nfine / o.blocks);
+    const detail::FineBlocks fine = detail::covering_blocks(o.state.steps, o.blocks);
+    per = fine.per, round = per * (fine.count / o.blocks);
   }
   long per, round;
 };

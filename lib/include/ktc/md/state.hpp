@@ -40,7 +40,10 @@ struct MdState {
   double density = 4;      ///< N / L^D
   double temperature = 1;  ///< kT of the thermostat (the starting kinetic energy without one)
   double dt = 0.01;
-  long steps = 20000;         ///< production steps
+  /// Production steps. The EOS, SLLOD and heat flow, which block their production into
+  /// blocks·2^k fine blocks, round it up to whole blocks — by at most a sixteenth, or to a multiple
+  /// of the blocks — and run.steps says how many were run; never fewer than asked.
+  long steps = 20000;
   long equilibration = 2000;  ///< steps discarded first, thermostatted
   std::uint64_t seed = 1;
   double mass = 1, boltzmann = 1;
