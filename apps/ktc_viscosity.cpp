@@ -31,8 +31,13 @@ std::string default_temperatures(const ktc::Potential& pot, const std::string& t
 }
 
 /// The paper's η_fit applies to Lucy's potential in 2D (range h); NaN otherwise.
+/// The paper's fit exists for Lucy's 2D fluid in reduced units only: elsewhere its columns are left
+/// out (a nan beside status ok would be a number that is not one).
+bool has_paper_fit(const ktc::Potential& p, const ktc::app::CommonOptions& co) {
+  return p.dim() == 2 && std::holds_alternative<ktc::Lucy>(p.variant()) && co.units != "si";
+}
+
 double paper_fit(const ktc::Potential& p, double T, double m) {
-  if (p.dim() != 2 || !std::holds_alternative<ktc::Lucy>(p.variant())) return std::numeric_limits<double>::quiet_NaN();
   return ktc::eta_interpolation(T, p.range(), ktc::paper_fit_a, ktc::paper_fit_c, m);
 }
 
@@ -71,7 +76,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ViscosityOptions& o
   cli.footer(ktc::potential_help() +
              "\nColumns: T,eta,eta_error,kappa,kappa_error,eta_fit,eta_over_fit,nD,nD_error,status,cross_sections,"
              "chi_evaluations,evaluations,eta_order,kappa_order,nD_order (eta, kappa and nD at that Sonine order).\neta_fit is the paper's 0.24 sqrt(T)/h + 0.94 sqrt(T)(T h^2)^2/h "
-             "(Lucy 2D only, else nan). nD = number density x self-diffusion coefficient.\n"
+             "(Lucy 2D in reduced units only; the two columns are left out for other potentials). nD = number density x self-diffusion coefficient.\n"
              "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance (see status), 4 a computation failed with no result (reason on stderr).");
 }
 
@@ -146,16 +151,20 @@ int refit_mode(const ktc::Potential& pot, const std::vector<double>& Ts, const s
 /// The default table: η, κ, nD at the requested order (1, N or converged), one row per T.
 int order_table(const ktc::Potential& pot, const std::vector<ktc::SonineOrderResult>& res, const ViscosityOptions& o,
                 const ktc::app::CommonOptions& co, ktc::app::Table& t, ktc::app::Format fmt) {
-  t.columns = {"T", "eta", "eta_error", "kappa", "kappa_error", "eta_fit", "eta_over_fit", "nD", "nD_error",
+  const bool with_fit = has_paper_fit(pot, co);
+  t.columns = {"T", "eta", "eta_error", "kappa", "kappa_error", "nD", "nD_error",
                "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order", "nD_order"};
+  if (with_fit) t.columns.insert(t.columns.begin() + 5, {"eta_fit", "eta_over_fit"});
   bool ok = true;
   for (const auto& r : res) {
     ok = ok && r.status == ktc::Status::ok;
-    const double fit = co.units == "si" ? std::numeric_limits<double>::quiet_NaN() : paper_fit(pot, r.T, co.mass);
-    t.rows.push_back({r.T, r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, fit, r.eta.value / fit, r.nD.value,
-                      r.nD.error, std::string(ktc::to_string(r.status)), r.cross_sections, r.chi_evaluations,
-                      r.evaluations, static_cast<long>(r.eta.order), static_cast<long>(r.kappa.order),
-                      static_cast<long>(r.nD.order)});
+    std::vector<ktc::app::Cell> row{r.T, r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, r.nD.value,
+                                    r.nD.error, std::string(ktc::to_string(r.status)), r.cross_sections, r.chi_evaluations,
+                                    r.evaluations, static_cast<long>(r.eta.order), static_cast<long>(r.kappa.order),
+                                    static_cast<long>(r.nD.order)};
+    const double fit = with_fit ? paper_fit(pot, r.T, co.mass) : 0.0;
+    if (with_fit) row.insert(row.begin() + 5, {fit, r.eta.value / fit});
+    t.rows.push_back(std::move(row));
   }
   if (o.sonine.order == 1) return ktc::app::finish("ktc-viscosity", t, fmt, ok);
   return ktc::app::finish("ktc-viscosity", t, fmt, ok,

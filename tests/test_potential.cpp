@@ -155,6 +155,11 @@ TEST_CASE("bad potential parameters throw", "[potential][errors]") {
   CHECK_THROWS_AS(Lucy(4), InvalidArgument);
   CHECK_THROWS_AS(Lucy(2, -1.0), InvalidArgument);
   CHECK_THROWS_AS(Lucy(2, std::nan("")), InvalidArgument);
+  // issue 31: a size whose square underflows (phi' was NaN everywhere), or whose force overflows
+  CHECK_THROWS_WITH(Lucy(2, 1e-150), Catch::Contains("h = 1e-150"));
+  CHECK_THROWS_AS(WendlandC2(3, 1e-160), InvalidArgument);
+  CHECK_THROWS_AS(Lucy(3, 1e-100), InvalidArgument);  // A/h = 1e400
+  CHECK(std::isfinite(Lucy(2, 1e-100).dphi(0.5e-100)));
   CHECK_THROWS_AS(HooverPosch(2, 1.0, -3.0), InvalidArgument);
   CHECK_THROWS_AS(HardSphere(3, 0.0), InvalidArgument);
   CHECK_THROWS_AS(InversePower(2, -1.0), InvalidArgument);

@@ -37,6 +37,16 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+/// True when one of the spec's items (after "name:", split at commas) is `key`=...: not the same
+/// text inside another key's value, such as a table path ".../dim=3/phi.txt".
+bool names_key(const std::string& spec, const std::string& key) {
+  const std::size_t colon = spec.find(':');
+  if (colon == std::string::npos) return false;
+  for (const std::string& item : split(spec.substr(colon + 1), ','))
+    if (item.compare(0, key.size() + 1, key + "=") == 0) return true;
+  return false;
+}
+
 std::string format_cell(const Cell& c, bool full) {
   if (const auto* d = std::get_if<double>(&c)) {
     if (std::isnan(*d)) return "nan";
@@ -355,7 +365,7 @@ Potential resolve_potential(const CLI::App& cli, const std::string& spec_text, i
   std::string spec = cli.count("--h") ? with_range(spec_text, h) : spec_text;
   // --dim is the spec's dim= when the spec has none (hard-sphere and lennard-jones would otherwise
   // keep their own default of 3 and then conflict).
-  if (cli.count("--dim") && spec.find("dim=") == std::string::npos)
+  if (cli.count("--dim") && !names_key(spec, "dim"))
     spec += (spec.find(':') == std::string::npos ? ":dim=" : ",dim=") + std::to_string(dim);
   const Potential pot = parse_potential(spec, dim == 0 ? 2 : dim);
   if (cli.count("--dim") && pot.dim() != dim) throw BadInput("--dim conflicts with the potential's dim");

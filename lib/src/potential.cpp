@@ -6,8 +6,16 @@
 #include "golden.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace ktc {
+
+void detail::require_kernel_scale(const char* name, double h, double amplitude) {
+  if (h * h >= std::numeric_limits<double>::min() && std::isfinite(amplitude / h)) return;
+  throw InvalidArgument(name, "h", format_value(h),
+                        "out of the range of a double: h^2 must be a normal number and A/h finite (A = " + format_value(amplitude) + ")");
+}
 namespace {
 
 constexpr const char* kSpecFn = "parse_potential";  // the registry's constructors report as the parser

@@ -272,6 +272,12 @@ struct TruncatedGaussian {
 template <class P>
 double phi_increment(const P& p, double r0, double dr, long* evals = nullptr);
 
+namespace detail {
+/// Throws InvalidArgument (naming h) unless h² is a normal double (≥ DBL_MIN, about 2.2e-308)
+/// and the force scale A/h is finite: a kernel of h = 1e-150 had φ′ = NaN everywhere.
+void require_kernel_scale(const char* name, double h, double amplitude);
+}  // namespace detail
+
 /// A finite-range kernel φ(r) = A f(r/h) for r < h, 0 beyond, with f one of `shapes::*`.
 /// A defaults to the unit-integral normalisation 1 / (h^D ∫_{|q|<1} f) in dimension D.
 template <class Shape>
@@ -286,6 +292,7 @@ class Kernel {
     a_ = std::isnan(amplitude) ? 1 / (n * std::pow(h, dim)) : amplitude;
     require_positive(Shape::name, "amplitude", a_);
     inv_h_ = 1 / h;
+    detail::require_kernel_scale(Shape::name, h, a_);
   }
   double phi(double r) const { return r < h_ ? a_ * shape_.f(r * inv_h_) : 0.0; }
   /// φ(r0 + dr) − φ(r0) (dr ≥ 0) without cancellation. Polynomial shapes: Gauss–Legendre
