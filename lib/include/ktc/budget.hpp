@@ -8,7 +8,11 @@
 /// once the budget is spent every adaptive loop stops, returns its best value with its error
 /// estimate, and reports `Status::budget_exhausted`. A stage may overshoot by the cost of the
 /// unit of work in flight in each thread (a deflection angle is itself bounded by its
-/// subinterval budget, ~3·10⁴ evaluations).
+/// subinterval budget, ~3·10⁴ evaluations; a B2 or B3 by its first pass) — and by no more: a
+/// call that finds a shared budget already spent does no work at all (second_virial and
+/// third_virial return NaN with status budget_exhausted), so a run of many temperatures stops at
+/// its budget instead of making every remaining temperature's first pass (1000 temperatures on
+/// 2·10⁷ once did 8.9·10⁷; tests/test_budget.cpp checks the cap).
 ///
 /// Thread-safe: the table builders charge one budget from several workers. When the budget is
 /// exhausted in a multithreaded run, which nodes were computed depends on timing, so such a
