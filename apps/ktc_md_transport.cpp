@@ -241,9 +241,9 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
                       r.kappa.tail_slope_error, std::string(ktc::stop_name(r.target))});
     if (running) write_running(*running, points[k], r);
   }
-  const int rc = ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
-  if (running && !running->flush()) ktc::app::fail_write("--running " + g.running);
-  return rc;
+  ktc::app::print(t, fmt);  // the table first: it is not lost when the side file fails
+  if (running && !running->flush()) ktc::app::fail_write("--running " + g.running);  // then no warning line
+  return ktc::app::conclude("ktc-md-transport", outcome.ok, outcome.warning());
 }
 
 // ---- shear ---------------------------------------------------------------------------------
@@ -311,7 +311,8 @@ int shear_main(const StateOptions& o, const ShearCli& c, const CLI::App& sub) {
     const ktc::ZeroRateFitResult f = ktc::zero_rate_viscosity(res, c.exponent);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     t.rows.push_back({sp.rho, sp.T, o.particles, f.eta0, f.eta0_error, 0.0, std::string("zero-rate-fit"), f.chi2_per_dof, nan,
-                      nan, nan, nan, nan, nan, nan, 0L, std::string("ok"), std::string("fit")});
+                      nan, nan, nan, nan, nan, nan, 0L, std::string(ktc::to_string(f.status)), std::string("fit")});
+    outcome.add(f.status, "zero-rate fit: chi2/dof " + ktc::format_value(f.chi2_per_dof));
   }
   return ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
 }

@@ -41,6 +41,16 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+/// True when one of the spec's items (after "name:", split at commas) is `key`=...: not the same
+/// text inside another key's value, such as a table path ".../dim=3/phi.txt".
+bool names_key(const std::string& spec, const std::string& key) {
+  const std::size_t colon = spec.find(':');
+  if (colon == std::string::npos) return false;
+  for (const std::string& item : split(spec.substr(colon + 1), ','))
+    if (item.compare(0, key.size() + 1, key + "=") == 0) return true;
+  return false;
+}
+
 std::string format_cell(const Cell& c, bool full) {
   if (const auto* d = std::get_if<double>(&c)) {
     if (std::isnan(*d)) return "nan";
@@ -119,26 +129,6 @@ unsigned long long parse_unsigned(const std::string& text, const std::string& op
   const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
   if (errno == ERANGE) throw BadInput(option + ": " + text + " is out of range");
   return v;
-}
-
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (const char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\b': o += "\\b"; break;
-      case '\f': o += "\\f"; break;
-      case '\n': o += "\\n"; break;
-      case '\r': o += "\\r"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (u < 0x20) o += fmt::format("\\u{:04x}", u);
-        else o += ch;
-    }
-  }
-  return o + "\"";
 }
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
@@ -227,12 +217,22 @@ void print(const Table& all, Format f) {
     }
   }
   std::cout << out << std::flush;
-  if (!std::cout) fail_write("stdout");
+  if (!std::cout) fail_stdout();
 }
 
 void fail_write(const std::string& what) {
   const int e = errno;
   throw ktc::Error("cannot write " + what + (e ? std::string(" (") + std::strerror(e) + ")" : std::string()));
+}
+
+namespace {
+/// Thrown when stdout's reader has gone (fail_stdout); run() ends the app quietly.
+struct ReaderGone {};
+}  // namespace
+
+void fail_stdout() {
+  if (errno == EPIPE) throw ReaderGone{};
+  fail_write("stdout");
 }
 
 void Outcome::add(Status s, const std::string& why) {
@@ -257,11 +257,17 @@ extern "C" void on_stop_signal(int sig) {
   std::signal(sig, SIG_DFL);
 }
 
+/// SIGPIPE is caught, not ignored: a write to a pipe without a reader then fails with EPIPE
+/// (fail_stdout), and a program the app starts (LAMMPS) gets the default action back at exec.
+extern "C" void on_broken_pipe(int) {}
+
 void install_stop_handlers() {
   struct sigaction a {};
   a.sa_handler = on_stop_signal;
   sigemptyset(&a.sa_mask);
   for (int sig : {SIGINT, SIGTERM}) sigaction(sig, &a, nullptr);
+  a.sa_handler = on_broken_pipe;
+  sigaction(SIGPIPE, &a, nullptr);
 }
 }  // namespace
 
@@ -285,6 +291,8 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
       return exit_bad_input;
     }
     return body();
+  } catch (const ReaderGone&) {  // stdout's reader closed the pipe: nothing to say to anyone
+    return exit_failed;
   } catch (const BadInput& e) {
     std::cerr << prog << ": error: " << one_line(e.what()) << "\n";
     return exit_bad_input;
@@ -378,7 +386,7 @@ Potential resolve_potential(const CLI::App& cli, const std::string& spec_text, i
   std::string spec = cli.count("--h") ? with_range(spec_text, h) : spec_text;
   // --dim is the spec's dim= when the spec has none (hard-sphere and lennard-jones would otherwise
   // keep their own default of 3 and then conflict).
-  if (cli.count("--dim") && spec.find("dim=") == std::string::npos)
+  if (cli.count("--dim") && !names_key(spec, "dim"))
     spec += (spec.find(':') == std::string::npos ? ":dim=" : ",dim=") + std::to_string(dim);
   const Potential pot = parse_potential(spec, dim == 0 ? 2 : dim);
   if (cli.count("--dim") && pot.dim() != dim) throw BadInput("--dim conflicts with the potential's dim");
@@ -387,6 +395,10 @@ Potential resolve_potential(const CLI::App& cli, const std::string& spec_text, i
 
 int finish(const std::string& prog, const Table& t, Format f, bool ok, const std::string& warning) {
   print(t, f);
+  return conclude(prog, ok, warning);
+}
+
+int conclude(const std::string& prog, bool ok, const std::string& warning) {
   if (!ok) std::fprintf(stderr, "%s: warning: %s\n", prog.c_str(), one_line(warning).c_str());
   return ok ? exit_ok : exit_not_converged;
 }

@@ -1,4 +1,5 @@
 #include "ktc/error.hpp"
+#include "ktc/constants.hpp"
 #include "ktc/interrupt.hpp"
 #include "ktc/parallel.hpp"
 #include "enum_names.hpp"
@@ -89,6 +90,13 @@ Status value_status(Status stage, double value, double error, double tolerance) 
   if (stage == Status::ok) return check_error(stage, value, error, tolerance);
   const bool met = std::isfinite(value) && std::isfinite(error) && error <= tolerance * std::abs(value);
   return states_its_error(stage) && met ? Status::ok : stage;
+}
+
+Status check_angle_error(Status s, double angle, double error, double tolerance) {
+  s = check_error(s, angle, error, tolerance);
+  if (s != Status::ok) return s;
+  const double scale = std::max(std::min(std::abs(angle), pi), inaccurate_factor * tolerance);
+  return error > scale ? Status::inaccurate : s;
 }
 
 void validate_threads(const char* function, int threads) {
