@@ -59,7 +59,7 @@ struct PotentialInfo {
   /// kT/ε of a typical table for this potential (ktc-viscosity's default --T); empty: Table 4's
   /// (Hoover & Hess), which belong to the kernels — far below kT/ε ~ 0.5 an attractive well
   /// orbits down to E ~ 1e-7 ε and costs more than the default budget.
-  std::vector<double> temperatures;
+  std::vector<double> temperatures = {};
 
   bool takes(const std::string& key) const;  ///< key is one of `keys`
 };
