@@ -8,6 +8,7 @@
 #include <ktc/chi_table.hpp>
 #include <ktc/collision.hpp>
 #include <ktc/cross_section_cache.hpp>
+#include <ktc/unit_scales.hpp>
 #include <ktc/cross_section.hpp>
 #include <ktc/md/enskog.hpp>
 #include <ktc/error.hpp>
@@ -480,6 +481,9 @@ void bind_errors(py::module_& m) {
         "'did you mean \"x\"?' for the candidates close to `word`, or '' (ktc/suggest.hpp)");
   m.def("unknown_word_reason", &ktc::unknown_word_reason, py::arg("word"), py::arg("candidates"),
         "'must be one of a, b; did you mean \"b\"?' (ktc/suggest.hpp)");
+  m.def("check_unit_scales", [](const ktc::Potential& p, double k_B, double mass) {
+    if (const auto u = ktc::unit_system_of(k_B)) ktc::check_unit_scales(p, *u, mass);  // a mass of 0: not given
+  });
   m.def("unit_systems", [] {
     return std::vector<std::string>{ktc::to_string(ktc::UnitSystem::reduced), ktc::to_string(ktc::UnitSystem::si)};
   }, "the names of units= (ktc/si_units.hpp)");

@@ -61,14 +61,20 @@ void check_unit_scales(const Potential& p, UnitSystem units, double mass) {
     if (const auto why = reduced_refusals(p, mass); !why.empty())
       throw InvalidArgument("units", "scales (reduced units)", joined(why),
                             "SI-sized for reduced units, where lengths, energies and masses are of order 1: give "
-                            "--units si (Python units=\"si\") with the potential in m and J and the mass in kg, or "
-                            "the numbers in reduced units");
+                            "--units si (Python: units=\"si\", or k_B=ktc.k_B) with the potential in m and J and "
+                            "the mass in kg, or the numbers in reduced units");
     return;
   }
   if (const auto why = si_refusals(p, mass); !why.empty())
     throw InvalidArgument("units", "scales (SI)", joined(why),
                           "not SI-sized for a molecular potential: give sigma in m, eps in J and the mass in kg, "
                           "or --units reduced");
+}
+
+std::optional<UnitSystem> unit_system_of(double boltzmann) noexcept {
+  if (boltzmann == 1) return UnitSystem::reduced;
+  if (boltzmann == boltzmann_si) return UnitSystem::si;
+  return std::nullopt;
 }
 
 }  // namespace ktc

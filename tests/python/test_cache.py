@@ -29,3 +29,18 @@ def test_capacity_zero_keeps_nothing():
     finally:
         ktc.set_cache_capacity(256 << 20)
     assert ktc.cache_info()["capacity"] == 256 << 20
+
+
+def test_units_that_cannot_be_mixed_up():
+    """issue 31: SI-sized numbers with k_B = 1 (reduced) gave eta = 1.5e23, status ok; Å and K with
+    k_B = ktc.k_B ran into the budget. Both are refused with the way out; the same in SI is taken."""
+    import pytest
+    si = ktc.potential("lj:sigma=3.405e-10,eps=1.654e-21")
+    with pytest.raises(ktc.InvalidArgument, match="give --units si .Python: units=\"si\", or k_B=ktc.k_B"):
+        ktc.transport(si, 300)
+    with pytest.raises(ktc.InvalidArgument, match=r"sigma 3.405 m \(Å\?"):
+        ktc.virial(ktc.potential("lj:sigma=3.405,eps=119.8"), 300, k_B=ktc.k_B)
+    with pytest.raises(ktc.InvalidArgument, match="mass 39.948 kg"):
+        ktc.omega(si, 300, k_B=ktc.k_B, m=39.948)
+    r = ktc.transport(si, [300, 400], k_B=ktc.k_B, m=39.948 * ktc.u, rtol=1e-6)
+    assert r.ok.all() and abs(r.eta[0] / 2.3065e-05 - 1) < 1e-4

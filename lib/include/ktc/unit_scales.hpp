@@ -6,6 +6,8 @@
 #include <ktc/potential.hpp>
 #include <ktc/si_units.hpp>
 
+#include <optional>
+
 namespace ktc {
 
 /// The range of a length, energy or mass in reduced units (m = k_B = 1, lengths of order the
@@ -24,5 +26,9 @@ inline constexpr double si_molecular_mass_max = 1e-15;    ///< kg
 /// m in kg". Kernels in SI are not judged: an SPH smoothing length may be metres. A mass of 0 is
 /// not judged (a caller that did not give one).
 void check_unit_scales(const Potential& p, UnitSystem units, double mass);
+
+/// The unit system a Boltzmann constant implies (Python's `k_B=`): 1 reduced, boltzmann_si SI;
+/// any other value is the caller's own units, which are not judged (none).
+std::optional<UnitSystem> unit_system_of(double boltzmann) noexcept;
 
 }  // namespace ktc

@@ -413,6 +413,7 @@ def omega(pot, T, l=2, s=2, rtol=_D["omega"]["rtol"], m=_D["omega"]["m"], k_B=_D
           max_evaluations=_D["omega"]["max_evaluations"], threads=None):
     """Ω^(l,s)(T): ``.omega, .omega_error, .omega_star`` (reduced by the hard body of the
     potential's reference diameter), ``.status, .ok``."""
+    _ktc.check_unit_scales(pot, k_B, m if m != _D["omega"]["m"] else 0.0)
     shape, (t,) = _broadcast("omega", T=T)
     return Result(_ktc.omega(pot, t, l, s, rtol, m, k_B, max_evaluations, threads), shape, "omega")
 
@@ -426,6 +427,7 @@ def transport(pot, T, order=_D["transport"]["order"], rtol=_D["transport"]["rtol
     .nD_error, .status, .ok, .eta_order, .kappa_order, .nD_order, .evaluations`` and each value's own
     ``.eta_status, .kappa_status, .nD_status`` (``.status`` is the worst of the three). Many
     temperatures share one cross-section table."""
+    _ktc.check_unit_scales(pot, k_B, m if m != _D["transport"]["m"] else 0.0)  # SI-sized numbers in reduced units, Å/K in SI
     shape, (t,) = _broadcast("transport", T=T)
     return Result(_ktc.transport(pot, t, order, rtol, tol, m, k_B, max_evaluations, threads), shape, "transport")
 
@@ -434,6 +436,7 @@ def transport(pot, T, order=_D["transport"]["order"], rtol=_D["transport"]["rtol
 def virial(pot, T, rtol=_D["virial"]["rtol"], k_B=_D["virial"]["k_B"], max_evaluations=_D["virial"]["max_evaluations"],
            threads=None):
     """B2(T), B3(T) and their T-derivatives: ``.B2, .B2_error, .B3, .B3_error, .dB2_dT, .dB3_dT, .status, .ok``."""
+    _ktc.check_unit_scales(pot, k_B, 0.0)
     shape, (t,) = _broadcast("virial", T=T)
     return Result(_ktc.virial(pot, t, rtol, k_B, max_evaluations, threads), shape, "virial")
 
