@@ -4,7 +4,8 @@
 // ktc's values with their errors; there is no fit.
 #include "export_detail.hpp"
 
-#include <cstdio>
+#include <ktc/json.hpp>
+
 #include <sstream>
 
 namespace ktc::detail {
@@ -16,23 +17,6 @@ struct PlainTable {
   std::vector<std::pair<std::string, std::string>> units;  ///< column → unit
   std::string definition;                                  ///< what the columns mean, one line
 };
-
-/// A JSON string literal (RFC 8259): quotes, backslashes and control characters escaped.
-std::string json_text(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\', out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::string csv(const std::string& format, const TransportData& d, const ExportOptions& o, const PlainTable& t) {
   std::ostringstream s;
@@ -50,13 +34,13 @@ std::string csv(const std::string& format, const TransportData& d, const ExportO
 
 std::string json(const std::string& format, const TransportData& d, const ExportOptions& o, const PlainTable& t) {
   std::ostringstream s;
-  s << "{\"meta\": {\"format\": " << json_text(format) << ", \"generator\": \"ktc\", \"potential\": " << json_text(d.potential)
-    << ", \"dim\": " << d.dim << ", \"units\": " << json_text(d.si ? "SI" : "reduced") << ", \"mass\": " << format_value(d.mass)
-    << ", \"k_B\": " << format_value(d.boltzmann) << ", \"sigma\": " << format_value(d.sigma) << ", \"definition\": " << json_text(t.definition)
-    << ", \"command\": " << json_text(o.command) << "},\n \"units\": {";
-  for (std::size_t j = 0; j < t.units.size(); ++j) s << (j ? ", " : "") << json_text(t.units[j].first) << ": " << json_text(t.units[j].second);
+  s << "{\"meta\": {\"format\": " << json_string(format) << ", \"generator\": \"ktc\", \"potential\": " << json_string(d.potential)
+    << ", \"dim\": " << d.dim << ", \"units\": " << json_string(d.si ? "SI" : "reduced") << ", \"mass\": " << format_value(d.mass)
+    << ", \"k_B\": " << format_value(d.boltzmann) << ", \"sigma\": " << format_value(d.sigma) << ", \"definition\": " << json_string(t.definition)
+    << ", \"command\": " << json_string(o.command) << "},\n \"units\": {";
+  for (std::size_t j = 0; j < t.units.size(); ++j) s << (j ? ", " : "") << json_string(t.units[j].first) << ": " << json_string(t.units[j].second);
   s << "},\n \"columns\": [";
-  for (std::size_t j = 0; j < t.columns.size(); ++j) s << (j ? ", " : "") << json_text(t.columns[j]);
+  for (std::size_t j = 0; j < t.columns.size(); ++j) s << (j ? ", " : "") << json_string(t.columns[j]);
   s << "],\n \"rows\": [";
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     s << (i ? ",\n  [" : "\n  [");
