@@ -42,5 +42,10 @@ def test_units_that_cannot_be_mixed_up():
         ktc.virial(ktc.potential("lj:sigma=3.405,eps=119.8"), 300, k_B=ktc.k_B)
     with pytest.raises(ktc.InvalidArgument, match="mass 39.948 kg"):
         ktc.omega(si, 300, k_B=ktc.k_B, m=39.948)
-    r = ktc.transport(si, [300, 400], k_B=ktc.k_B, m=39.948 * ktc.u, rtol=1e-6)
-    assert r.ok.all() and abs(r.eta[0] / 2.3065e-05 - 1) < 1e-4
+    m = 39.948 * ktc.u
+    r = ktc.transport(si, [300, 400], k_B=ktc.k_B, m=m, rtol=1e-6)
+    # taken, and it is the reduced fluid's eta*(kT/eps) times sqrt(m eps)/sigma^2 (scale covariance)
+    eps, sigma = 1.654e-21, 3.405e-10
+    reduced = ktc.transport(ktc.potential("lj"), [300 * ktc.k_B / eps, 400 * ktc.k_B / eps], rtol=1e-6)
+    scaled = reduced.eta * (m * eps) ** 0.5 / sigma ** 2
+    assert r.ok.all() and (abs(r.eta / scaled - 1) <= (r.eta_error / r.eta + reduced.eta_error / reduced.eta) + 1e-12).all()

@@ -30,10 +30,15 @@ namespace {
 using N = ExportNeeds;
 
 /// A registry entry: the writer, what it computes, and what its consumer reads.
+/// The transport coefficients a file can carry (ExportFormatInfo::carries).
+const CarriedValue eta{"eta", &SonineOrderResult::eta}, kappa{"kappa", &SonineOrderResult::kappa},
+    nD{"nD", &SonineOrderResult::nD};
+
 ExportFormatInfo entry(std::string name, std::string description, N needs, decltype(ExportFormatInfo::write) write,
-                       int coefficients = 0, bool si_3d = false) {
+                       std::vector<CarriedValue> carries = {}, int coefficients = 0, bool si_3d = false) {
   ExportFormatInfo f;
   f.name = std::move(name), f.description = std::move(description), f.needs = needs, f.write = std::move(write);
+  f.carries = std::move(carries);
   f.default_coefficients = f.max_coefficients = coefficients, f.si_3d_only = si_3d;
   return f;
 }
@@ -41,17 +46,17 @@ ExportFormatInfo entry(std::string name, std::string description, N needs, declt
 std::vector<ExportFormatInfo> make_formats() {
   std::vector<ExportFormatInfo> f{
       entry("openfoam-polynomial", "OpenFOAM transport polynomial: muCoeffs<8>, kappaCoeffs<8> in T (OpenFOAM 1912 and later)",
-            N::transport, detail::write_openfoam_polynomial, 8),
+            N::transport, detail::write_openfoam_polynomial, {eta, kappa}, 8),
       entry("openfoam-logpolynomial", "OpenFOAM transport logPolynomial: muLogCoeffs<8>, kappaLogCoeffs<8>: ln mu, ln kappa in ln T (newer OpenFOAM)",
-            N::transport, detail::write_openfoam_log_polynomial, 8),
+            N::transport, detail::write_openfoam_log_polynomial, {eta, kappa}, 8),
       entry("openfoam-sutherland", "OpenFOAM transport sutherland: As, Ts (kappa then by OpenFOAM's modified Eucken rule)",
-            N::transport, detail::write_openfoam_sutherland),
+            N::transport, detail::write_openfoam_sutherland, {eta, kappa}),
       entry("cantera", "Cantera GasTransport polynomials: sqrt(eta) = T^1/4 P(ln T), lambda = sqrt(T) P(ln T), D p = T^3/2 P(ln T), degree 4 (YAML; mixtures too)",
-            N::transport, detail::write_cantera, 5),
+            N::transport, detail::write_cantera, {eta, kappa, nD}, 5),
       entry("sparta", "SPARTA species and VSS files (d_ref, omega, T_ref, alpha) carrying eta(T) and D(T); SI, 3-D",
-            N::transport, detail::write_sparta, 0, true),
+            N::transport, detail::write_sparta, {eta, nD}, 0, true),
       entry("mutationpp", "Mutation++ collision-database pair: Q11, Q12, Q13, Q22 (A^2) and B*, C* as tables in T; SI, 3-D",
-            N::collision_integrals, detail::write_mutationpp, 0, true),
+            N::collision_integrals, detail::write_mutationpp, {}, 0, true),
       entry("collision-table", "CSV of Omega*(l,s)(T), A*, B*, C* (reduced by hard spheres/disks of the reference diameter)",
             N::collision_integrals, detail::write_collision_table),
       entry("collision-json", "the same as JSON (meta, units, columns, rows)", N::collision_integrals, detail::write_collision_json),
@@ -61,11 +66,6 @@ std::vector<ExportFormatInfo> make_formats() {
   };
   f[3].write_mixture = detail::write_cantera_mixture;
   f[4].uses_T_ref = true;
-  const CarriedValue eta{"eta", &SonineOrderResult::eta}, kappa{"kappa", &SonineOrderResult::kappa},
-      nD{"nD", &SonineOrderResult::nD};
-  for (int i : {0, 1, 2}) f[static_cast<std::size_t>(i)].carries = {eta, kappa};  // OpenFOAM: mu and kappa
-  f[3].carries = {eta, kappa, nD};                                                // Cantera: and D
-  f[4].carries = {eta, nD};                                                       // SPARTA: VSS from eta and D
   for (auto& e : f) e.checked_between = e.needs != N::cross_sections && e.name.find("collision-") != 0;
   return f;
 }
