@@ -52,6 +52,31 @@ TEST_CASE("cross-section table: Lennard-Jones across the orbiting onset", "[tabl
   }
 }
 
+// Just below the orbiting onset E_b = 0.8 the Q values' own error estimates grow a thousandfold
+// (1e-8 at E = (1 − 3e-6) E_b, right to 5e-12), so the noise floor once accepted the panel
+// [E_b/2, E_b] at 33 points: Q^(1) off by up to 1.8e-10 against a 1e-11 target, its stated error
+// 2.3e-9 — honest, but enough to make an LJ binary's Ω(1,1) max_intervals on its defaults at
+// T* ≤ 2. The panel is now graded toward the onset: below E_b the table meets its target itself,
+// checked against direct cross sections at 1e-14 (an independent b-quadrature per point).
+TEST_CASE("cross-section table: graded toward an orbiting onset: Q^(1) meets a tight target below it", "[table][lj]") {
+  const Potential lj = LennardJones(3);
+  CrossSectionTableOptions opt;
+  opt.rel_tol = 1e-11;
+  opt.controlled = {1, 2};
+  const CrossSectionTable tab(lj, 0.3, 1.2, 2, opt);
+  REQUIRE(tab.status() == Status::ok);
+  CrossSectionOptions tight;
+  tight.rel_tol = 1e-14;
+  for (double f : {0.55, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 0.997}) {
+    const double E = f * 0.8;
+    const CrossSectionResult d = cross_sections(lj, E, 1, tight);
+    INFO("E/E_b = " << f);
+    CHECK(std::abs(tab.Q(1, E) / d.Q[1] - 1) <= opt.rel_tol);
+    CHECK(tab.error(1, E) <= 10 * opt.rel_tol * tab.Q(1, E));
+    CHECK(std::abs(tab.Q(1, E) - d.Q[1]) <= tab.error(1, E) + d.error[1]);
+  }
+}
+
 // Units must not change a table (issue 31): LJ argon in SI ended max_intervals, 9 panels, where the
 // same table in reduced units was ok with 11 — an absolute floor on the panel variable √|E − E_b|
 // stopped the SI panels from splitting. The same potential in units with ε = 1e-21, σ = 1e-10

@@ -115,9 +115,11 @@ std::vector<double> node_energies(const Panel& pn, int n, bool only_new) {
 }
 
 /// The interpolation of one panel from its node values, and whether it meets the target.
+/// `noise_limited`: a controlled order's tail missed the target but was accepted at the level of
+/// its nodes' own errors (more points cannot resolve it; a narrower panel may, see grade_onset).
 struct PanelFit {
   std::vector<double> coef, err, node_error;
-  bool ok = true;
+  bool ok = true, noise_limited = false;
 };
 
 PanelFit fit_panel(const std::vector<CrossSectionResult>& vals, const std::vector<char>& ctrl, bool at_orbiting_onset,
@@ -146,9 +148,15 @@ PanelFit fit_panel(const std::vector<CrossSectionResult>& vals, const std::vecto
     // errors are part of the error anyway). Not the largest node error: one noisy node next to
     // an orbiting onset (~1e-7 there) would pass a tail a hundred times the target.
     if (ctrl[l] && te.decides > std::max(rel_tol, 2 * coefficient_noise)) fit.ok = false;
+    if (ctrl[l] && te.decides > rel_tol) fit.noise_limited = true;
   }
   return fit;
 }
+
+/// Whether a panel met its target, and whether only its nodes' noise let it (PanelFit).
+struct FitOutcome {
+  bool ok, noise_limited;
+};
 
 /// Builds the table's panels: fit 17 points, double to 33 and 65 (reusing the points) while the
 /// fit misses its target, then bisect the panel; stop refining when the budget is spent.
@@ -164,7 +172,8 @@ class TableBuilder {
       Panel pn = todo.front();
       todo.pop_front();
       if (static_cast<int>(done.size() + todo.size()) >= opt_.max_panels) status = worst(status, Status::max_intervals);
-      const bool ok = interpolate(pn);
+      const FitOutcome fit = interpolate(pn);
+      const bool ok = fit.ok && !(fit.noise_limited && grade_onset(pn, done.size() + todo.size()));
       if (!ok && exhausted(cso_.budget)) {
         status = worst(status, Status::budget_exhausted);
       } else if (!ok && can_split(pn, done.size() + todo.size())) {
@@ -189,7 +198,7 @@ class TableBuilder {
 
  private:
   /// Fits pn at 17, 33, 65 points; fills its coefficients and errors; returns whether it met the target.
-  bool interpolate(Panel& pn) {
+  FitOutcome interpolate(Panel& pn) {
     const bool onset = pn.variable != PanelVariable::log_energy && pn.e_break != phi0_;
     std::vector<CrossSectionResult> vals = evaluate(node_energies(pn, first_points, false));
     PanelFit fit = fit_panel(vals, ctrl_, onset, opt_.rel_tol);
@@ -208,7 +217,22 @@ class TableBuilder {
     pn.coef = std::move(fit.coef);
     pn.err = std::move(fit.err);
     pn.node_error = std::move(fit.node_error);
-    return fit.ok;
+    return {fit.ok, fit.noise_limited};
+  }
+
+  /// Grading toward an orbiting onset: just below it the Q values' own error estimates grow a
+  /// thousandfold (1e-8 at E = (1 − 3e-6) E_b for Lennard-Jones, where they are right to 5e-12),
+  /// so the noise floor of fit_panel accepts a panel whose tail missed the target, and the whole
+  /// panel then carries the algebraic bound (2.3e-9 on [E_b/2, E_b] at a 1e-11 target). Such a
+  /// panel is bisected while that error times its share of the energy scale, ΔE/E_b, exceeds the
+  /// target: the far part's nodes are clean and converge, and the part left next to the onset
+  /// shrinks fourfold in E per cut, so the loop ends after a few cuts.
+  bool grade_onset(const Panel& pn, std::size_t panels) const {
+    if (pn.variable == PanelVariable::log_energy || pn.e_break == phi0_) return false;
+    double err = 0;
+    for (std::size_t l = 0; l < ctrl_.size(); ++l)
+      if (ctrl_[l]) err = std::max(err, pn.err[l]);
+    return err * (pn.e_hi - pn.e_lo) / pn.e_break > opt_.rel_tol && can_split(pn, panels);
   }
 
   /// Whether a panel may still be bisected: within the panel budget and wider than what x can

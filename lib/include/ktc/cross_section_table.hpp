@@ -14,6 +14,10 @@
 /// nearest nodes; next to an orbiting onset, where the coefficients fall off algebraically
 /// (|c_k| ~ k^{−p}), that tail times N/(p − 1), p read off the series (lib/src/table_truncation.hpp);
 /// for an order that does not drive refinement, the sum of the upper half of its coefficients.
+/// A panel is not refined below the noise its own Q values put into its coefficients; a panel next
+/// to an orbiting onset that stopped at that floor is still bisected while its error times its
+/// share ΔE/E_b of the energy scale exceeds the target (grading toward the onset, where the Q
+/// values' own error estimates grow steeply).
 ///
 /// Only the `controlled` orders drive the refinement (default: all); the others are interpolated on
 /// the same panels and carry their own error estimates, which may then exceed the target. (Q^(1)
