@@ -85,7 +85,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, EosCli& o) {
   ktc::app::add_units_option(cli, co);
   cli.footer(ktc::potential_help() +
              "\nColumns: rho,N,ensemble,E_pot,E_pot_error,E_kin,PV_pot,PV_pot_error,PV_kin,T,E_total,E_kin_error,"
-             "energy_drift,steps,status[,paper_E_pot,paper_E_kin,paper_PV_pot][,PV_pot_2,PV_pot_3,PV_pot_3_error].\n"
+             "energy_drift,steps,status[,paper_E_pot,paper_E_kin,paper_PV_pot][,PV_pot_2,PV_pot_3,PV_pot_3_error,virial_status].\n"
              "Exit status: 0 ok, 2 bad input, 3 a run failed (see status), 4 a computation failed with no result (reason on stderr).");
 }
 
@@ -160,23 +160,26 @@ ktc::EosOptions row_options(const EosCli& o, const ktc::app::CommonOptions& co, 
 }
 
 /// The row of one run: the simulation's columns, then the paper's and the virial series if asked.
-std::vector<ktc::app::Cell> eos_row(const ktc::Potential& pot, const EosCli& o, const ktc::app::CommonOptions& co,
-                                    const StatePoint& sp, bool with_paper, const ktc::EosResult& r) {
-  std::vector<ktc::app::Cell> row{sp.rho, r.particles, std::string(ktc::to_string(r.ensemble)), r.E_pot,
-                                  r.E_pot_error, r.E_kin, r.PV_pot, r.PV_pot_error, r.PV_kin, r.run.temperature,
-                                  r.E_pot + r.E_kin, r.E_kin_error, r.run.energy_drift, r.run.steps,
-                                  std::string(ktc::to_string(r.run.status))};
-  if (with_paper) row.insert(row.end(), {sp.paper_pot, sp.paper_kin, sp.paper_pv});
+/// The row's status is the worst of its values' (the series' own is virial_status).
+ktc::app::ComputedRow eos_row(const ktc::Potential& pot, const EosCli& o, const ktc::app::CommonOptions& co,
+                              const StatePoint& sp, bool with_paper, const ktc::EosResult& r) {
+  ktc::VirialState vs;
   if (o.virial) {
     ktc::VirialOptions vo;
     vo.rel_tol = co.rtol;
     vo.boltzmann = co.boltzmann();
-    const ktc::VirialState vs =
-        ktc::virial_state(ktc::second_virial(pot, r.run.temperature, vo), ktc::third_virial(pot, r.run.temperature, vo),
-                          sp.rho, co.boltzmann());
-    row.insert(row.end(), {vs.PV_pot_2, vs.PV_pot_3, vs.PV_pot_3_error});
+    vs = ktc::virial_state(ktc::second_virial(pot, r.run.temperature, vo), ktc::third_virial(pot, r.run.temperature, vo),
+                           sp.rho, co.boltzmann());
   }
-  return row;
+  const ktc::Status status = ktc::worst(r.run.status, vs.status);
+  std::vector<ktc::app::Cell> row{sp.rho, r.particles, std::string(ktc::to_string(r.ensemble)), r.E_pot,
+                                  r.E_pot_error, r.E_kin, r.PV_pot, r.PV_pot_error, r.PV_kin, r.run.temperature,
+                                  r.E_pot + r.E_kin, r.E_kin_error, r.run.energy_drift, r.run.steps,
+                                  std::string(ktc::to_string(status))};
+  if (with_paper) row.insert(row.end(), {sp.paper_pot, sp.paper_kin, sp.paper_pv});
+  if (o.virial)
+    row.insert(row.end(), {vs.PV_pot_2, vs.PV_pot_3, vs.PV_pot_3_error, std::string(ktc::to_string(vs.status))});
+  return {row, status};
 }
 
 /// The header and columns of the table.
@@ -190,7 +193,7 @@ ktc::app::Table eos_table(const ktc::Potential& pot, const EosCli& o, const ktc:
   t.columns = {"rho",    "N", "ensemble", "E_pot",       "E_pot_error",  "E_kin", "PV_pot", "PV_pot_error",
                "PV_kin", "T", "E_total",  "E_kin_error", "energy_drift", "steps", "status"};
   if (with_paper) t.columns.insert(t.columns.end(), {"paper_E_pot", "paper_E_kin", "paper_PV_pot"});
-  if (o.virial) t.columns.insert(t.columns.end(), {"PV_pot_2", "PV_pot_3", "PV_pot_3_error"});
+  if (o.virial) t.columns.insert(t.columns.end(), {"PV_pot_2", "PV_pot_3", "PV_pot_3_error", "virial_status"});
   return t;
 }
 
@@ -204,7 +207,7 @@ int run_eos(const ktc::Potential& pot, const EosCli& o, const ktc::app::CommonOp
   ktc::app::Table t = eos_table(pot, o, co, s.with_paper);
   const bool ok = ktc::app::parallel_rows(t, "ktc-eos", s.points.size(), co.threads, co.quiet, [&](std::size_t k) {
     const ktc::EosResult r = ktc::molecular_dynamics(pot, row_options(o, co, integrator, s.isokinetic, s.points[k], k));
-    return ktc::app::ComputedRow{eos_row(pot, o, co, s.points[k], s.with_paper, r), r.run.status};
+    return eos_row(pot, o, co, s.points[k], s.with_paper, r);
   });
   return ktc::app::finish("ktc-eos", t, fmt, ok, "some runs failed (see the status column)");
 }
