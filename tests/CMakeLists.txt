@@ -304,6 +304,14 @@ if(KTC_PYTHON AND KTC_BUILD_APPS)
                      --app $<TARGET_FILE:ktc-export> --gases He,Ar --formats openfoam-polynomial)
     set_tests_properties(export_noble_gases PROPERTIES COST 500 TIMEOUT 900)
   endif()
+  # Golden outputs (issue 32: moving code changes no number): a fixed set of app and Python calls,
+  # every app and subcommand, CSV at full precision (tests/golden/cases.txt; ~15 s). Release only.
+  if(NOT KTC_SANITIZE)
+    add_test(NAME golden_outputs
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/golden_outputs.py --check
+                     --apps $<TARGET_FILE_DIR:ktc-viscosity> --python ${CMAKE_BINARY_DIR}/python)
+    set_tests_properties(golden_outputs PROPERTIES COST 100 TIMEOUT 600)
+  endif()
   # PySPH as the client (docs/sph.md): its accelerations are the pair forces of phi = 2Km^2 W from
   # ktc's kernel, its shear-wave eta ktc's Green-Kubo eta. Skipped, with a warning, without PySPH.
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pysph" RESULT_VARIABLE ktc_pysph_missing
