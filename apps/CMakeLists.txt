@@ -42,7 +42,7 @@ target_link_libraries(ktc-md-transport PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-md-transport)
 install(TARGETS ktc-md-transport RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(ktc-mixture ktc_mixture.cpp)
+add_executable(ktc-mixture ktc_mixture.cpp ktc_mixture_enskog.cpp)
 target_link_libraries(ktc-mixture PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-mixture)
 install(TARGETS ktc-mixture RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,14 +4,15 @@
 // at the rate 2ε̇/Γ₁, η(ε̇) = −P_xy/ε̇ (tends to the converged Boltzmann value as ε̇ → 0).
 // Columns (docs/design.md): equilibrium T,eta,eta_error,collisions (then kappa,kappa_error,exact_chi,
 // status); shear T,rate,eta,eta_error,collisions (then pxy_over_p,normal_stress,
-// relaxation_collisions,block_relaxation_times,exact_chi,status). Rows run in parallel; row k
-// uses the seed --seed + k, so the output does not depend on --threads.
+// relaxation_collisions,block_relaxation_times,exact_chi,status,steps). Rows run in parallel; row k
+// uses the seed ktc::state_point_seed(--seed, k), so the output does not depend on --threads.
 #include "app_support.hpp"
 #include "parallel_rows.hpp"
 
 #include <ktc/bird.hpp>
 #include <ktc/chi_table.hpp>
 #include <ktc/potential_spec.hpp>
+#include <ktc/seeds.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -73,7 +74,9 @@ CLI::App* add_options(CLI::App& cli, ktc::app::CommonOptions& co, BirdCli& o) {
   cli.footer(ktc::potential_help() +
              "\nColumns: equilibrium T,eta,eta_error,collisions,kappa,kappa_error,exact_chi,status;\n"
              "shear T,rate,eta,eta_error,collisions,pxy_over_p,normal_stress,relaxation_collisions,"
-             "block_relaxation_times,exact_chi,status.\n"
+             "block_relaxation_times,exact_chi,status,steps. collisions: those counted (equilibrium: at least\n"
+             "--collisions; shear: random, its production steps long enough to expect at least --collisions);\n"
+             "steps: shear's, equilibration included.\n"
              "Exit status: 0 ok, 2 bad input, 3 a row is unreliable (see status), 4 a computation failed with no "
              "result (reason on stderr).");
   return sh;
@@ -154,10 +157,10 @@ ktc::app::Table bird_table(const ktc::Potential& pot, const BirdCli& o, const kt
   return t;
 }
 
-/// Row k's options: the run's, with the seed --seed + k.
+/// Row k's options: the run's, with the seed of state point k (ktc/seeds.hpp: --seed + k).
 ktc::BirdOptions row_options(const ktc::BirdOptions& options, std::size_t k) {
   ktc::BirdOptions bo = options;
-  bo.seed = options.seed + k;
+  bo.seed = ktc::state_point_seed(options.seed, k);
   return bo;
 }
 
@@ -186,7 +189,7 @@ int shear_mode(const ktc::ChiTable& table, const std::vector<std::pair<double, d
                ktc::app::Format fmt) {
   t.keys = {"T", "rate"};
   t.columns = {"T", "rate", "eta", "eta_error", "collisions", "pxy_over_p", "normal_stress",
-               "relaxation_collisions", "block_relaxation_times", "exact_chi", "status"};
+               "relaxation_collisions", "block_relaxation_times", "exact_chi", "status", "steps"};
   const bool ok =
       ktc::app::parallel_rows(t, "ktc-bird", rows.size(), co.threads, co.quiet, [&](std::size_t k) {
         const auto [T, rate] = rows[k];
@@ -196,7 +199,7 @@ int shear_mode(const ktc::ChiTable& table, const std::vector<std::pair<double, d
         const ktc::BirdShearResult r = ktc::bird_shear(table, T, rate, so);
         return ktc::app::ComputedRow{
             {T, rate, r.eta, r.eta_error, r.collisions, r.pxy_over_p, r.normal_stress, r.relaxation_collisions,
-             r.block_relaxation_times, r.exact_chi, std::string(ktc::to_string(r.status))},
+             r.block_relaxation_times, r.exact_chi, std::string(ktc::to_string(r.status)), r.steps},
             r.status};
       });
   return ktc::app::finish("ktc-bird", t, fmt, ok, kUnreliable);

@@ -4,12 +4,13 @@
 // T,E_total,E_kin_error,energy_drift,steps,status, and with --table the paper's E_pot, E_kin,
 // PV_pot; with --virial the two- and three-term virial series PV_pot_2, PV_pot_3 (Fig. 1).
 // Defaults: the 16 state points of Hoover & Hess (1996) Table 3; --table 2 gives Table 2's.
-// Rows run in parallel; row k uses --seed + k.
+// Rows run in parallel; row k uses the seed ktc::state_point_seed(--seed, k) = --seed + k.
 #include "app_support.hpp"
 #include "parallel_rows.hpp"
 
 #include <ktc/md/eos.hpp>
 #include <ktc/potential_spec.hpp>
+#include <ktc/seeds.hpp>
 #include <ktc/virial.hpp>
 
 #include <cmath>
@@ -153,7 +154,7 @@ ktc::EosOptions row_options(const EosCli& o, const ktc::app::CommonOptions& co, 
   r.state.steps = o.steps;
   r.state.equilibration = o.equilibration.value_or(ktc::default_equilibration(o.steps));
   r.blocks = o.blocks;
-  r.state.seed = o.seed + k;
+  r.state.seed = ktc::state_point_seed(o.seed, k);
   r.state.mass = co.mass;
   r.state.boltzmann = co.boltzmann();
   return r;

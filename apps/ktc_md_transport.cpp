@@ -6,6 +6,8 @@
 //   enskog      Enskog theory with the equivalent hard body from the thermal pressure (MD) and the
 //               converged dilute Chapman–Enskog values.
 // Every row is one state point (every --rho at every --T); columns begin rho,T,N,eta,eta_error.
+// State point k runs on its own seeds, ktc::state_point_seed(--seed, k, streams) (ktc/seeds.hpp),
+// as Python's element k.
 // green-kubo, shear and heat also run in LAMMPS (--engine lammps; ktc/md/lammps.hpp), same columns.
 #include "app_support.hpp"
 #include "threads.hpp"
@@ -19,6 +21,7 @@
 #include <ktc/parallel.hpp>
 #include <ktc/mixture_spec.hpp>
 #include <ktc/potential_spec.hpp>
+#include <ktc/seeds.hpp>
 #include <ktc/md/sllod.hpp>
 #include <ktc/sonine_transport.hpp>
 #include <ktc/suggest.hpp>
@@ -90,7 +93,9 @@ void add_run_options(CLI::App& sub, StateOptions& o) {
   ktc::app::option(sub, "--equilibration", o.equilibration, "thermostatted steps first (default steps/10)");
   ktc::app::option(sub, "--dt", o.dt, "time step (default " + ktc::format_value(o.dt) + ")");
   ktc::app::option(sub, "--skin", o.skin, "neighbour-list skin in ranges (default " + ktc::format_value(o.skin) + ")");
-  ktc::app::option(sub, "--seed", o.seed, "random seed (default " + std::to_string(o.seed) + ")");
+  ktc::app::option(sub, "--seed", o.seed,
+                   "random seed: state point k (shear: run k over state points x rates) uses seed + k, times the runs of "
+                   "green-kubo and binary, times 2 in enskog (default " + std::to_string(o.seed) + ")");
 }
 
 void add_state_options(CLI::App& sub, StateOptions& o) {
@@ -133,13 +138,15 @@ class StepCounter {
   std::atomic<long> done_{0};
 };
 
-ktc::MdState md_state(const StateOptions& o, const StatePoint& sp) {
+/// State point `index`'s state: its seed ktc::state_point_seed(--seed, index, streams), `streams`
+/// the seeds one state point takes (Green–Kubo's runs, Enskog's two EOS runs; ktc/seeds.hpp).
+ktc::MdState md_state(const StateOptions& o, const StatePoint& sp, std::size_t index, std::uint64_t streams = 1) {
   if (o.particles < 2) throw BadInput("--N must be >= 2");
   if (!(o.dt > 0)) throw BadInput("--dt must be > 0");
   ktc::MdState s;
   s.particles = o.particles, s.density = sp.rho, s.temperature = sp.T, s.dt = o.dt, s.steps = o.steps;
   s.equilibration = o.equilibration.value_or(o.steps / 10);
-  s.seed = o.seed, s.mass = o.co.mass, s.skin = o.skin, s.boltzmann = o.co.boltzmann();
+  s.seed = ktc::state_point_seed(o.seed, index, streams), s.mass = o.co.mass, s.skin = o.skin, s.boltzmann = o.co.boltzmann();
   if (!(o.elongation > 0)) throw BadInput("--elongation must be > 0");
   s.elongation = o.elongation;
   ktc::validate("ktc-md-transport", s);  // the library's rules, before any count is multiplied
@@ -222,11 +229,11 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
   if (!g.running.empty()) running = open_running(g.running);
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
   const int runs = g.runs;  // not the thread count: the result depends on the seed and the options only
-  const ktc::MdState first = md_state(o, points.front());
+  const ktc::MdState first = md_state(o, points.front(), 0);
   StepCounter counter(progress, static_cast<double>(points.size()) * runs, first);
   for (std::size_t k = 0; k < points.size(); ++k) {
     ktc::GreenKuboOptions opt;
-    opt.state = md_state(o, points[k]);
+    opt.state = md_state(o, points[k], k, static_cast<std::uint64_t>(runs));
     opt.runs = runs;
     opt.blocks = g.blocks, opt.t_max = g.t_max, opt.t_cut = g.t_cut, opt.points = g.points;
     attach_progress(g.target, progress, counter, opt.state, opt.target);
@@ -288,16 +295,19 @@ int shear_main(const StateOptions& o, const ShearCli& c, const CLI::App& sub) {
                "PV_pot", "momentum", "steps", "status", "stop"};
   ktc::app::Outcome outcome;
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size() * rates.size()), ktc::app::progress_wanted(o.co.quiet));
-  const ktc::MdState first = md_state(o, points.front());
+  const ktc::MdState first = md_state(o, points.front(), 0);
   StepCounter counter(progress, static_cast<double>(points.size() * rates.size()), first);
-  for (const StatePoint& sp : points) {
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const StatePoint& sp = points[p];
     std::vector<ktc::SllodResult> res(rates.size());
-    ktc::parallel_for(rates.size(), o.co.threads, [&](std::size_t k) {
+    // A failed LAMMPS run stops its siblings (the loop's stop flag); the first failure is reported.
+    ktc::parallel_for(rates.size(), o.co.threads, [&](std::size_t k, const std::atomic<bool>& stop) {
       ktc::SllodOptions so;
-      so.state = md_state(o, sp);
+      so.state = md_state(o, sp, p * rates.size() + k);  // the run's index over (state point, rate)
       so.rate = rates[k], so.thermostat = th, so.blocks = c.blocks;
       attach_progress(c.target, progress, counter, so.state, so.target);
       ktc::LammpsOptions lk = lo;
+      lk.cancel = &stop;
       if (!lk.workdir.empty()) lk.workdir += "/rate" + std::to_string(k);
       res[k] = lammps ? ktc::lammps_shear(pot, so, lk) : ktc::sllod_shear(pot, so);
     });
@@ -341,14 +351,16 @@ int heat_main(const StateOptions& o, const HeatCli& c, const CLI::App& sub) {
   std::vector<std::string> reasons(points.size());
   std::vector<ktc::Status> statuses(points.size(), ktc::Status::ok);
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
-  const ktc::MdState first = md_state(o, points.front());
+  const ktc::MdState first = md_state(o, points.front(), 0);
   StepCounter counter(progress, static_cast<double>(points.size()), first);
-  ktc::parallel_for(points.size(), o.co.threads, [&](std::size_t k) {
+  // A failed LAMMPS run stops its siblings (the loop's stop flag); the first failure is reported.
+  ktc::parallel_for(points.size(), o.co.threads, [&](std::size_t k, const std::atomic<bool>& stop) {
     ktc::HeatFlowOptions h;
-    h.state = md_state(o, points[k]);
+    h.state = md_state(o, points[k], k);
     h.slabs = c.slabs, h.swap_every = c.swap_every, h.blocks = c.blocks;
     attach_progress(c.target, progress, counter, h.state, h.target);
     ktc::LammpsOptions lk = lo;
+    lk.cancel = &stop;
     if (!lk.workdir.empty()) lk.workdir += "/point" + std::to_string(k);
     const ktc::HeatFlowResult r = lammps ? ktc::lammps_heat_flow(pot, h, lk) : ktc::heat_flow(pot, h);
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -405,7 +417,7 @@ int enskog_main(const StateOptions& o, const EnskogCli& c, const CLI::App& sub) 
     const ktc::SonineTransportResult st = ktc::sonine_transport(pot, sp.T, ktc::max_sonine_order, 1e-6, copt);
     const ktc::SonineValue e0 = ktc::sonine_value(st.eta), k0 = ktc::sonine_value(st.kappa), d0 = ktc::sonine_value(st.nD);
     const double D0 = d0.value / sp.rho;
-    const auto [ratio, ratio_error] = thermal_pressure_ratio(pot, md_state(o, sp), c.dT);
+    const auto [ratio, ratio_error] = thermal_pressure_ratio(pot, md_state(o, sp, k, 2), c.dT);
     const ktc::EquivalentHardBody h = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio);
     // The thermal-pressure error carried through the hard body (half the spread at ±1σ).
     const ktc::EquivalentHardBody hi = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio + ratio_error),
@@ -478,10 +490,11 @@ int binary_main(const StateOptions& o, const BinaryCli& b) {
   t.columns.emplace_back("status");
   ktc::app::Outcome outcome;
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
-  StepCounter counter(progress, static_cast<double>(points.size()) * b.gk.runs, md_state(o, points.front()));
-  for (const StatePoint& sp : points) {
+  StepCounter counter(progress, static_cast<double>(points.size()) * b.gk.runs, md_state(o, points.front(), 0));
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const StatePoint& sp = points[k];
     ktc::GreenKuboOptions opt;
-    opt.state = md_state(o, sp);
+    opt.state = md_state(o, sp, k, static_cast<std::uint64_t>(b.gk.runs));
     opt.runs = b.gk.runs, opt.blocks = b.gk.blocks, opt.t_max = b.gk.t_max, opt.t_cut = b.gk.t_cut, opt.points = b.gk.points;
     opt.threads = o.co.threads, opt.diffusion = !b.gk.no_diffusion;
     opt.state.progress = counter.hook();

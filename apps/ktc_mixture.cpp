@@ -2,9 +2,11 @@
 // with error estimates: viscosity, heat conductivity (κ without diffusion fluxes, κ' without
 // diffusion forces), Maxwell–Stefan and Fick diffusion coefficients (times n), thermal diffusion
 // coefficients D_T and ratios k_T (α_T for two species); one row per temperature and composition
-// (docs/mixtures.md). --sequence prints every order; --p adds 𝒟_AB at that pressure.
+// (docs/mixtures.md). --sequence prints every order; --p adds 𝒟_AB at that pressure. --enskog:
+// Enskog's η and κ of a hard-body mixture at --density (ktc_mixture_enskog.hpp).
 #include "app_support.hpp"
 #include "columns.hpp"
+#include "ktc_mixture_enskog.hpp"
 #include "threads.hpp"
 
 #include <ktc/mixture_spec.hpp>
@@ -25,6 +27,8 @@ struct MixtureAppOptions {
   double rtol = 1e-10;
   std::optional<double> pressure;  ///< --p: D_A_B beside nD_A_B
   bool sequence = false;
+  bool enskog = false;      ///< --enskog: the hard-body mixture at --density
+  std::string density_list;  ///< --density: total number densities (with --enskog)
   ktc::SonineOrderOptions sonine;
 };
 
@@ -52,6 +56,11 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
   cli.add_flag("--sequence", o.sequence, "print every order 1 … --max-order (not with --order)");
+  cli.add_flag("--enskog", o.enskog,
+               "Enskog's dense eta and kappa of hard disks/spheres (species hard-disk:sigma=... or hard-sphere:sigma=...) "
+               "at --density; columns T, n, x_NAME, eta, kappa (with _error), eta_maxwellian, kappa_maxwellian, K_eta_A, "
+               "K_kappa_A, chi_A_B, Dratio_A_B (D_AB/D_AB^0 = 1/chi_AB), status, eta_order, kappa_order");
+  ktc::app::option(cli, "--density", o.density_list, "with --enskog: total number densities n = N/V (list)")->type_name("LIST");
   cli.add_flag("--quiet", co.quiet, "no progress line");
   cli.footer(ktc::potential_help() +
              "\nColumns: T, x_NAME per species, eta, kappa (no diffusion fluxes), kappa_prime (no diffusion forces), "
@@ -184,6 +193,32 @@ void header(ktc::app::Table& t, const ktc::Mixture& mix, const MixtureAppOptions
   t.meta.emplace_back("convention", ktc::thermal_diffusion_convention);
 }
 
+/// --enskog: the hard-body mixture's Enskog values (no unlike potentials, pressure or budget).
+int enskog(const MixtureAppOptions& o, const ktc::app::CommonOptions& co, const CLI::App& cli) {
+  for (const char* opt : {"--pair", "--rule", "--p", "--rtol", "--max-evaluations"})
+    if (cli.count(opt)) throw ktc::app::BadInput(std::string(opt) + " does not apply to --enskog (hard bodies: sigma_AB = (sigma_A + sigma_B)/2, closed forms)");
+  if (o.density_list.empty()) throw ktc::app::BadInput("--enskog needs --density (total number densities)");
+  ktc::app::EnskogMixtureRequest r;
+  for (const std::string& text : o.species) r.species.push_back(ktc::parse_species(text, o.dim));
+  r.dim = r.species.front().potential.dim();
+  r.T = ktc::app::parse_list(o.t_list, "--T"), r.density = ktc::app::parse_list(o.density_list, "--density");
+  r.compositions = compositions(o, static_cast<int>(r.species.size()));
+  r.order = o.sonine.order, r.max_order = o.sonine.max_order, r.tol = o.sonine.tol, r.sequence = o.sequence;
+  r.boltzmann = co.boltzmann();
+  const auto fmt = ktc::app::parse_format(o.format);
+  ktc::app::check_columns(ktc::app::enskog_mixture_column_names(r));
+  ktc::app::Table t;
+  for (const ktc::MixtureSpecies& s : r.species)
+    t.meta.emplace_back("species " + s.name, s.potential.spec() + "; m=" + ktc::format_value(s.mass));
+  t.meta.emplace_back("method", "Enskog (revised), hard-body mixture");
+  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.tol) + ", up to " +
+                                                        std::to_string(o.sonine.max_order) + ")"
+                                                  : std::to_string(o.sonine.order));
+  t.meta.emplace_back("units", ktc::app::units_description(co, r.dim) + (co.units == "si" ? "; n in 1/m^3 (3D), 1/m^2 (2D)" : ""));
+  const bool ok = ktc::app::enskog_mixture_rows(r, t);
+  return ktc::app::finish("ktc-mixture", t, fmt, ok, "some rows did not converge in order or are degenerate (see the status column)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -197,6 +232,8 @@ int main(int argc, char** argv) {
     resolve(o);
     if (o.sequence && cli.count("--order"))
       throw ktc::app::BadInput("--order: --sequence prints every order 1 … --max-order; give --max-order instead");
+    if (o.enskog) return enskog(o, co, cli);
+    if (cli.count("--density")) throw ktc::app::BadInput("--density applies to --enskog");
     const ktc::Mixture mix = ktc::parse_mixture(o.species, o.pairs, o.rule, o.dim);
     const auto fmt = ktc::app::parse_format(o.format);
     const auto Ts = ktc::app::parse_list(o.t_list, "--T");

@@ -35,6 +35,7 @@ add_library(ktc
   src/md/enskog.cpp
   src/md/enskog_mixture.cpp
   src/md/enskog_mixture_transport.cpp
+  src/md/enskog_mixture_columns.cpp
   src/md/heat_flow.cpp
   src/md/lammps.cpp
   src/md/subprocess.cpp

@@ -81,7 +81,7 @@ if(NOT KTC_SANITIZE)
       chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport mixture_brackets mixture mixture_spec mixture_transport chi_table bird
       md/eos md/enskog_mixture md/engine md/state md/simulation md/correlator md/green_kubo md/sllod md/enskog md/heat_flow md/lammps interrupt
       tabulated_potential chebyshev budget cross_section_source md/gk_plateau md/target_error md/finite_size
-      md/pair_table md/mixture md/green_kubo_binary named_value suggest json)
+      md/pair_table md/mixture md/green_kubo_binary named_value suggest json seeds md/enskog_mixture_columns)
   set(_header_tus)
   foreach(h IN LISTS KTC_PUBLIC_HEADERS)
     string(REPLACE "/" "_" _name ${h})

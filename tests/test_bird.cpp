@@ -160,6 +160,32 @@ TEST_CASE("homogeneous shear: shear thinning at the paper's T = 0.01 rate, bad i
   CHECK_THROWS_AS(bird_shear(t, 0.01, 0.2, o), InvalidArgument);
 }
 
+TEST_CASE("Bird's production is never shorter than asked: whole blocks covering it, at most a sixteenth more",
+          "[bird][faults]") {
+  // issue 31: the blocks were per = ⌊items/nfine⌋ long, so 1000 collisions in 16 blocks counted 512
+  // and a shear of 10⁴ expected collisions ran 128 of its 200 steps.
+  const Potential p = parse_potential("lucy");
+  const ChiTable t = small_table(p, 1e-4, 40);
+  for (long c : {1000L, 1001L, 40000L}) {
+    BirdOptions o;
+    o.particles = 200, o.collisions = c;
+    const BirdEquilibriumResult r = bird_equilibrium(t, 1.0, o);
+    INFO(c << " asked, " << r.collisions << " counted");
+    CHECK(r.collisions >= c);
+    CHECK(r.collisions <= c + c / 16);
+  }
+  BirdShearOptions s;
+  s.bird.particles = 200, s.bird.collisions = 10000, s.bird.equilibration = 0;
+  const BirdShearResult r = bird_shear(t, 1.0, 0.1, s);
+  const double per_step = 0.5 * 200 * s.step;  // expected collisions per step, N·step/2
+  const double expected = per_step * static_cast<double>(r.production_steps);
+  INFO(r.production_steps << " production steps, " << r.collisions << " collisions");
+  CHECK(expected >= 10000);
+  CHECK(expected <= 10000 + 10000 / 16);
+  CHECK(r.steps == r.production_steps);  // no equilibration asked
+  CHECK(std::abs(static_cast<double>(r.collisions) - expected) < 4 * std::sqrt(expected));  // a Poisson count
+}
+
 TEST_CASE("bird_chi_table: energies 1e-4 kT_min ... 40 kT_max in the caller's units", "[bird]") {
   const Potential hp = parse_potential("hp:sigma=3.4e-10,eps=1.6e-21");
   ChiTableOptions o;

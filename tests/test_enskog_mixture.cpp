@@ -4,7 +4,10 @@
 // ktc's code; docs/enskog_mixture_derivation.md), the one-species Enskog constants, and the dilute
 // limit of ktc's multicomponent Chapman–Enskog.
 #include <ktc/constants.hpp>
+#include <ktc/md/enskog.hpp>
 #include <ktc/md/enskog_mixture.hpp>
+#include <ktc/md/enskog_mixture_columns.hpp>
+#include <ktc/mixture_spec.hpp>
 #include <ktc/mixture_transport.hpp>
 
 #include <catch2/catch.hpp>
@@ -65,6 +68,58 @@ TEST_CASE("enskog mixture: identical species are the one-species Enskog fluid (f
     CHECK(dense.eta.at(3) - dense.eta_maxwellian == Approx(dilute.eta.at(3) * K_eta * K_eta / chi).epsilon(1e-13));
     CHECK(dense.kappa.at(3) - dense.kappa_maxwellian == Approx(dilute.kappa.at(3) * K_kappa * K_kappa / chi).epsilon(1e-13));
   }
+}
+
+TEST_CASE("enskog mixture: identical species are the one-species Enskog fluid of ktc/md/enskog.hpp (contact value, D, converged eta and kappa)",
+          "[enskog][mixture]") {
+  // The one-species theory's χ (Henderson, Carnahan–Starling), D/D0 = 1/χ and η/η0, κ/κ0 with the
+  // literature's constants relative to the converged dilute values (docs/mixtures.md): the mixture of
+  // two identical species, split 0.4/0.6, at the converged Sonine order, through the entry the app
+  // and Python use (enskog_mixture_columns). The constants' four digits (Gass's κ one derived with f =
+  // 1.029, the converged Sonine factor is 1.0297) bound the difference by 2e-4 (bρ)²χ.
+  for (int dim : {2, 3}) {
+    const double packing = 0.3;
+    const double n = dim == 2 ? 4 * packing / pi : 6 * packing / pi, b_rho = dim == 2 ? 2 * packing : 4 * packing;
+    const double chi = contact_value(dim, packing);
+    const EnskogResult one = enskog_ratios(dim, b_rho, chi);
+    const auto run = [&](double density) {
+      return enskog_mixture_transport(dim, {1, 1}, {1, 1}, {0.4 * density, 0.6 * density}, 1.0, max_mixture_order);
+    };
+    const HardMixtureTransport dense = run(n), dilute = run(1e-20 * n);
+    const EnskogMixtureColumns c = enskog_mixture_columns(dense, {"A", "B"}, 0), c0 = enskog_mixture_columns(dilute, {"A", "B"}, 0);
+    REQUIRE(c.status == Status::ok);
+    REQUIRE(c0.status == Status::ok);
+    const auto value = [](const EnskogMixtureColumns& v, const std::string& name) {
+      for (const NamedValue& x : v.values)
+        if (x.name == name) return x.value;
+      FAIL("no column " << name);
+      return 0.0;
+    };
+    INFO("dim " << dim << ", chi " << chi << ", b rho " << b_rho);
+    for (const char* pair : {"chi_A_A", "chi_A_B", "chi_B_B"}) CHECK(value(c, pair) == Approx(chi).epsilon(1e-14));
+    CHECK(value(c, "Dratio_A_B") == Approx(one.D).epsilon(1e-14));
+    CHECK(hard_mixture_excess_pressure(dim, {1, 1}, {0.4 * n, 0.6 * n}) == Approx(b_rho * chi).epsilon(1e-14));
+    const double bound = 2e-4 * b_rho * b_rho * chi;
+    CHECK(std::abs(value(c, "eta") / value(c0, "eta") - one.eta) < bound);
+    CHECK(std::abs(value(c, "kappa") / value(c0, "kappa") - one.kappa) < bound);
+  }
+}
+
+TEST_CASE("enskog mixture columns: hard bodies only, distinct names, one per species", "[enskog][mixture]") {
+  const std::vector<MixtureSpecies> hard{parse_species("A=hard-disk:sigma=1"), parse_species("B=hard-disk:sigma=1.5;m=2")};
+  CHECK(hard_body_diameters(hard) == std::vector<double>{1, 1.5});
+  CHECK_THROWS_WITH(hard_body_diameters({parse_species("A=hard-disk"), parse_species("B=lucy")}),
+                    Catch::Matchers::Contains("species B") && Catch::Matchers::Contains("hard body"));
+  CHECK_THROWS_AS(hard_body_diameters({parse_species("A=hard-disk"), parse_species("A=hard-disk:sigma=2")}), InvalidArgument);
+  CHECK_THROWS_AS(hard_body_diameters({parse_species("A=hard-disk"), parse_species("B=hard-sphere")}), InvalidArgument);
+  const HardMixtureTransport r = enskog_mixture_transport(2, {1, 1.5}, {1, 2}, {0.1, 0.1}, 1.0, 2);
+  CHECK_THROWS_AS(enskog_mixture_columns(r, {"A"}, 1), InvalidArgument);
+  CHECK_THROWS_AS(enskog_mixture_columns(r, {"A", "B"}, 3), InvalidArgument);
+  const EnskogMixtureColumns c = enskog_mixture_columns(r, {"A", "B"}, 2);
+  CHECK(c.values.front().name == "eta");
+  CHECK(c.values.front().value == r.eta.at(2));
+  CHECK(c.values.back().name == "kappa_order");
+  CHECK(c.values.back().count);
 }
 
 TEST_CASE("enskog mixture: the dilute limit is ktc's multicomponent Chapman-Enskog at every order", "[enskog][mixture]") {

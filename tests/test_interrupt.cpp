@@ -107,6 +107,25 @@ TEST_CASE("an interrupt stops a long MD run promptly", "[interrupt][md]") {
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30));  // not the 1e8 steps
 }
 
+TEST_CASE("an interrupt stops Bird's shear at a very high rate within a second", "[interrupt][bird]") {
+  // At 2ε̇/Γ₁ = 10⁶ one step has ~10⁹ candidate pairs (the majorant grows with 1 + ε̇Δt): the
+  // interrupt, polled once per step, went unseen for tens of seconds.
+  const ktc::ChiTable table = ktc::bird_chi_table(ktc::parse_potential("lucy"), 1, 1);
+  ktc::BirdShearOptions o;
+  o.bird.particles = 2000;
+  ktc::clear_interrupt();
+  std::thread asker([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ktc::request_interrupt(2);
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_THROWS_AS(ktc::bird_shear(table, 1.0, 1e6, o), ktc::Interrupted);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  asker.join();
+  ktc::clear_interrupt();
+  CHECK(took < 1.3);  // the 0.3 s before the request and at most a second after it
+}
+
 TEST_CASE("an interrupt stops the Chapman-Enskog and virial chains", "[interrupt]") {
   ktc::request_interrupt(0);
   ktc::VirialOptions v;

@@ -7,8 +7,10 @@
 
 #include <ktc/interrupt.hpp>
 #include <ktc/md/lammps.hpp>
+#include <ktc/parallel.hpp>
 #include <ktc/potential_spec.hpp>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -158,9 +160,15 @@ TEST_CASE("lammps faults: a LAMMPS that works is read back whole (the recorded r
   const SllodResult s = lammps_shear(lucy(), shear_options(), lo);
   CHECK(s.run.status == Status::ok);
   CHECK(s.eta_error > 0);
+  // The productions cover the steps asked (issue 31: shear's 200 ran 128, heat's 480 after the
+  // transient 320): whole blocks, at most a sixteenth more; the recordings hold exactly these blocks.
+  CHECK(s.run.steps >= 20 + 200);
+  CHECK(s.run.steps <= 20 + 200 + 200 / 16);
   const HeatFlowResult h = lammps_heat_flow(lucy(), heat_options(), lo);
   CHECK(h.run.status == Status::ok);
   CHECK(h.slab_T.size() == 12u);
+  CHECK(h.run.steps >= 100 + 600);
+  CHECK(h.run.steps <= 100 + 600 + 600 / 16);
   CHECK(box.no_work_dir_left());
 }
 
@@ -307,6 +315,37 @@ TEST_CASE("lammps faults: when one parallel run fails the others are stopped at 
   });
   CHECK(took < 2);  // not the 30 s timeout of the hanging run
   for (pid_t p : box.pids()) CHECK(ends_soon(p));
+  CHECK(box.no_work_dir_left());
+}
+
+TEST_CASE("lammps faults: a failed run of a set stops the set's other runs at once and is the error reported", "[lammps][faults]") {
+  // A set of shear and heat-flow runs as ktc-md-transport and Python run them (parallel_for with its
+  // stop flag as LammpsOptions::cancel): the failing one ends at once, the others hang. They used to
+  // run on until their own end (here the 30 s timeout; in use a day) after the failure.
+  Sandbox box;
+  const double took = seconds_of([&] {
+    try {
+      parallel_for(4, 4, [&](std::size_t k, const std::atomic<bool>& stop) {
+        LammpsOptions lo = with(fake(k == 2 ? "fail.sh" : "hang.sh"));
+        lo.cancel = &stop;
+        if (k % 2) lammps_heat_flow(lucy(), heat_options(), lo);
+        else lammps_shear(lucy(), shear_options(), lo);
+      });
+      FAIL("no exception");
+    } catch (const Error& e) {
+      CHECK_THAT(e.what(), Contains("failed (exit status 1)") && Contains("fail.sh"));  // the failure, not a stopped sibling
+    }
+  });
+  CHECK(took < 2);
+  for (pid_t p : box.pids()) CHECK(ends_soon(p));
+  CHECK(box.no_work_dir_left());
+  // A run whose set has already stopped starts nothing.
+  const std::size_t started = box.pids().size();
+  const std::atomic<bool> stopped{true};
+  LammpsOptions lo = with(fake("hang.sh"));
+  lo.cancel = &stopped;
+  CHECK_THROWS_WITH(lammps_shear(lucy(), shear_options(), lo), Contains("was stopped (another run failed)"));
+  CHECK(box.pids().size() == started);
   CHECK(box.no_work_dir_left());
 }
 

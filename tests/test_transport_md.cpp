@@ -112,6 +112,16 @@ TEST_CASE("the production is never shorter than the steps asked: at most a sixte
   CHECK(heat <= 400 + 400 / 16);
 }
 
+TEST_CASE("green-kubo's blocks cover the steps asked: ceil(steps / blocks) each", "[green_kubo][md][faults]") {
+  // They were ⌊steps/blocks⌋ long: a production up to blocks − 1 steps short.
+  const Potential p = parse_potential("lucy:dim=2");
+  GreenKuboOptions g;
+  g.state.particles = 64, g.state.steps = 401, g.state.equilibration = 0;
+  g.runs = 1, g.blocks = 4, g.t_max = 0.5, g.diffusion = false, g.threads = 1;
+  const GreenKuboResult r = green_kubo(p, g);
+  CHECK(r.run.steps == 404);  // 4 blocks of 101
+}
+
 TEST_CASE("zero-rate fit: a chi^2 its errors reject is not ok", "[sllod][faults]") {
   auto run = [](double rate, double eta, double err) {
     SllodResult r;

@@ -11,6 +11,7 @@
 #include <ktc/unit_scales.hpp>
 #include <ktc/cross_section.hpp>
 #include <ktc/md/enskog.hpp>
+#include <ktc/md/enskog_mixture.hpp>
 #include <ktc/error.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
@@ -21,6 +22,7 @@
 #include <ktc/parallel.hpp>
 #include <ktc/potential_spec.hpp>
 #include <ktc/scattering.hpp>
+#include <ktc/seeds.hpp>
 #include <ktc/md/sllod.hpp>
 #include <ktc/sonine_transport.hpp>
 #include <ktc/suggest.hpp>
@@ -38,6 +40,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <chrono>
 #include <csignal>
@@ -79,6 +82,17 @@ Columns for_each_element(std::size_t n, int threads, const std::vector<std::stri
                          const std::function<void(std::size_t, Columns&)>& body) {
   Columns c = columns(n, names);
   interruptible([&] { ktc::parallel_for(n, threads, [&](std::size_t i) { body(i, c); }); });
+  return c;
+}
+
+/// for_each_element whose body also takes the loop's stop flag (set once an element failed): the
+/// LAMMPS runs of a set pass it on (LammpsOptions::cancel), so one failure stops the others.
+Columns for_each_run(std::size_t n, int threads, const std::vector<std::string>& names,
+                     const std::function<void(std::size_t, Columns&, const std::atomic<bool>&)>& body) {
+  Columns c = columns(n, names);
+  interruptible([&] {
+    ktc::parallel_for(n, threads, [&](std::size_t i, const std::atomic<bool>& stop) { body(i, c, stop); });
+  });
   return c;
 }
 
@@ -180,7 +194,7 @@ py::dict virial(const ktc::Potential& p, const Array& T, double rtol, double bol
                                   }));
 }
 
-// ---- the stochastic methods: one independent run per element (seed + element index) ----------
+// ---- the stochastic methods: one independent run per element (ktc::state_point_seed) -----------
 
 /// The settings of the Python layer's options dict, read while the GIL is held (nothing inside
 /// for_each_element may touch a Python object).
@@ -240,10 +254,11 @@ struct MdSettings {
       throw ktc::InvalidArgument("ktc", "lmp", lammps.executable, "not found (apt-get install lammps)");
   }
   bool use_lammps() const { return engine == "lammps"; }
-  /// The state of element i: its density and temperature, seed + i.
-  ktc::MdState at(double rho, double T, std::size_t i) const {
+  /// The state of element i: its density and temperature, its seed ktc::state_point_seed(seed, i,
+  /// streams) (ktc/seeds.hpp; `streams` = Green–Kubo's runs), as the apps' row i.
+  ktc::MdState at(double rho, double T, std::size_t i, int streams = 1) const {
     ktc::MdState s = base;
-    s.density = rho, s.temperature = T, s.seed = base.seed + i;
+    s.density = rho, s.temperature = T, s.seed = ktc::state_point_seed(base.seed, i, static_cast<std::uint64_t>(streams));
     return s;
   }
 };
@@ -260,36 +275,40 @@ std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::ve
 py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particles, long collisions, std::uint64_t seed,
                           double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T);
-  const std::vector<std::string> names{"eta", "eta_error", "kappa", "kappa_error", "collision_rate", "status"};
+  const std::vector<std::string> names{"eta", "eta_error", "kappa", "kappa_error", "collision_rate", "status", "collisions"};
   if (t.empty()) return to_dict(columns(0, names));
   const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
   return to_dict(for_each_element(t.size(), threads, names,
                                   [&](std::size_t i, Columns& c) {
                                     ktc::BirdOptions b;
-                                    b.particles = particles, b.collisions = collisions, b.seed = seed + i, b.mass = mass;
+                                    b.particles = particles, b.collisions = collisions, b.seed = ktc::state_point_seed(seed, i), b.mass = mass;
                                     b.boltzmann = boltzmann;
                                     const ktc::BirdEquilibriumResult r = ktc::bird_equilibrium(*table, t[i], b);
                                     c.at("eta")[i] = r.eta, c.at("eta_error")[i] = r.eta_error, c.at("kappa")[i] = r.kappa;
                                     c.at("kappa_error")[i] = r.kappa_error, c.at("collision_rate")[i] = r.collision_rate;
                                     c.at("status")[i] = status_code(r.status);
+                                    c.at("collisions")[i] = static_cast<double>(r.collisions);
                                   }));
 }
 
 py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, long particles, long collisions,
                     double step, std::uint64_t seed, double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T), g = to_vector(rate);
-  const std::vector<std::string> names{"eta", "eta_error", "pxy_over_p", "normal_stress", "relaxation_collisions", "status"};
+  const std::vector<std::string> names{"eta", "eta_error", "pxy_over_p", "normal_stress", "relaxation_collisions", "status",
+                                       "collisions", "steps"};
   if (t.empty()) return to_dict(columns(0, names));
   const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
   return to_dict(for_each_element(t.size(), threads, names,
                                   [&](std::size_t i, Columns& c) {
                                     ktc::BirdShearOptions so;  // Bird's (ktc/bird.hpp)
-                                    so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = seed + i;
+                                    so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = ktc::state_point_seed(seed, i);
                                     so.bird.mass = mass, so.bird.boltzmann = boltzmann, so.step = step;
                                     const ktc::BirdShearResult r = ktc::bird_shear(*table, t[i], g[i], so);
                                     c.at("eta")[i] = r.eta, c.at("eta_error")[i] = r.eta_error, c.at("pxy_over_p")[i] = r.pxy_over_p;
                                     c.at("normal_stress")[i] = r.normal_stress, c.at("relaxation_collisions")[i] = r.relaxation_collisions;
                                     c.at("status")[i] = status_code(r.status);
+                                    c.at("collisions")[i] = static_cast<double>(r.collisions);
+                                    c.at("steps")[i] = static_cast<double>(r.steps);
                                   }));
 }
 
@@ -315,10 +334,10 @@ py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, c
   const std::vector<std::string> names{"eta", "eta_error", "kappa", "kappa_error", "D", "D_error", "D_msd", "D_msd_error",
                                        "t_cut_eta", "t_cut_kappa", "T_measured", "PV_pot", "energy_drift", "status",
                                        "D_inf", "D_inf_error", "eta_tail_slope", "eta_tail_slope_error",
-                                       "kappa_tail_slope", "kappa_tail_slope_error", "stop"};
+                                       "kappa_tail_slope", "kappa_tail_slope_error", "stop", "steps"};
   return to_dict(for_each_element(d.size(), 1, names, [&](std::size_t i, Columns& c) {
     ktc::GreenKuboOptions g;
-    g.state = o.at(d[i], t[i], i);
+    g.state = o.at(d[i], t[i], i, o.runs);
     g.runs = o.runs, g.blocks = o.blocks, g.t_max = o.t_max, g.t_cut = o.t_cut, g.diffusion = o.diffusion, g.threads = threads;
     g.target = o.target;
     if (o.use_lammps()) g.diffusion = false;
@@ -326,7 +345,8 @@ py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, c
     const double v[] = {r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, r.D.value, r.D.error, r.D_msd.value,
                         r.D_msd.error, r.eta.t_cut, r.kappa.t_cut, r.run.temperature, r.PV_pot, r.run.energy_drift,
                         status_code(r.run.status), r.D_infinite, r.D_infinite_error, r.eta.tail_slope,
-                        r.eta.tail_slope_error, r.kappa.tail_slope, r.kappa.tail_slope_error, stop_code(r.target)};
+                        r.eta.tail_slope_error, r.kappa.tail_slope, r.kappa.tail_slope_error, stop_code(r.target),
+                        static_cast<double>(r.run.steps)};
     for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
   }));
 }
@@ -346,7 +366,7 @@ py::dict green_kubo_binary(const ktc::Mixture& mix, const Array& rho, const Arra
   for (const ktc::NamedValue& n : ktc::binary_columns(ktc::BinaryGreenKuboResult{}, A, B)) names.push_back(n.name);
   return to_dict(for_each_element(d.size(), 1, names, [&](std::size_t i, Columns& c) {
     ktc::GreenKuboOptions g;
-    g.state = o.at(d[i], t[i], i);
+    g.state = o.at(d[i], t[i], i, o.runs);
     g.runs = o.runs, g.blocks = o.blocks, g.t_max = o.t_max, g.t_cut = o.t_cut, g.diffusion = o.diffusion, g.threads = threads;
     const ktc::BinaryGreenKuboResult r = ktc::green_kubo_binary(table, counts, g);
     for (const ktc::NamedValue& n : ktc::binary_columns(r, A, B)) c.at(n.name)[i] = n.value;
@@ -360,15 +380,18 @@ py::dict sllod_shear(const ktc::Potential& p, const Array& rho, const Array& T, 
   if (o.use_lammps() && o.thermostat != ktc::Thermostat::gaussian)
     throw ktc::InvalidArgument("ktc", "thermostat", ktc::to_string(o.thermostat),
                                "applies to the native engine (LAMMPS thermostats by Nose-Hoover)");
-  const std::vector<std::string> names{"eta", "eta_error", "P_xy", "P_xy_error", "N1", "N1_error", "N2", "N2_error", "T_measured", "PV_pot", "status", "stop"};
-  return to_dict(for_each_element(d.size(), threads, names, [&](std::size_t i, Columns& c) {
+  const std::vector<std::string> names{"eta", "eta_error", "P_xy", "P_xy_error", "N1", "N1_error", "N2", "N2_error", "T_measured", "PV_pot", "status", "stop",
+                                       "steps"};
+  return to_dict(for_each_run(d.size(), threads, names, [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
     ktc::SllodOptions so;
     so.state = o.at(d[i], t[i], i);
     so.rate = g[i], so.blocks = o.blocks;
     so.thermostat = o.thermostat, so.target = o.target;
-    const ktc::SllodResult r = o.use_lammps() ? ktc::lammps_shear(p, so, o.lammps) : ktc::sllod_shear(p, so);
+    ktc::LammpsOptions lo = o.lammps;
+    lo.cancel = &stop;
+    const ktc::SllodResult r = o.use_lammps() ? ktc::lammps_shear(p, so, lo) : ktc::sllod_shear(p, so);
     const double v[] = {r.eta, r.eta_error, r.P_xy, r.P_xy_error, r.N1, r.N1_error, r.N2, r.N2_error, r.run.temperature, r.PV_pot,
-                        status_code(r.run.status), stop_code(r.target)};
+                        status_code(r.run.status), stop_code(r.target), static_cast<double>(r.run.steps)};
     for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
   }));
 }
@@ -376,16 +399,47 @@ py::dict sllod_shear(const ktc::Potential& p, const Array& rho, const Array& T, 
 py::dict heat_flow(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
   const std::vector<double> d = to_vector(rho), t = to_vector(T);
   const MdSettings o(opt);
-  const std::vector<std::string> names{"kappa", "kappa_error", "flux", "flux_error", "gradient", "gradient_error", "T_hot", "T_cold", "T_measured", "status", "stop"};
-  return to_dict(for_each_element(d.size(), threads, names, [&](std::size_t i, Columns& c) {
+  const std::vector<std::string> names{"kappa", "kappa_error", "flux", "flux_error", "gradient", "gradient_error", "T_hot", "T_cold", "T_measured", "status", "stop",
+                                       "steps"};
+  return to_dict(for_each_run(d.size(), threads, names, [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
     ktc::HeatFlowOptions h;
     h.state = o.at(d[i], t[i], i);
     h.slabs = o.slabs, h.swap_every = o.swap_every, h.blocks = o.blocks, h.target = o.target;
-    const ktc::HeatFlowResult r = o.use_lammps() ? ktc::lammps_heat_flow(p, h, o.lammps) : ktc::heat_flow(p, h);
+    ktc::LammpsOptions lo = o.lammps;
+    lo.cancel = &stop;
+    const ktc::HeatFlowResult r = o.use_lammps() ? ktc::lammps_heat_flow(p, h, lo) : ktc::heat_flow(p, h);
     const double v[] = {r.kappa, r.kappa_error, r.flux, r.flux_error, r.gradient, r.gradient_error, r.T_hot, r.T_cold, r.run.temperature,
-                        status_code(r.run.status), stop_code(r.target)};
+                        status_code(r.run.status), stop_code(r.target), static_cast<double>(r.run.steps)};
     for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
   }));
+}
+
+/// One coefficient's Sonine sequence as `name`, `name_error`, `name_condition` (arrays over the
+/// orders 1 … N), `name_converged_order` and `name_status` (its own).
+void put_sequence(py::dict& d, const std::string& name, const ktc::SonineSequenceResult& s) {
+  d[py::str(name)] = py::array_t<double>(static_cast<py::ssize_t>(s.value.size()), s.value.data());
+  d[py::str(name + "_error")] = py::array_t<double>(static_cast<py::ssize_t>(s.error.size()), s.error.data());
+  d[py::str(name + "_condition")] = py::array_t<double>(static_cast<py::ssize_t>(s.condition.size()), s.condition.data());
+  d[py::str(name + "_converged_order")] = s.converged_order;
+  d[py::str(name + "_status")] = std::string(ktc::to_string(s.status));
+}
+
+/// Enskog's hard-body mixture (ktc/md/enskog_mixture.hpp): the sequences of η and κ, the
+/// Maxwellian parts, K per species, χ and the diffusion ratios S × S, the status.
+py::dict enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
+                                  const std::vector<double>& n, double T, int order, const std::vector<double>& chi,
+                                  double boltzmann, double tol) {
+  const ktc::HardMixtureTransport r = ktc::enskog_mixture_transport(dim, sigma, mass, n, T, order, boltzmann, chi, tol);
+  const auto S = static_cast<py::ssize_t>(sigma.size());
+  py::dict d;
+  put_sequence(d, "eta", r.eta);
+  put_sequence(d, "kappa", r.kappa);
+  d["eta_maxwellian"] = r.eta_maxwellian, d["kappa_maxwellian"] = r.kappa_maxwellian;
+  d["K_eta"] = py::array_t<double>(S, r.K_eta.data()), d["K_kappa"] = py::array_t<double>(S, r.K_kappa.data());
+  d["chi"] = py::array_t<double>({S, S}, r.chi.data());
+  d["diffusion_ratio"] = py::array_t<double>({S, S}, r.diffusion_ratio.data());
+  d["status"] = std::string(ktc::to_string(r.status));
+  return d;
 }
 
 py::list catalogue() {
@@ -539,6 +593,8 @@ void bind_dense(py::module_& m) {
     d["eta"] = r.eta, d["kappa"] = r.kappa, d["D"] = r.D;
     return d;
   }, py::arg("dim"), py::arg("b_rho"), py::arg("chi"));
+  m.def("enskog_mixture_transport", &enskog_mixture_transport, py::arg("dim"), py::arg("sigma"), py::arg("mass"), py::arg("n"),
+        py::arg("T"), py::arg("order"), py::arg("chi"), py::arg("boltzmann"), py::arg("tol"));
   m.def("equivalent_hard_body", [](int dim, double rho, double ratio) {
     const ktc::EquivalentHardBody h = ktc::equivalent_hard_body(dim, rho, ratio);
     py::dict d;

@@ -153,7 +153,6 @@ inline void pair_deltas(int dim, const double V[3], const double g[3], const dou
 
 using detail::block_stats;
 using detail::BlockStats;
-using detail::fine_blocks;
 
 void validate(const char* fn, double T, const BirdOptions& o) {
   require_positive(fn, "T", T);
@@ -241,8 +240,9 @@ BirdEquilibriumResult bird_equilibrium(const ChiTable& table, double T, const Bi
   BirdEquilibriumResult out;
   out.T = T;
   const long equil = opt.equilibration >= 0 ? opt.equilibration : 10 * opt.particles;
-  const long nfine = fine_blocks(opt.collisions, opt.blocks);
-  const long per_block = opt.collisions / nfine;
+  // Whole fine blocks covering the collisions asked (never fewer; at most a sixteenth more).
+  const detail::FineBlocks fine = detail::covering_blocks(opt.collisions, opt.blocks);
+  const long nfine = fine.count, per_block = fine.per;
   std::vector<double> d2(static_cast<std::size_t>(nfine)), dq2(d2.size());
   long accepted = 0, candidates = 0;
   const long total = equil + per_block * nfine;
@@ -325,9 +325,11 @@ class ShearRun {
     per_step_ = 0.5 * static_cast<double>(opt_.particles) * sopt.step;  // expected collisions
     const long equil = opt_.equilibration >= 0 ? opt_.equilibration : static_cast<long>(10 * relax);
     equil_steps_ = static_cast<long>(std::ceil(static_cast<double>(equil) / per_step_));
+    // The production: whole fine blocks of steps covering the collisions asked (their expected
+    // count, N·step/2 per step; never fewer steps, at most a sixteenth more).
     const long prod = std::max<long>(opt_.blocks, static_cast<long>(std::ceil(static_cast<double>(opt_.collisions) / per_step_)));
-    nfine_ = fine_blocks(prod, opt_.blocks);
-    steps_per_block_ = std::max<long>(1, prod / nfine_);
+    const detail::FineBlocks fine = detail::covering_blocks(prod, opt_.blocks);
+    nfine_ = fine.count, steps_per_block_ = fine.per;
     pxy_.assign(static_cast<std::size_t>(nfine_), 0.0);
     nxy_ = pxy_;
   }
@@ -350,6 +352,7 @@ class ShearRun {
     out.collisions = accepted_;
     out.candidates = candidates_;
     out.steps = total;
+    out.production_steps = steps_per_block_ * nfine_;
     out.exact_chi = collide_.exact;
     // The coarsest blocks the error analysis uses, in relaxation times.
     out.block_relaxation_times =
@@ -374,7 +377,9 @@ class ShearRun {
       const double t = t0_ + dt_ * (static_cast<double>(k) + 0.5) / static_cast<double>(M);
       std::size_t i, j;
       random_pair(rng_, N_, i, j);
-      ++candidates_;
+      // A step's candidates grow with the rate (the majorant's 1 + ε̇Δt): 10⁸ and more at very
+      // high rates, so the interrupt is polled within the step (every 2¹⁶ candidates, ~ms).
+      if ((++candidates_ & 0xFFFF) == 0) throw_if_interrupted();
       advance(i, t);
       advance(j, t);
       const double* a = gas_.at(i);

@@ -30,17 +30,11 @@ inline BlockStats block_stats(std::vector<double> v, int min_blocks) {
   return s;
 }
 
-/// Fine blocks: min_blocks · 2^k, at most 64 min_blocks, each of at least one item.
-inline long fine_blocks(long items, int min_blocks) {
-  long f = min_blocks;
-  while (f * 2 <= 64L * min_blocks && f * 2 <= items) f *= 2;
-  return f;
-}
-
-/// The fine blocks of a production asked to be `items` long (MD steps): `count` = min_blocks · 2^k
-/// blocks (at most 64 min_blocks and `max_count`) of `per` items each, covering the request —
-/// count · per ≥ items, never shorter (fine_blocks' items / count truncation ran `--steps 400` as
-/// 256) —, the most blocks that overshoot by at most a sixteenth; min_blocks blocks of
+/// The fine blocks of a production asked to be `items` long (MD steps, Bird's collisions or steps):
+/// `count` = min_blocks · 2^k blocks (at most 64 min_blocks and `max_count`) of `per` items each,
+/// covering the request —
+/// count · per ≥ items, never shorter (a per = ⌊items / count⌋ truncation once ran `--steps 400`
+/// as 256) —, the most blocks that overshoot by at most a sixteenth; min_blocks blocks of
 /// ⌈items / min_blocks⌉ when none does. The run is `total()` long and reports it in its steps.
 struct FineBlocks {
   long count, per;
@@ -56,5 +50,9 @@ inline FineBlocks covering_blocks(long items, int min_blocks, long max_count) {
   return best;
 }
 inline FineBlocks covering_blocks(long items, int min_blocks) { return covering_blocks(items, min_blocks, items); }
+
+/// The length of each of `count` equal blocks covering `items`: ⌈items / count⌉ (never shorter;
+/// Green–Kubo's blocks, whose count is given).
+inline long covering_block_length(long items, long count) { return (items + count - 1) / count; }
 
 }  // namespace ktc::detail

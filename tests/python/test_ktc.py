@@ -23,6 +23,14 @@ def app(name, *args):
     return list(csv.DictReader(io.StringIO(out)))
 
 
+def app_rows(name, *args):
+    """The rows of a run that may end with exit status 3 (a row's status not ok: short runs)."""
+    p = subprocess.run([os.path.join(BUILD, "apps", name), *map(str, args), "--format", "csv", "--quiet"],
+                       capture_output=True, text=True)
+    assert p.returncode in (0, 3), p.stderr
+    return list(csv.DictReader(io.StringIO(p.stdout)))
+
+
 def test_table4_eta_kappa_equal_the_app_to_the_last_digit():
     T = [0.01, 0.1, 0.3, 1, 3, 10]
     rows = app("ktc-viscosity", "--T", ",".join(map(str, T)), "--threads", 2)
@@ -159,8 +167,7 @@ def test_md_entry_points_equal_the_apps_for_the_same_seed():
     assert g.eta.tolist() == float(rows[0]["eta"]) and g.kappa.tolist() == float(rows[0]["kappa"])
     rows = app("ktc-md-transport", "shear", "--N", 64, "--steps", 1000, "--rate", "0.2,0.4", "--threads", 2)
     s = ktc.sllod_shear(lucy, 4, 1, [0.2, 0.4], N=64, steps=1000, threads=2)
-    # The app gives every rate the same seed; ktc.sllod_shear gives element i seed + i.
-    assert s.eta[0] == float(rows[0]["eta"])
+    assert s.eta.tolist() == [float(r["eta"]) for r in rows if r["kind"] == "sllod"]  # run i: seed + i, both
     rows = app("ktc-eos", "--rho", "1,4", "--T", 1, "--N", 64, "--steps", 200)
     e = ktc.md_eos(lucy, [1, 4], 1, N=64, steps=200)
     assert e.PV_pot.tolist() == [float(r["PV_pot"]) for r in rows]
@@ -170,6 +177,36 @@ def test_md_entry_points_equal_the_apps_for_the_same_seed():
     assert hb["status"] == "ok" and 0 < hb["packing"] < 1
     b = ktc.bird_equilibrium(lucy, 1.0, particles=2000, collisions=20000)
     assert abs(b.eta - 1.2137) < 5 * b.eta_error + 0.05
+
+
+def test_state_point_i_is_the_apps_row_i_for_the_same_seed():
+    # One rule, the library's ktc::state_point_seed (ktc/seeds.hpp): state point i runs on seed + i
+    # (times the runs for Green–Kubo), in every app as in Python — the same numbers, point by point.
+    lucy = ktc.potential("lucy")
+    gk = ("--N", 64, "--steps", 1000, "--t-max", 0.5, "--t-cut", 0.4, "--blocks", 4, "--runs", 2, "--seed", 5)
+    rows = app_rows("ktc-md-transport", "green-kubo", "--T", "1,2", *gk)
+    g = ktc.green_kubo(lucy, 4, [1, 2], N=64, steps=1000, t_max=0.5, t_cut=0.4, blocks=4, runs=2, seed=5, threads=2)
+    assert g.eta.tolist() == [float(r["eta"]) for r in rows] and g.kappa.tolist() == [float(r["kappa"]) for r in rows]
+    assert g.steps.tolist() == [int(r["steps"]) for r in rows]
+    rows = app_rows("ktc-md-transport", "shear", "--rho", "3,4", "--rate", "0.2,0.4", "--N", 64, "--steps", 400, "--seed", 5)
+    s = ktc.sllod_shear(lucy, [[3], [4]], 1, [0.2, 0.4], N=64, steps=400, seed=5, threads=2)  # element (p, k): p·2 + k
+    assert np.ravel(s.eta).tolist() == [float(r["eta"]) for r in rows if r["kind"] == "sllod"]
+    assert np.ravel(s.steps).tolist() == [int(r["steps"]) for r in rows if r["kind"] == "sllod"]
+    heat = ("--N", 256, "--steps", 600, "--slabs", 16, "--swap-every", 20, "--blocks", 2, "--seed", 5)
+    rows = app_rows("ktc-md-transport", "heat", "--T", "1,2", *heat)
+    h = ktc.heat_flow(lucy, 4, [1, 2], N=256, steps=600, slabs=16, swap_every=20, blocks=2, seed=5, threads=2)
+    assert h.kappa.tolist() == [float(r["kappa"]) for r in rows]
+    mix = ktc.mixture(["A=lucy:h=1", "B=lucy:h=1.5;m=2"], rule="mean-range")
+    rows = app_rows("ktc-md-transport", "binary", "--species", "A=lucy:h=1", "--species", "B=lucy:h=1.5;m=2", "--rule",
+               "mean-range", "--rho", 0.5, "--T", "1,2", "--N", 64, "--steps", 400, "--t-max", 0.2, "--blocks", 4,
+               "--seed", 5)
+    b = ktc.green_kubo_binary(mix, 0.5, [1, 2], [0.5, 0.5], N=64, steps=400, t_max=0.2, blocks=4, seed=5, threads=2)
+    assert b.D12.tolist() == [float(r["D12"]) for r in rows]
+    rows = app_rows("ktc-bird", "shear", "--T", "0.5,1", "--rate", 0.05, "--collisions", 100000, "--N", 200, "--seed", 5)
+    bs = ktc.bird_shear(lucy, [0.5, 1], 0.05, particles=200, collisions=100000, seed=5, threads=2)
+    assert bs.eta.tolist() == [float(r["eta"]) for r in rows]
+    assert bs.steps.tolist() == [int(r["steps"]) for r in rows]
+    assert bs.collisions.tolist() == [int(r["collisions"]) for r in rows]
 
 
 def test_bird_shear_and_refit_against_the_apps():

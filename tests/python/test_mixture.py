@@ -171,3 +171,69 @@ def test_repr_is_the_mixture_as_text():
     assert repr(lj) == ("ktc.mixture(['He=lennard-jones:dim=3,eps=10.22,sigma=2.576;m=4.0026', "
                         "'Ar=lennard-jones:dim=3,eps=124,sigma=3.418;m=39.948'], rule='lorentz-berthelot')")
     assert repr(eval(repr(lj), {"ktc": ktc})) == repr(lj)
+
+
+def test_enskog_mixture_gives_the_numbers_of_the_cpp_test():
+    # tests/test_enskog_mixture.cpp's reference binary (tools/enskog_mixture_reference.py, an
+    # independent derivation in 30-digit mpmath): m = (1, 2), σ = (1, 1.5), n = (0.1, 0.1), kT = 1.
+    chi = [[1.3, 1.2], [1.2, 1.1]]
+    d3 = ktc.enskog_mixture_transport(3, [1, 1.5], [1, 2], [0.1, 0.1], 1.0, order=2, chi=chi)
+    d2 = ktc.enskog_mixture_transport(2, [1, 1.5], [1, 2], [0.1, 0.1], 1.0, order=2, chi=chi)
+    assert d3["eta"].shape == (2,) and d3["chi"].shape == (2, 2) and d3["status"] == "ok"
+    assert d3["eta"][0] == pytest.approx(0.2995214230177, rel=1e-12)
+    assert d3["kappa"][1] == pytest.approx(0.827710266367312, rel=1e-13)
+    assert d3["eta_maxwellian"] == pytest.approx(0.0753468961847372, rel=1e-13)
+    assert d2["eta"][1] == pytest.approx(0.443892979032975, rel=1e-13)
+    assert d2["K_kappa"].tolist() == pytest.approx([1.34950218271186, 1.48792860901066], rel=1e-13)
+    assert d3["diffusion_ratio"][0, 1] == pytest.approx(1 / 1.2, rel=1e-15)
+    assert d3["eta_error"][0] < 1e-13 * d3["eta"][0]
+    # with the library's contact values (BMCSL 3D, Jenkins–Mancini 2D)
+    assert ktc.enskog_mixture_transport(3, [1, 1.5], [1, 2], [0.1, 0.1], 1.0)["kappa"][0] == pytest.approx(0.839458588669053, rel=1e-13)
+    assert ktc.enskog_mixture_transport(2, [1, 1.5], [1, 2], [0.1, 0.1], 1.0)["eta"][0] == pytest.approx(0.408239393375802, rel=1e-13)
+
+
+def test_enskog_mixture_of_identical_species_is_the_one_species_fluid():
+    # The one-species theory (ktc.equivalent_hard_body, ktc.enskog_ratios; ktc/md/enskog.hpp): the
+    # hard body of the mixture's thermal pressure is σ = 1 with the mixture's χ; D/D0 = 1/χ; η/η0 and
+    # κ/κ0 at the converged order within the four digits of the literature's constants, 2e-4 (bρ)²χ
+    # (as tests/test_enskog_mixture.cpp).
+    for dim in (2, 3):
+        packing = 0.3
+        n = (4 if dim == 2 else 6) * packing / math.pi
+        b_rho = (2 if dim == 2 else 4) * packing
+        dense = ktc.enskog_mixture_transport(dim, [1, 1], [1, 1], [0.4 * n, 0.6 * n], 1.0, order=11)
+        dilute = ktc.enskog_mixture_transport(dim, [1, 1], [1, 1], [0.4e-20 * n, 0.6e-20 * n], 1.0, order=11)
+        chi = dense["chi"][0, 1]
+        assert np.all(np.abs(dense["chi"] / chi - 1) < 1e-14)
+        hb = ktc.equivalent_hard_body(dim, n, 1 + b_rho * chi)
+        assert hb["sigma"] == pytest.approx(1, rel=1e-12) and hb["chi"] == pytest.approx(chi, rel=1e-12)
+        one = ktc.enskog_ratios(dim, b_rho, chi)
+        assert dense["diffusion_ratio"][0, 1] == pytest.approx(one["D"], rel=1e-14)
+        for name in ("eta", "kappa"):
+            N, N0 = dense[name + "_converged_order"], dilute[name + "_converged_order"]
+            assert N > 0 and N0 > 0, name
+            ratio = dense[name][N - 1] / dilute[name][N0 - 1]
+            assert abs(ratio - one[name]) < 2e-4 * b_rho**2 * chi, (dim, name, ratio, one[name])
+
+
+def test_enskog_mixture_equals_ktc_mixture_enskog_to_the_last_digit():
+    rows = app("--enskog", "--species", "A=hard-disk:sigma=1", "--species", "B=hard-disk:sigma=1.5;m=2", "--density", "0.2,0.4",
+               "--T", 1, "--order", 2)
+    assert [float(r["n"]) for r in rows] == [0.2, 0.4]
+    for r in rows:
+        n = float(r["n"])
+        py = ktc.enskog_mixture_transport(2, [1, 1.5], [1, 2], [0.5 * n, 0.5 * n], 1.0, order=2)
+        assert float(r["eta"]) == py["eta"][1] and float(r["kappa_error"]) == py["kappa_error"][1]
+        assert float(r["chi_A_B"]) == py["chi"][0, 1] and float(r["K_eta_B"]) == py["K_eta"][1]
+        assert float(r["Dratio_B_B"]) == py["diffusion_ratio"][1, 1]
+        assert r["status"] == py["status"] == "ok" and r["eta_order"] == "2"
+
+
+def test_enskog_mixture_refusals():
+    with pytest.raises(ValueError, match="one of each per species"):
+        ktc.enskog_mixture_transport(2, [1, 1.5], [1], [0.1, 0.1], 1.0)
+    with pytest.raises(ValueError, match="symmetric"):
+        ktc.enskog_mixture_transport(2, [1, 1.5], [1, 2], [0.1, 0.1], 1.0, chi=[[1.3, 1.2], [1.1, 1.1]])
+    p = subprocess.run([os.path.join(BUILD, "apps", "ktc-mixture"), "--enskog", "--species", "A=lucy", "--density", "1"],
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "hard body" in p.stderr

@@ -56,7 +56,10 @@ inline constexpr long max_bird_collisions = 100'000'000'000'000L;
 struct BirdOptions {
   long particles = 100000;    ///< N (2 … max_bird_particles)
   /// Collisions in the estimate, after the equilibration: 2·10⁶, the count behind the standard
-  /// errors (0.1 … 0.2 %) of the Table 4 comparison in docs/apps.md (ktc-bird's default).
+  /// errors (0.1 … 0.2 %) of the Table 4 comparison in docs/apps.md (ktc-bird's default). The
+  /// estimate takes whole fine blocks covering it — never fewer, at most a sixteenth more (the
+  /// chain counts exactly; the shear run in steps of N·step/2 expected collisions each); the
+  /// result's `collisions` says how many were counted.
   long collisions = 2000000;
   long equilibration = automatic_equilibration;  ///< collisions discarded first (≥ 0, or automatic)
   int blocks = 16;            ///< coarsest blocking level for the standard error (see below)
@@ -75,7 +78,7 @@ struct BirdEquilibriumResult {
   double delta2 = 0, delta2_error = 0;     ///< ⟨δ²⟩ over collisions (viscosity)
   double delta_q2 = 0, delta_q2_error = 0; ///< ⟨δ_q²⟩ (conductivity, ψ_q in units (kT/m)^{1/2})
   double collision_rate = 0;                ///< Γ₁/n = σ_tot ⟨g⟩ (per unit density)
-  long collisions = 0, candidates = 0;      ///< accepted collisions counted; pairs examined
+  long collisions = 0, candidates = 0;      ///< accepted collisions counted (≥ opt.collisions); pairs examined
   long exact_chi = 0;                       ///< collisions whose χ was computed exactly
   double max_energy_error = 0;              ///< largest |ΔE|/E of a collision (rounding)
   double energy_drift = 0;                  ///< (E_kin,end − E_kin,start)/E_kin,start of the population
@@ -98,7 +101,9 @@ struct BirdShearResult {
   double eta = 0, eta_error = 0;
   double pxy_over_p = 0;        ///< ψ̄ = P_xy/P (mean)
   double normal_stress = 0;     ///< (P_xx − P_yy)/P (mean), a second-order effect
-  long collisions = 0, candidates = 0, steps = 0, exact_chi = 0;
+  /// collisions: accepted in the production (random; its expectation N·step/2 per production step
+  /// ≥ opt.collisions); steps: all of them, equilibration included; production_steps: the measured ones
+  long collisions = 0, candidates = 0, steps = 0, production_steps = 0, exact_chi = 0;
   long majorant_misses = 0;          ///< candidate pairs with g above the step's majorant (accepted)
   double relaxation_collisions = 0;  ///< collisions per stress relaxation time N/(2⟨δ²⟩)
   double block_relaxation_times = 0; ///< block length in relaxation times

@@ -5,12 +5,19 @@
 /// not depend on the thread count. The first exception thrown by any body is rethrown after all
 /// workers have finished; once a body has thrown, no new index is started (an interrupt or a bad
 /// element ends the loop promptly).
+///
+/// A body may also take the loop's stop flag, body(i, stop): `stop` is set once any body has thrown
+/// (after its exception was kept), so a long body — a LAMMPS run (LammpsOptions::cancel) — can end
+/// early when a sibling failed; whatever it throws then is dropped, and the first failure is the
+/// one rethrown.
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace ktc {
@@ -35,7 +42,10 @@ void parallel_for(std::size_t n, int threads, Body&& body) {
   auto work = [&]() {
     for (std::size_t i; !failed.load(std::memory_order_relaxed) && (i = next++) < n;) {
       try {
-        body(i);
+        if constexpr (std::is_invocable_v<Body&, std::size_t, const std::atomic<bool>&>)
+          body(i, std::as_const(failed));
+        else
+          body(i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(m);
         if (!failure) failure = std::current_exception();

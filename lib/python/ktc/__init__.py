@@ -66,7 +66,7 @@ class Result:
             elif name == "stop":
                 codes = arr.astype(int)
                 arr = _np.array(_ktc.stop_names, dtype=object)[codes] if codes.size else _np.empty(shape, dtype=object)
-            elif name.endswith("_order") or name == "evaluations":
+            elif name.endswith("_order") or name in ("evaluations", "steps", "collisions"):
                 arr = arr.astype(_np.int64)
             setattr(self, name, arr)
             self._names.append(name)
@@ -556,6 +556,8 @@ def limits(pot):
 
 
 # ---- stochastic methods: one independent run per element (seed + element index) ------------
+# Element i runs on the seed ktc::state_point_seed(seed, i, streams) of the library (ktc/seeds.hpp):
+# seed + i, times the runs for green_kubo and green_kubo_binary — the apps' row i, digit for digit.
 
 def _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, **extra):
     """The MD settings for the compiled layer (already converted by _checked); equilibration None:
@@ -621,7 +623,7 @@ def green_kubo(pot, rho, T, N=_G["N"], steps=_G["steps"], dt=_G["dt"], equilibra
     blocks are added until the errors of η and κ (or of ``target_coefficients``, e.g. ``["eta"]``) are
     ≤ E·|value|, within ``max_steps`` production steps over all runs; ``.stop`` says what ended the run
     ("steps": no target; "target_reached"; "max_steps", status inaccurate). State points one after the other, the runs of each on
-    ``threads``. ``engine="lammps"`` runs each run in LAMMPS (``lmp``; reduced units, D not
+    ``threads``; element i's run r uses the seed ``seed + i·runs + r``. ``engine="lammps"`` runs each run in LAMMPS (``lmp``; reduced units, D not
     computed: NaN; ``lmp_timeout`` seconds, None: the library's default, 0: no limit). See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
     shape, (d, t) = _broadcast("green_kubo", rho=rho, T=T)
     o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=runs, blocks=blocks, t_max=t_max,
@@ -641,7 +643,7 @@ def green_kubo_binary(mix, rho, T, x, N=_GB["N"], steps=_GB["steps"], dt=_GB["dt
     ``_error`` and ``t_cut_``, ``.x_A, .x_B`` (the counts' fractions: round(x N)),
     ``.energy_per_current``, ``.T_measured, .PV_pot, .energy_drift, .steps, .status``. The species'
     masses are the mixture's; rho and T broadcast, state points one after the other, the runs of
-    each on ``threads``. See docs/md_transport.md ("Mixtures")."""
+    each on ``threads`` (element i's run r: seed ``seed + i·runs + r``). See docs/md_transport.md ("Mixtures")."""
     shape, (d, t) = _broadcast("green_kubo_binary", rho=rho, T=T)
     o = _md_options(N, steps, dt, equilibration, seed, 1.0, k_B, skin, 1.0, runs=runs, blocks=blocks, t_max=t_max,
                     t_cut=t_cut, diffusion=diffusion)
@@ -655,7 +657,7 @@ def sllod_shear(pot, rho, T, rate, N=_S["N"], steps=_S["steps"], dt=_S["dt"], eq
                 threads=None):
     """η(γ̇), N1, N2 by SLLOD with Lees–Edwards boundaries (ktc-md-transport shear): ``.eta,
     .eta_error, .P_xy, .P_xy_error, .N1, .N1_error, .N2, .N2_error, .T_measured, .PV_pot, .status``
-    (rho, T, rate broadcast; ``thermostat`` gaussian, rescale or none) and ``.stop``. ``target_error=E``:
+    (rho, T, rate broadcast; element i uses seed + i; ``thermostat`` gaussian, rescale or none) and ``.stop``. ``target_error=E``:
     blocks are added until η's error ≤ E·|η| within ``max_steps`` (as for green_kubo). ``engine="lammps"``: LAMMPS'
     deforming box (docs/md_transport.md)."""
     shape, (d, t, g) = _broadcast("sllod_shear", rho=rho, T=T, rate=rate)
@@ -692,7 +694,23 @@ def equivalent_hard_body(dim, rho, thermal_pressure_ratio):
     return _summary("equivalent_hard_body", _ktc.equivalent_hard_body(dim, rho, thermal_pressure_ratio))
 
 
-__all__ += ["bird_shear", "refit", "bird_equilibrium", "md_eos", "green_kubo", "green_kubo_binary", "sllod_shear", "heat_flow", "enskog_ratios", "equivalent_hard_body"]
+@_checked(sigma=_array, mass=_array, n=_array, T=_real, order=_int, chi=_optional(_array))
+def enskog_mixture_transport(dim, sigma, mass, n, T, order=1, chi=None, k_B=1.0, tol=1e-6):
+    """Enskog's (revised) η and κ of a mixture of hard disks (dim 2) or spheres (dim 3) with
+    diameters ``sigma``, masses ``mass`` and number densities ``n`` (one per species) at T, Sonine
+    orders 1 … ``order`` (the library's ktc::enskog_mixture_transport; ktc-mixture --enskog): a dict
+    of ``eta``, ``kappa`` (arrays over the orders, κ at zero diffusion flux) each with ``_error``,
+    ``_condition``, ``_converged_order`` (the first order from which every later step is within
+    ``tol``; 0: none) and ``_status``; ``eta_maxwellian``, ``kappa_maxwellian`` (the collisional
+    transfer of the local Maxwellian, in every order's value); ``K_eta``, ``K_kappa`` (per species);
+    ``chi`` (S × S contact values: Jenkins–Mancini in 2D, BMCSL in 3D, or ``chi`` as given) and
+    ``diffusion_ratio`` (𝒟_ij/𝒟_ij^0 = 1/χ_ij); ``status``. See docs/mixtures.md."""
+    c = [] if chi is None else _np.ravel(chi).tolist()
+    return _summary("enskog_mixture_transport", _ktc.enskog_mixture_transport(
+        dim, _np.ravel(sigma).tolist(), _np.ravel(mass).tolist(), _np.ravel(n).tolist(), T, order, c, k_B, tol))
+
+
+__all__ += ["bird_shear", "refit", "bird_equilibrium", "md_eos", "green_kubo", "green_kubo_binary", "sllod_shear", "heat_flow", "enskog_ratios", "equivalent_hard_body", "enskog_mixture_transport"]
 
 
 _X = _D["export"]

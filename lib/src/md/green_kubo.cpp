@@ -8,6 +8,7 @@
 #include <ktc/md/target_error.hpp>
 #include <ktc/parallel.hpp>
 
+#include "blocking.hpp"
 #include "md/green_kubo_detail.hpp"
 
 #include <algorithm>
@@ -131,7 +132,7 @@ class GreenKuboSampler : public Sampler {
 class GreenKuboRun {
  public:
   GreenKuboRun(const Potential& p, const GreenKuboOptions& opt, int r)
-      : state_(seeded(opt.state, r)), sim_(p, state_, newton_production()), per_block_(opt.state.steps / opt.blocks),
+      : state_(seeded(opt.state, r)), sim_(p, state_, newton_production()), per_block_(detail::covering_block_length(opt.state.steps, opt.blocks)),
         sampler_(opt, p.dim(), per_block_) {
     sim_.begin(state_.equilibration, sampler_);
   }
@@ -333,7 +334,7 @@ GreenKuboResult green_kubo(const Potential& p, const GreenKuboOptions& opt) {
   validate_gk(opt, p);
   std::vector<std::unique_ptr<GreenKuboRun>> runs(static_cast<std::size_t>(opt.runs));
   parallel_for(runs.size(), opt.threads, [&](std::size_t r) { runs[r].reset(new GreenKuboRun(p, opt, static_cast<int>(r))); });
-  const long round_steps = opt.state.steps / opt.blocks * opt.runs;
+  const long round_steps = detail::covering_block_length(opt.state.steps, opt.blocks) * opt.runs;
   RoundsUnderTarget rounds(opt.target, opt.blocks, round_steps);
   for (;;) {
     parallel_for(runs.size(), opt.threads, [&](std::size_t r) { runs[r]->block(); });
@@ -420,10 +421,11 @@ void validate_gk_options(const char* fn, const GreenKuboOptions& o) {
   if (o.runs > max_runs || o.blocks > max_runs)
     throw InvalidArgument(fn, "opt.runs", std::to_string(o.runs) + " × " + std::to_string(o.blocks),
                           "runs and blocks must each be at most " + std::to_string(max_runs));
-  const double block = o.state.dt * static_cast<double>(o.state.steps / o.blocks);
+  const long per_block = covering_block_length(o.state.steps, o.blocks);
+  const double block = o.state.dt * static_cast<double>(per_block);
   if (o.t_max > block)
     throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block (" + format_value(block) + ")");
-  validate(fn, "opt.target", o.target, o.blocks, o.state.steps / o.blocks * o.runs, {"eta", "kappa"});
+  validate(fn, "opt.target", o.target, o.blocks, per_block * o.runs, {"eta", "kappa"});
 }
 
 }  // namespace detail

@@ -5,6 +5,7 @@
 #include <ktc/md/simulation.hpp>
 #include <ktc/parallel.hpp>
 
+#include "blocking.hpp"
 #include "md/green_kubo_detail.hpp"
 
 #include <algorithm>
@@ -170,7 +171,7 @@ BinaryBlocks binary_run(const PairTable& t, const MdMixture& m, const GreenKuboO
   Dynamics d;
   d.newton_production = true;
   Simulation sim(t, s, m, d);
-  const long per_block = s.steps / opt.blocks;
+  const long per_block = detail::covering_block_length(s.steps, opt.blocks);
   BinarySampler sampler(opt, m, t.dim(), per_block);
   const RunInfo info = sim.run(s.equilibration, per_block * opt.blocks, sampler);
   BinaryBlocks out = sampler.output();

@@ -140,7 +140,7 @@ std::vector<std::string> lmp_argv(const LammpsOptions& lo) {
 }
 
 /// Runs LAMMPS on the deck in `dir` (md/subprocess.hpp: no shell, its own process group, lo.timeout,
-/// stopped on an interrupt or when `cancel` is set) and checks that it exited with status 0 and
+/// stopped on an interrupt or when lo.cancel or `cancel` is set) and checks that it exited with status 0 and
 /// wrote every file of `outputs`; throws Error saying how it ended, with the end of its logs.
 void run_lammps(const WorkDir& dir, const LammpsOptions& lo, std::initializer_list<const char*> outputs,
                 const std::atomic<bool>* cancel = nullptr) {
@@ -148,7 +148,7 @@ void run_lammps(const WorkDir& dir, const LammpsOptions& lo, std::initializer_li
   run.argv = lmp_argv(lo);
   run.workdir = dir.path().string();
   run.output = file::screen;
-  run.timeout = lo.timeout, run.grace = lo.kill_grace, run.cancel = cancel;
+  run.timeout = lo.timeout, run.grace = lo.kill_grace, run.cancel = {lo.cancel, cancel};
   const detail::ProgramEnd end = detail::run_program(run);
   const std::string who = "lammps: `" + lo.executable + "`" + (lo.ranks > 1 ? " (under mpirun)" : "");
   if (!end.ok()) throw Error(who + " " + detail::describe(end, run) + log_tail(dir));
@@ -485,24 +485,18 @@ GreenKuboResult lammps_green_kubo(const Potential& p, const GreenKuboOptions& op
   refuse_target(fn, opt.target);
   GreenKuboOptions o = opt;
   o.diffusion = false;
-  const long block = o.state.steps / o.blocks, nrep = static_cast<long>(std::ceil(o.t_max / o.state.dt)) + 1;
+  const long block = detail::covering_block_length(o.state.steps, o.blocks), nrep = static_cast<long>(std::ceil(o.t_max / o.state.dt)) + 1;
   if (block < nrep - 1 || block < 1)
     throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block");
   std::vector<GreenKuboBlocks> runs(static_cast<std::size_t>(o.runs));
-  std::atomic<bool> failed{false};  // one run failed: stop the others (their lmp too), start no more
-  parallel_for(runs.size(), o.threads, [&](std::size_t r) {
-    if (failed) return;
-    try {
-      GreenKuboOptions ro = o;
-      ro.state.seed += r;
-      WorkDir dir(lo.workdir, "run" + std::to_string(r));
-      write_inputs(dir, p, ro.state, lo, false, gk_deck(p, ro, lo, block, nrep));
-      run_lammps(dir, lo, {file::corr, file::thermo}, &failed);
-      runs[r] = gk_blocks(dir, p, ro.state, block, nrep, o.blocks);
-    } catch (...) {
-      failed = true;
-      throw;
-    }
+  // One run failed: the loop's stop flag stops the others (their lmp too) and starts no more.
+  parallel_for(runs.size(), o.threads, [&](std::size_t r, const std::atomic<bool>& failed) {
+    GreenKuboOptions ro = o;
+    ro.state.seed += r;
+    WorkDir dir(lo.workdir, "run" + std::to_string(r));
+    write_inputs(dir, p, ro.state, lo, false, gk_deck(p, ro, lo, block, nrep));
+    run_lammps(dir, lo, {file::corr, file::thermo}, &failed);
+    runs[r] = gk_blocks(dir, p, ro.state, block, nrep, o.blocks);
   });
   GreenKuboBlocks all;
   for (const GreenKuboBlocks& b : runs) all.append(b);
@@ -542,7 +536,9 @@ SllodResult lammps_shear(const Potential& p, const SllodOptions& opt, const Lamm
   if (!(opt.rate > 0)) throw InvalidArgument(fn, "opt.rate", format_value(opt.rate), "must be > 0");
   if (opt.blocks < 2 || opt.state.steps < opt.blocks)
     throw InvalidArgument(fn, "opt.blocks", format_value(opt.blocks), "must be ≥ 2 and ≤ steps");
-  const long nfine = detail::fine_blocks(opt.state.steps, opt.blocks), per = opt.state.steps / nfine;
+  // Whole fine blocks covering the steps asked, as the native engine's (md/sllod.cpp).
+  const detail::FineBlocks fine = detail::covering_blocks(opt.state.steps, opt.blocks);
+  const long nfine = fine.count, per = fine.per;
   WorkDir dir(lo.workdir, "shear");
   write_inputs(dir, p, opt.state, lo, true, shear_deck(p, opt, lo, per, nfine));
   run_lammps(dir, lo, {file::shear});
@@ -632,10 +628,11 @@ HeatFlowResult lammps_heat_flow(const Potential& p, const HeatFlowOptions& opt, 
   refuse_target("lammps_heat_flow", opt.target);
   const MdState& s = opt.state;
   // Fix thermal/conductivity's value may be read only on multiples of its period: the transient and
-  // the blocks are whole numbers of exchanges.
+  // the blocks are whole numbers of exchanges, the blocks covering the rest of the steps asked.
   const long transient = std::max(1L, s.steps / 5 / opt.swap_every) * opt.swap_every;
-  const long swaps = (s.steps - transient) / opt.swap_every, nfine = detail::fine_blocks(swaps, opt.blocks);
-  const long per = swaps / nfine * opt.swap_every;
+  const long swaps = detail::covering_block_length(s.steps - transient, opt.swap_every);
+  const detail::FineBlocks fine = detail::covering_blocks(swaps, opt.blocks);
+  const long nfine = fine.count, per = fine.per * opt.swap_every;
   WorkDir dir(lo.workdir, "heat");
   write_inputs(dir, p, s, lo, false, heat_deck(p, opt, lo, transient, per, nfine));
   run_lammps(dir, lo, {file::moved0, file::profile, file::moved});

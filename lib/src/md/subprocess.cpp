@@ -166,6 +166,11 @@ class Child {
   pid_t pid_;
 };
 
+/// True when any of the caller's cancel flags is set.
+bool cancelled(const ProgramRun& run) {
+  return std::any_of(run.cancel.begin(), run.cancel.end(), [](const std::atomic<bool>* f) { return f && f->load(); });
+}
+
 /// argv with a relative path in argv[0] made absolute (the child starts in workdir).
 std::vector<std::string> resolved(const std::vector<std::string>& argv) {
   std::vector<std::string> out = argv;
@@ -178,6 +183,7 @@ std::vector<std::string> resolved(const std::vector<std::string>& argv) {
 ProgramEnd run_program(const ProgramRun& run) {
   if (run.argv.empty() || run.argv[0].empty()) throw Error("run_program: no program given");
   throw_if_interrupted();
+  if (cancelled(run)) return {ProgramEnd::Kind::cancelled, 0};  // not started
   const Clock::time_point start = Clock::now();
   pid_t pid = 0;
   if (const int rc = spawn(run, resolved(run.argv), pid); rc != 0) return {ProgramEnd::Kind::not_started, rc};
@@ -191,7 +197,7 @@ ProgramEnd run_program(const ProgramRun& run) {
       throw_if_interrupted();
       return {ProgramEnd::Kind::cancelled, 0};  // the request was withdrawn meanwhile
     }
-    if (run.cancel && run.cancel->load()) {
+    if (cancelled(run)) {
       kind = ProgramEnd::Kind::cancelled;
       break;
     }

@@ -18,7 +18,9 @@ struct ProgramRun {
   std::string output;             ///< stdout and stderr go to this file in workdir (truncated first)
   double timeout = 0;             ///< seconds of wall time; 0: no limit
   double grace = 2;               ///< seconds between SIGTERM and SIGKILL when it must be stopped
-  const std::atomic<bool>* cancel = nullptr;  ///< set by the caller (e.g. a sibling run failed): stop it
+  /// Flags set by the caller (e.g. a sibling run failed): when any is set the program is not
+  /// started, or is stopped (ProgramEnd::Kind::cancelled). Null entries are ignored.
+  std::vector<const std::atomic<bool>*> cancel;
 };
 
 /// How a run ended.

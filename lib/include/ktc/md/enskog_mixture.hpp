@@ -69,11 +69,13 @@ struct HardMixtureTransport {
 
 /// Enskog's η and κ of hard disks (2D) or spheres (3D) with diameters `sigma`, masses `mass` and
 /// number densities `n` (per species) at temperature T, orders 1 … `order` (≤ max_mixture_order);
-/// χ_ij from mixture_contact_values, or `chi` (S × S, symmetric) when given. Throws InvalidArgument
-/// for bad sizes, diameters, masses, densities (at least one positive), T, order or χ.
+/// χ_ij from mixture_contact_values, or `chi` (S × S, symmetric) when given. `tol` marks each
+/// sequence's converged order (as mixture_transport's: every later step within tol·|value|). Throws
+/// InvalidArgument for bad sizes, diameters, masses, densities (at least one positive), T, order,
+/// tol or χ.
 HardMixtureTransport enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
                                               const std::vector<double>& n, double T, int order, double boltzmann = 1,
-                                              const std::vector<double>& chi = {});
+                                              const std::vector<double>& chi = {}, double tol = 1e-6);
 
 EquivalentHardMixture equivalent_hard_mixture(int dim, double density, const std::vector<double>& x,
                                               const std::vector<double>& ranges, double thermal_pressure_ratio);

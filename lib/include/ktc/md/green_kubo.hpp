@@ -11,7 +11,7 @@
 ///
 /// Each of `runs` independent runs (seed + run; run in parallel on `threads`) is equilibrated with
 /// the Gaussian thermostat, its kinetic energy reset to (D/2) N kT, then continued by Newton
-/// (velocity Verlet, NVE) through `blocks` blocks of steps/blocks steps; each block has its own
+/// (velocity Verlet, NVE) through `blocks` blocks of ⌈steps/blocks⌉ steps (never shorter than asked); each block has its own
 /// multiple-tau correlators (ktc/md/correlator.hpp) sampled every step. Errors are standard errors
 /// over the runs × blocks block values.
 ///

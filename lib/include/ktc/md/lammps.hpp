@@ -40,6 +40,7 @@
 #include <ktc/potential.hpp>
 #include <ktc/md/sllod.hpp>
 
+#include <atomic>
 #include <string>
 
 namespace ktc {
@@ -54,6 +55,11 @@ struct LammpsOptions {
   int table_points = 4000;
   double timeout = default_lammps_timeout;  ///< wall seconds per LAMMPS process; 0: no limit
   double kill_grace = 2;  ///< seconds between SIGTERM and SIGKILL when LAMMPS must be stopped
+  /// A set of runs in parallel (state points, rates) passes its loop's stop flag (parallel_for's
+  /// body(i, stop)): once it is set — a sibling failed — this run starts no LAMMPS, or stops the one
+  /// it runs within ~50 ms, and throws Error ("was stopped (another run failed)"), which the set
+  /// drops for the first failure. Null: no such flag. Not owned.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Throws InvalidArgument (naming `function`) for an empty executable, ranks < 1, table_points < 2,
