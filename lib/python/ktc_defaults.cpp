@@ -75,6 +75,8 @@ void add_dilute_defaults(py::dict& d) {
   mixture["order"] = order.order, mixture["tol"] = order.tol, mixture["max_order"] = order.max_order;
   d["mixture_transport"] = mixture;
   d["mixture"] = py::dict("dim"_a = ktc::default_mixture_dim);
+  // Enskog's hard-body mixture: the Sonine order and convergence test as the dilute mixture's.
+  d["enskog_mixture_transport"] = py::dict("order"_a = order.order, "tol"_a = order.tol, "k_B"_a = ktc::CollisionOptions{}.boltzmann);
   const ktc::VirialOptions v;
   d["virial"] = py::dict("rtol"_a = v.rel_tol, "k_B"_a = v.boltzmann, "max_evaluations"_a = v.max_evaluations);
   d["bird_equilibrium"] = bird_defaults(ktc::BirdOptions{});

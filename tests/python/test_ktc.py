@@ -200,7 +200,9 @@ def test_state_point_i_is_the_apps_row_i_for_the_same_seed():
     rows = app_rows("ktc-md-transport", "binary", "--species", "A=lucy:h=1", "--species", "B=lucy:h=1.5;m=2", "--rule",
                "mean-range", "--rho", 0.5, "--T", "1,2", "--N", 64, "--steps", 400, "--t-max", 0.2, "--blocks", 4,
                "--seed", 5)
-    b = ktc.green_kubo_binary(mix, 0.5, [1, 2], [0.5, 0.5], N=64, steps=400, t_max=0.2, blocks=4, seed=5, threads=2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ktc.ConvergenceWarning)  # 400 steps: inaccurate, as the app's rows say
+        b = ktc.green_kubo_binary(mix, 0.5, [1, 2], [0.5, 0.5], N=64, steps=400, t_max=0.2, blocks=4, seed=5, threads=2)
     assert b.D12.tolist() == [float(r["D12"]) for r in rows]
     rows = app_rows("ktc-bird", "shear", "--T", "0.5,1", "--rate", 0.05, "--collisions", 100000, "--N", 200, "--seed", 5)
     bs = ktc.bird_shear(lucy, [0.5, 1], 0.05, particles=200, collisions=100000, seed=5, threads=2)

@@ -695,7 +695,8 @@ def equivalent_hard_body(dim, rho, thermal_pressure_ratio):
 
 
 @_checked(sigma=_array, mass=_array, n=_array, T=_real, order=_int, chi=_optional(_array))
-def enskog_mixture_transport(dim, sigma, mass, n, T, order=1, chi=None, k_B=1.0, tol=1e-6):
+def enskog_mixture_transport(dim, sigma, mass, n, T, order=_D["enskog_mixture_transport"]["order"], chi=None,
+                             k_B=_D["enskog_mixture_transport"]["k_B"], tol=_D["enskog_mixture_transport"]["tol"]):
     """Enskog's (revised) η and κ of a mixture of hard disks (dim 2) or spheres (dim 3) with
     diameters ``sigma``, masses ``mass`` and number densities ``n`` (one per species) at T, Sonine
     orders 1 … ``order`` (the library's ktc::enskog_mixture_transport; ktc-mixture --enskog): a dict

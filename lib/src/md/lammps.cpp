@@ -576,7 +576,9 @@ namespace {
 /// and the coldest of the middle one swap velocities every `swap` steps, as the native engine),
 /// the layer temperatures by `fix ave/chunk ... temp` (every step, one output per block) and the
 /// energy moved by `fix ave/time` on the fix's cumulative scalar, read at each block's end (its
-/// value at the start of production goes to moved0.dat).
+/// value at the start of production goes to moved0.dat). The production starts at timestep 0 again:
+/// LAMMPS writes on multiples of a block's length, which the transient need not be (the transient
+/// is a whole number of exchanges, so the exchanges keep their phase).
 std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const LammpsOptions& lo, long transient, long per,
                       long nfine) {
   const MdState& s = opt.state;
@@ -587,7 +589,7 @@ std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const Lamm
   o << "run " << s.equilibration << "\nunfix nvt\nvelocity all scale " << num(s.temperature) << "\nfix nve all nve\n";
   if (p.dim() == 2) o << "unfix 2d\nfix 2d all enforce2d\n";
   o << "reset_timestep 0\nfix mp all thermal/conductivity " << opt.swap_every << " x " << opt.slabs << " swap 1\n"
-    << "run " << transient << "\nprint \"$(f_mp:%.17g)\" file " << file::moved0 << "\n"
+    << "run " << transient << "\nprint \"$(f_mp:%.17g)\" file " << file::moved0 << "\nreset_timestep 0\n"
     << "compute layers all chunk/atom bin/1d x lower " << num(1.0 / opt.slabs) << " units reduced\n"
     << "fix prof all ave/chunk 1 " << per << ' ' << per << " layers temp file " << file::profile << " format \" %.17g\"\n"
     << "fix moved all ave/time " << per << " 1 " << per << " f_mp file " << file::moved << " format \" %.17g\"\n"
@@ -597,11 +599,11 @@ std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const Lamm
 
 /// The heat-flow blocks: per block the layer counts and temperatures (ave/chunk rows: layer,
 /// coordinate, count, temperature) and the energy moved since the previous block.
-std::vector<HeatBlock> heat_blocks(const WorkDir& dir, const HeatFlowOptions& opt, int dim, long transient, long per, long nfine) {
-  // Production starts at timestep `transient` (reset to 0 before it); LAMMPS may also write a row there.
+std::vector<HeatBlock> heat_blocks(const WorkDir& dir, const HeatFlowOptions& opt, int dim, long per, long nfine) {
+  // Production starts at timestep 0 (reset after the transient); LAMMPS may also write a row there.
   const Output prof_out = read_windows(dir / file::profile, {3, opt.slabs, 4, false});
   const Output moved_out = read_time_averages(dir / file::moved, 1);
-  const std::vector<Block> prof = production(prof_out, transient, per, nfine), moved = production(moved_out, transient, per, nfine);
+  const std::vector<Block> prof = production(prof_out, 0, per, nfine), moved = production(moved_out, 0, per, nfine);
   const double dk = dim * opt.state.boltzmann;
   std::vector<HeatBlock> blocks;
   double before = read_single_number(dir / file::moved0);
@@ -636,7 +638,7 @@ HeatFlowResult lammps_heat_flow(const Potential& p, const HeatFlowOptions& opt, 
   WorkDir dir(lo.workdir, "heat");
   write_inputs(dir, p, s, lo, false, heat_deck(p, opt, lo, transient, per, nfine));
   run_lammps(dir, lo, {file::moved0, file::profile, file::moved});
-  const std::vector<HeatBlock> blocks = heat_blocks(dir, opt, p.dim(), transient, per, nfine);
+  const std::vector<HeatBlock> blocks = heat_blocks(dir, opt, p.dim(), per, nfine);
   double L[3];
   box_sides(s, p.dim(), L);
   const double area = p.dim() == 2 ? L[1] : L[1] * L[2];

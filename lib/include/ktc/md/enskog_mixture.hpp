@@ -75,7 +75,7 @@ struct HardMixtureTransport {
 /// tol or χ.
 HardMixtureTransport enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
                                               const std::vector<double>& n, double T, int order, double boltzmann = 1,
-                                              const std::vector<double>& chi = {}, double tol = 1e-6);
+                                              const std::vector<double>& chi = {}, double tol = SonineOrderOptions{}.tol);
 
 EquivalentHardMixture equivalent_hard_mixture(int dim, double density, const std::vector<double>& x,
                                               const std::vector<double>& ranges, double thermal_pressure_ratio);
