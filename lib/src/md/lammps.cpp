@@ -140,7 +140,7 @@ std::vector<std::string> lmp_argv(const LammpsOptions& lo) {
 }
 
 /// Runs LAMMPS on the deck in `dir` (md/subprocess.hpp: no shell, its own process group, lo.timeout,
-/// stopped on an interrupt or when `cancel` is set) and checks that it exited with status 0 and
+/// stopped on an interrupt or when lo.cancel or `cancel` is set) and checks that it exited with status 0 and
 /// wrote every file of `outputs`; throws Error saying how it ended, with the end of its logs.
 void run_lammps(const WorkDir& dir, const LammpsOptions& lo, std::initializer_list<const char*> outputs,
                 const std::atomic<bool>* cancel = nullptr) {
@@ -148,7 +148,7 @@ void run_lammps(const WorkDir& dir, const LammpsOptions& lo, std::initializer_li
   run.argv = lmp_argv(lo);
   run.workdir = dir.path().string();
   run.output = file::screen;
-  run.timeout = lo.timeout, run.grace = lo.kill_grace, run.cancel = cancel;
+  run.timeout = lo.timeout, run.grace = lo.kill_grace, run.cancel = {lo.cancel, cancel};
   const detail::ProgramEnd end = detail::run_program(run);
   const std::string who = "lammps: `" + lo.executable + "`" + (lo.ranks > 1 ? " (under mpirun)" : "");
   if (!end.ok()) throw Error(who + " " + detail::describe(end, run) + log_tail(dir));
@@ -485,24 +485,18 @@ GreenKuboResult lammps_green_kubo(const Potential& p, const GreenKuboOptions& op
   refuse_target(fn, opt.target);
   GreenKuboOptions o = opt;
   o.diffusion = false;
-  const long block = o.state.steps / o.blocks, nrep = static_cast<long>(std::ceil(o.t_max / o.state.dt)) + 1;
+  const long block = detail::covering_block_length(o.state.steps, o.blocks), nrep = static_cast<long>(std::ceil(o.t_max / o.state.dt)) + 1;
   if (block < nrep - 1 || block < 1)
     throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block");
   std::vector<GreenKuboBlocks> runs(static_cast<std::size_t>(o.runs));
-  std::atomic<bool> failed{false};  // one run failed: stop the others (their lmp too), start no more
-  parallel_for(runs.size(), o.threads, [&](std::size_t r) {
-    if (failed) return;
-    try {
-      GreenKuboOptions ro = o;
-      ro.state.seed += r;
-      WorkDir dir(lo.workdir, "run" + std::to_string(r));
-      write_inputs(dir, p, ro.state, lo, false, gk_deck(p, ro, lo, block, nrep));
-      run_lammps(dir, lo, {file::corr, file::thermo}, &failed);
-      runs[r] = gk_blocks(dir, p, ro.state, block, nrep, o.blocks);
-    } catch (...) {
-      failed = true;
-      throw;
-    }
+  // One run failed: the loop's stop flag stops the others (their lmp too) and starts no more.
+  parallel_for(runs.size(), o.threads, [&](std::size_t r, const std::atomic<bool>& failed) {
+    GreenKuboOptions ro = o;
+    ro.state.seed += r;
+    WorkDir dir(lo.workdir, "run" + std::to_string(r));
+    write_inputs(dir, p, ro.state, lo, false, gk_deck(p, ro, lo, block, nrep));
+    run_lammps(dir, lo, {file::corr, file::thermo}, &failed);
+    runs[r] = gk_blocks(dir, p, ro.state, block, nrep, o.blocks);
   });
   GreenKuboBlocks all;
   for (const GreenKuboBlocks& b : runs) all.append(b);
@@ -542,7 +536,9 @@ SllodResult lammps_shear(const Potential& p, const SllodOptions& opt, const Lamm
   if (!(opt.rate > 0)) throw InvalidArgument(fn, "opt.rate", format_value(opt.rate), "must be > 0");
   if (opt.blocks < 2 || opt.state.steps < opt.blocks)
     throw InvalidArgument(fn, "opt.blocks", format_value(opt.blocks), "must be ≥ 2 and ≤ steps");
-  const long nfine = detail::fine_blocks(opt.state.steps, opt.blocks), per = opt.state.steps / nfine;
+  // Whole fine blocks covering the steps asked, as the native engine's (md/sllod.cpp).
+  const detail::FineBlocks fine = detail::covering_blocks(opt.state.steps, opt.blocks);
+  const long nfine = fine.count, per = fine.per;
   WorkDir dir(lo.workdir, "shear");
   write_inputs(dir, p, opt.state, lo, true, shear_deck(p, opt, lo, per, nfine));
   run_lammps(dir, lo, {file::shear});
@@ -580,7 +576,9 @@ namespace {
 /// and the coldest of the middle one swap velocities every `swap` steps, as the native engine),
 /// the layer temperatures by `fix ave/chunk ... temp` (every step, one output per block) and the
 /// energy moved by `fix ave/time` on the fix's cumulative scalar, read at each block's end (its
-/// value at the start of production goes to moved0.dat).
+/// value at the start of production goes to moved0.dat). The production starts at timestep 0 again:
+/// LAMMPS writes on multiples of a block's length, which the transient need not be (the transient
+/// is a whole number of exchanges, so the exchanges keep their phase).
 std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const LammpsOptions& lo, long transient, long per,
                       long nfine) {
   const MdState& s = opt.state;
@@ -591,7 +589,7 @@ std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const Lamm
   o << "run " << s.equilibration << "\nunfix nvt\nvelocity all scale " << num(s.temperature) << "\nfix nve all nve\n";
   if (p.dim() == 2) o << "unfix 2d\nfix 2d all enforce2d\n";
   o << "reset_timestep 0\nfix mp all thermal/conductivity " << opt.swap_every << " x " << opt.slabs << " swap 1\n"
-    << "run " << transient << "\nprint \"$(f_mp:%.17g)\" file " << file::moved0 << "\n"
+    << "run " << transient << "\nprint \"$(f_mp:%.17g)\" file " << file::moved0 << "\nreset_timestep 0\n"
     << "compute layers all chunk/atom bin/1d x lower " << num(1.0 / opt.slabs) << " units reduced\n"
     << "fix prof all ave/chunk 1 " << per << ' ' << per << " layers temp file " << file::profile << " format \" %.17g\"\n"
     << "fix moved all ave/time " << per << " 1 " << per << " f_mp file " << file::moved << " format \" %.17g\"\n"
@@ -601,11 +599,11 @@ std::string heat_deck(const Potential& p, const HeatFlowOptions& opt, const Lamm
 
 /// The heat-flow blocks: per block the layer counts and temperatures (ave/chunk rows: layer,
 /// coordinate, count, temperature) and the energy moved since the previous block.
-std::vector<HeatBlock> heat_blocks(const WorkDir& dir, const HeatFlowOptions& opt, int dim, long transient, long per, long nfine) {
-  // Production starts at timestep `transient` (reset to 0 before it); LAMMPS may also write a row there.
+std::vector<HeatBlock> heat_blocks(const WorkDir& dir, const HeatFlowOptions& opt, int dim, long per, long nfine) {
+  // Production starts at timestep 0 (reset after the transient); LAMMPS may also write a row there.
   const Output prof_out = read_windows(dir / file::profile, {3, opt.slabs, 4, false});
   const Output moved_out = read_time_averages(dir / file::moved, 1);
-  const std::vector<Block> prof = production(prof_out, transient, per, nfine), moved = production(moved_out, transient, per, nfine);
+  const std::vector<Block> prof = production(prof_out, 0, per, nfine), moved = production(moved_out, 0, per, nfine);
   const double dk = dim * opt.state.boltzmann;
   std::vector<HeatBlock> blocks;
   double before = read_single_number(dir / file::moved0);
@@ -632,14 +630,15 @@ HeatFlowResult lammps_heat_flow(const Potential& p, const HeatFlowOptions& opt, 
   refuse_target("lammps_heat_flow", opt.target);
   const MdState& s = opt.state;
   // Fix thermal/conductivity's value may be read only on multiples of its period: the transient and
-  // the blocks are whole numbers of exchanges.
+  // the blocks are whole numbers of exchanges, the blocks covering the rest of the steps asked.
   const long transient = std::max(1L, s.steps / 5 / opt.swap_every) * opt.swap_every;
-  const long swaps = (s.steps - transient) / opt.swap_every, nfine = detail::fine_blocks(swaps, opt.blocks);
-  const long per = swaps / nfine * opt.swap_every;
+  const long swaps = detail::covering_block_length(s.steps - transient, opt.swap_every);
+  const detail::FineBlocks fine = detail::covering_blocks(swaps, opt.blocks);
+  const long nfine = fine.count, per = fine.per * opt.swap_every;
   WorkDir dir(lo.workdir, "heat");
   write_inputs(dir, p, s, lo, false, heat_deck(p, opt, lo, transient, per, nfine));
   run_lammps(dir, lo, {file::moved0, file::profile, file::moved});
-  const std::vector<HeatBlock> blocks = heat_blocks(dir, opt, p.dim(), transient, per, nfine);
+  const std::vector<HeatBlock> blocks = heat_blocks(dir, opt, p.dim(), per, nfine);
   double L[3];
   box_sides(s, p.dim(), L);
   const double area = p.dim() == 2 ? L[1] : L[1] * L[2];
