@@ -5,8 +5,8 @@ if(KTC_SANITIZE)
   add_compile_options(-O0)
 endif()
 # Shared app plumbing: list parsing, output formats, error handling (not installed).
-add_library(ktc_app_support STATIC support/app_support.cpp support/columns.cpp support/parallel_rows.cpp support/progress.cpp
-            support/suggest_options.cpp support/threads.cpp)
+add_library(ktc_app_support STATIC support/app_support.cpp support/columns.cpp support/default_units.cpp support/parallel_rows.cpp support/progress.cpp
+            support/suggest_options.cpp support/temperatures.cpp support/threads.cpp)
 target_include_directories(ktc_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ktc_app_support PUBLIC ktc::ktc CLI11::CLI11 fmt::fmt)
 ktc_set_warnings(ktc_app_support)

@@ -8,6 +8,7 @@
 // uses the seed --seed + k, so the output does not depend on --threads.
 #include "app_support.hpp"
 #include "parallel_rows.hpp"
+#include "temperatures.hpp"
 
 #include <ktc/bird.hpp>
 #include <ktc/chi_table.hpp>
@@ -32,7 +33,8 @@ const ktc::BirdShearOptions kShear{};
 
 /// The options of a run besides the common ones; a count left out is the mode's library default.
 struct BirdCli {
-  std::string t_list, rate_list, format = "table";
+  ktc::app::TemperatureOptions temps;
+  std::string rate_list, format = "table";
   std::optional<long> particles, collisions, equilibration;
   int blocks = kEquilibrium.blocks;
   std::uint64_t seed = kEquilibrium.seed;
@@ -49,7 +51,7 @@ CLI::App* add_options(CLI::App& cli, ktc::app::CommonOptions& co, BirdCli& o) {
                                    "; cells above it use the exact chi)",
                                "particle mass (default " + ktc::app::help_value(co.mass) + "; with --units si in kg)");
   ktc::app::add_units_option(cli, co);
-  ktc::app::option(cli, "--T", o.t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's)");
+  ktc::app::add_temperature_options(cli, o.temps, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's)");
   ktc::app::option(cli, "--N", o.particles,
                    "particles (default " + std::to_string(kEquilibrium.particles) + " equilibrium, " +
                        std::to_string(kShear.bird.particles) + " shear)");
@@ -81,7 +83,7 @@ CLI::App* add_options(CLI::App& cli, ktc::app::CommonOptions& co, BirdCli& o) {
 
 /// The rows, (T, rate) pairs: every T at rate 0 (equilibrium); for shear every T at every --rate,
 /// or Table 4's rate for each of Table 4's temperatures.
-std::vector<std::pair<double, double>> state_rows(bool shear, const std::string& t_list, const std::vector<double>& Ts,
+std::vector<std::pair<double, double>> state_rows(bool shear, bool temperatures_given, const std::vector<double>& Ts,
                                                   const std::string& rate_list) {
   std::vector<std::pair<double, double>> rows;
   if (!shear) {
@@ -89,7 +91,7 @@ std::vector<std::pair<double, double>> state_rows(bool shear, const std::string&
     return rows;
   }
   if (rate_list.empty()) {
-    if (!t_list.empty() && Ts != kTable4T) throw ktc::app::BadInput("--rate is needed unless --T is Table 4's temperatures");
+    if (temperatures_given && Ts != kTable4T) throw ktc::app::BadInput("--rate is needed unless the temperatures are Table 4's (give --rate, or no --T)");
     for (std::size_t i = 0; i < Ts.size(); ++i) rows.emplace_back(Ts[i], kTable4Rate[i]);
     return rows;
   }
@@ -101,14 +103,11 @@ std::vector<std::pair<double, double>> state_rows(bool shear, const std::string&
   return rows;
 }
 
-/// --T (Table 4's when not given), checked.
-std::vector<double> temperatures(const BirdCli& o, const ktc::app::CommonOptions& co) {
-  if (co.units == "si" && o.t_list.empty())
-    throw ktc::app::BadInput("--units si needs --T (Table 4's temperatures are reduced)");
-  const std::vector<double> Ts = o.t_list.empty() ? kTable4T : ktc::app::parse_list(o.t_list, "--T");
-  for (double T : Ts)
-    if (!(T > 0)) throw ktc::app::BadInput("--T: temperatures must be > 0");
-  return Ts;
+/// --T or --kT (Table 4's when neither is given), checked.
+std::vector<double> temperatures(const CLI::App& cli, const BirdCli& o, const ktc::app::CommonOptions& co) {
+  if (co.units == "si" && !ktc::app::temperatures_given(cli))
+    throw ktc::app::BadInput("--units si needs --T or --kT (Table 4's temperatures are reduced)");
+  return ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), kTable4T);
 }
 
 /// The mode's library defaults for the counts not given, and the app's own checks.
@@ -215,9 +214,9 @@ int main(int argc, char** argv) {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(o.format);
     const bool shear = shear_command->parsed();
-    const std::vector<double> Ts = temperatures(o, co);
+    const std::vector<double> Ts = temperatures(cli, o, co);
     apply_mode_defaults(o, shear);
-    const std::vector<std::pair<double, double>> rows = state_rows(shear, o.t_list, Ts, o.rate_list);
+    const std::vector<std::pair<double, double>> rows = state_rows(shear, ktc::app::temperatures_given(cli), Ts, o.rate_list);
     const ktc::BirdOptions options = checked_options(o, co);  // before the χ table (seconds)
     const ktc::ChiTable table = chi_table(pot, Ts, co);
     ktc::app::Table t = bird_table(pot, o, co, shear, table);

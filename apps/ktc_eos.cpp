@@ -6,7 +6,9 @@
 // Defaults: the 16 state points of Hoover & Hess (1996) Table 3; --table 2 gives Table 2's.
 // Rows run in parallel; row k uses --seed + k.
 #include "app_support.hpp"
+#include "default_units.hpp"
 #include "parallel_rows.hpp"
+#include "temperatures.hpp"
 
 #include <ktc/md/eos.hpp>
 #include <ktc/potential_spec.hpp>
@@ -43,7 +45,8 @@ const ktc::EosOptions kDefaults{};
 
 /// The options of a run besides the common ones; the defaults are the library's (kDefaults).
 struct EosCli {
-  std::string rho_list, t_list, e_list, integrator = ktc::to_string(kDefaults.integrator), format = "table";
+  std::string rho_list, e_list, integrator = ktc::to_string(kDefaults.integrator), format = "table";
+  ktc::app::TemperatureOptions temps;
   long particles = kDefaults.state.particles, steps = kDefaults.state.steps;
   std::optional<long> equilibration;
   double dt = kDefaults.state.dt;
@@ -68,14 +71,15 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, EosCli& o) {
       cli, co, "relative tolerance of B2, B3 for --virial (default " + ktc::app::help_value(co.rtol) + ")",
       "particle mass (default " + ktc::app::help_value(co.mass) + "; k = 1)");
   ktc::app::option(cli, "--rho", o.rho_list, "number densities N/V (with --T or --E: every density at every T or E)");
-  ktc::app::option(cli, "--T", o.t_list, "temperatures: isokinetic runs (K/N = (D/2) kT)");
+  ktc::app::add_temperature_options(cli, o.temps, "temperatures: isokinetic runs (K/N = (D/2) kT)");
   ktc::app::option(cli, "--E", o.e_list, "total energies per particle: isoenergetic runs");
   ktc::app::option(cli, "--table", o.table,
                    "2 or 3: the state points of the paper's Table 2 (isoenergetic) or 3 (isokinetic)");
   ktc::app::option(cli, "--N", o.particles, "particles (default " + std::to_string(o.particles) + ")");
   ktc::app::option(cli, "--steps", o.steps, "production steps (default " + std::to_string(o.steps) + ")");
   ktc::app::option(cli, "--equilibration", o.equilibration, "steps discarded first (default steps/10)");
-  ktc::app::option(cli, "--dt", o.dt, "time step (default " + ktc::app::help_value(o.dt) + ")");
+  ktc::app::option(cli, "--dt", o.dt,
+                   "time step (default " + ktc::app::help_value(o.dt) + ktc::app::si_default_help("tau = L (m/E)^1/2") + ")");
   ktc::app::option(cli, "--integrator", o.integrator, integrator_help());
   ktc::app::option(cli, "--blocks", o.blocks,
                    "coarsest blocking level of the standard errors (default " + std::to_string(o.blocks) + ")");
@@ -90,10 +94,12 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, EosCli& o) {
 }
 
 /// The app's checks of its own options (BadInput); the integrator is the library's to parse.
-ktc::Integrator check_options(const EosCli& o) {
-  if (!o.t_list.empty() && !o.e_list.empty()) throw ktc::app::BadInput("--T and --E exclude each other");
-  if (o.table && (!o.t_list.empty() || !o.e_list.empty() || !o.rho_list.empty()))
-    throw ktc::app::BadInput("--table takes no --rho, --T or --E");
+ktc::Integrator check_options(const CLI::App& cli, const EosCli& o) {
+  const bool temperatures = ktc::app::temperatures_given(cli);
+  if (temperatures && !o.e_list.empty())
+    throw ktc::app::BadInput(ktc::app::temperature_option(cli) + " and --E exclude each other");
+  if (o.table && (temperatures || !o.e_list.empty() || !o.rho_list.empty()))
+    throw ktc::app::BadInput("--table takes no --rho, --T, --kT or --E");
   if (o.table && *o.table != 2 && *o.table != 3) throw ktc::app::BadInput("--table must be 2 or 3");
   ktc::Integrator integrator{};
   try {
@@ -113,27 +119,25 @@ struct StatePoints {
   bool isokinetic = true, with_paper = false;
 };
 
-StatePoints state_points(const EosCli& o) {
+StatePoints state_points(const CLI::App& cli, const EosCli& o, double boltzmann) {
   StatePoints s;
-  if (!o.t_list.empty() || !o.e_list.empty()) {
-    if (o.rho_list.empty()) throw ktc::app::BadInput("--T or --E needs --rho");
-    s.isokinetic = !o.t_list.empty();
+  if (ktc::app::temperatures_given(cli) || !o.e_list.empty()) {
+    if (o.rho_list.empty()) throw ktc::app::BadInput(ktc::app::temperature_option(cli) + " or --E needs --rho");
+    s.isokinetic = o.e_list.empty();
     const auto rhos = ktc::app::parse_list(o.rho_list, "--rho");
-    const auto xs = ktc::app::parse_list(s.isokinetic ? o.t_list : o.e_list, s.isokinetic ? "--T" : "--E");
+    const auto xs = s.isokinetic ? ktc::app::resolve_temperatures(cli, o.temps, boltzmann, {}) : ktc::app::parse_list(o.e_list, "--E");
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (double r : rhos)
       for (double x : xs) s.points.push_back({r, x, nan, nan, nan});
   } else if (!o.rho_list.empty()) {
-    throw ktc::app::BadInput("--rho needs --T or --E");
+    throw ktc::app::BadInput("--rho needs --T, --kT or --E");
   } else {
     s.isokinetic = o.table.value_or(3) != 2;
     s.points = s.isokinetic ? kTable3 : kTable2;
     s.with_paper = true;
   }
-  for (const auto& sp : s.points) {
+  for (const auto& sp : s.points)
     if (!(sp.rho > 0)) throw ktc::app::BadInput("--rho: densities must be > 0");
-    if (s.isokinetic && !(sp.x > 0)) throw ktc::app::BadInput("--T: temperatures must be > 0");
-  }
   return s;
 }
 
@@ -195,10 +199,11 @@ ktc::app::Table eos_table(const ktc::Potential& pot, const EosCli& o, const ktc:
 }
 
 /// The one mode: every state point, one simulation each, in parallel.
-int run_eos(const ktc::Potential& pot, const EosCli& o, const ktc::app::CommonOptions& co) {
+int run_eos(const CLI::App& cli, const ktc::Potential& pot, EosCli o, const ktc::app::CommonOptions& co) {
   const auto fmt = ktc::app::parse_format(o.format);
-  const ktc::Integrator integrator = check_options(o);
-  const StatePoints s = state_points(o);
+  const ktc::Integrator integrator = check_options(cli, o);
+  if (!cli.count("--dt")) o.dt = ktc::app::in_units(o.dt, ktc::app::default_units(co, pot).time, "--dt");
+  const StatePoints s = state_points(cli, o, co.boltzmann());
   if (s.with_paper && co.units == "si")
     throw ktc::app::BadInput("--units si needs --rho with --T or --E (the paper's tables are reduced)");
   ktc::app::Table t = eos_table(pot, o, co, s.with_paper);
@@ -221,6 +226,6 @@ int main(int argc, char** argv) {
   add_options(cli, co, o);
   return ktc::app::run("ktc-eos", cli, argc, argv, [&]() {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
-    return run_eos(pot, o, co);
+    return run_eos(cli, pot, o, co);
   });
 }

@@ -6,6 +6,7 @@
 // report is printed as a table (to stderr when the file goes to stdout).
 #include "app_support.hpp"
 #include "columns.hpp"
+#include "temperatures.hpp"
 
 #include <ktc/export.hpp>
 #include <ktc/mixture_spec.hpp>
@@ -18,7 +19,8 @@
 namespace {
 
 struct ExportAppOptions {
-  std::string format_name, t_list, e_list, output, report_format = "table",
+  ktc::app::TemperatureOptions temps;
+  std::string format_name, e_list, output, report_format = "table",
               order_text = ktc::default_export_order == 0 ? "converged" : std::to_string(ktc::default_export_order);
   std::vector<std::string> species, pairs;  ///< a mixture (ktc-mixture's --species, --pair, --rule)
   std::string rule = "none";
@@ -43,7 +45,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
   ktc::app::add_common_options(cli, co, "relative error target on the computed values (default 1e-10)", "particle mass (default 1; SI: kg)");
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
-  ktc::app::option(cli, "--T", o.t_list, "the temperatures fitted (the error is measured there and at the geometric midpoints between them): a,b,c | start:stop:n | log:start:stop:n (required; at least 2)");
+  ktc::app::add_temperature_options(cli, o.temps, "the temperatures fitted (the error is measured there and at the geometric midpoints between them): a,b,c | start:stop:n | log:start:stop:n (required; at least 2)");
   ktc::app::option(cli, "--E", o.e_list, "the energies of the cross-section tables (instead of --T): same forms as --T");
   ktc::app::option(cli, "--order", o.order_text,
                    "Sonine order of eta, kappa, D: converged (default: per coefficient, successive orders agree to --order-tol) or 1 … " +
@@ -110,6 +112,17 @@ int unconverged(const ktc::TransportData& d, const std::string& why, const ktc::
                               ktc::format_value(co.rtol) + " or a larger --max-evaluations may reach it)");
 }
 
+/// The points of the fits: --E for the cross-section tables, else --T or --kT; the other refused.
+void check_points_given(const CLI::App& cli, const ktc::ExportFormatInfo& format, bool energies) {
+  const bool temperatures = ktc::app::temperatures_given(cli), given = energies ? cli.count("--E") > 0 : temperatures;
+  if (!given)
+    throw ktc::app::BadInput(std::string(energies ? "--E" : "--T (or --kT)") + " is required: the " +
+                             (energies ? "energies" : "temperatures") + " of " + format.name);
+  if (energies ? temperatures : cli.count("--E") > 0)
+    throw ktc::app::BadInput((energies ? ktc::app::temperature_option(cli) : std::string("--E")) + " does not apply to " +
+                             format.name + " (give " + (energies ? "--E" : "--T") + ")");
+}
+
 std::string command_line(int argc, char** argv) {
   std::string s;
   for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
@@ -141,6 +154,7 @@ int mixture_export(const ktc::ExportFormatInfo& format, const CLI::App& cli, con
     if (cli.count(single)) throw ktc::app::BadInput(std::string(single) + " does not apply to a mixture (--species gives each species)");
   ktc::require_mixture_form(format);
   const ktc::Mixture mix = ktc::parse_mixture(o.species, o.pairs, o.rule, co.dim ? co.dim : ktc::default_mixture_dim);
+  ktc::app::check_species_scales(mix, co);
   ktc::check_export_request(format, o.exp, mix.dim(), co.units == "si", Ts.size());
   const ktc::MixtureTransportData data = ktc::compute_mixture_transport_data(mix, Ts, o.sonine, opt, co.units == "si", co.threads);
   for (std::size_t i = 0; i < data.species.size(); ++i)
@@ -172,16 +186,14 @@ int main(int argc, char** argv) {
     if (o.format_name.empty()) throw ktc::app::BadInput("a FORMAT is required (--list prints them)");
     const ktc::ExportFormatInfo& format = ktc::find_export_format(o.format_name);
     const bool energies = format.needs == ktc::ExportNeeds::cross_sections;
-    const char* points = energies ? "--E" : "--T";
-    if (!cli.count(points)) throw ktc::app::BadInput(std::string(points) + " is required: the " + (energies ? "energies" : "temperatures") + " of " + format.name);
-    if (cli.count(energies ? "--T" : "--E")) throw ktc::app::BadInput(std::string(energies ? "--T" : "--E") + " does not apply to " + format.name + " (give " + points + ")");
+    check_points_given(cli, format, energies);
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(o.report_format);
     ktc::app::check_columns(report_columns());
     if (cli.count("--columns") && o.output.empty())
       throw ktc::app::BadInput("--columns chooses the report's columns, which is printed with --output (without it the file goes to stdout)");
     o.sonine.order = ktc::app::parse_sonine_order(o.order_text, ktc::max_sonine_order);
-    const auto Ts = ktc::app::parse_list(energies ? o.e_list : o.t_list, points);
+    const auto Ts = energies ? ktc::app::parse_list(o.e_list, "--E") : ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), {});
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol, opt.mass = co.mass, opt.boltzmann = co.boltzmann(), opt.max_evaluations = co.max_evaluations;
     ktc::WorkBudget budget(co.max_evaluations);

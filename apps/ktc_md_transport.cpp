@@ -8,6 +8,8 @@
 // Every row is one state point (every --rho at every --T); columns begin rho,T,N,eta,eta_error.
 // green-kubo, shear and heat also run in LAMMPS (--engine lammps; ktc/md/lammps.hpp), same columns.
 #include "app_support.hpp"
+#include "default_units.hpp"
+#include "temperatures.hpp"
 #include "threads.hpp"
 
 #include <ktc/md/enskog.hpp>
@@ -40,14 +42,16 @@ namespace {
 using ktc::app::BadInput;
 using ktc::app::Cell;
 
-/// The options every subcommand shares.
-/// The options every subcommand shares, their defaults the method's library state (`method`).
+/// The options every subcommand shares, their defaults the method's library state (`method`), in
+/// reduced units until in_run_units makes them the run's.
 struct StateOptions {
   explicit StateOptions(const ktc::MdState& method)
-      : rho(ktc::format_value(method.density)), T(ktc::format_value(method.temperature)), particles(method.particles),
-        steps(method.steps), dt(method.dt), skin(method.skin), elongation(method.elongation), seed(method.seed) {}
+      : rho(method.density), T(method.temperature), particles(method.particles), steps(method.steps), dt(method.dt),
+        skin(method.skin), elongation(method.elongation), seed(method.seed) {}
   ktc::app::CommonOptions co;
-  std::string rho, T, format = "table";
+  double rho, T;  ///< the defaults of --rho and --T (one state point)
+  std::string rho_list, format = "table";
+  ktc::app::TemperatureOptions temps;
   long particles, steps;
   std::optional<long> equilibration;  ///< default steps/10
   double dt, skin, elongation;
@@ -83,12 +87,14 @@ bool use_lammps(const StateOptions& o, ktc::LammpsOptions& lo) {
 
 /// The run's state point and length (every subcommand, binary included).
 void add_run_options(CLI::App& sub, StateOptions& o) {
-  ktc::app::option(sub, "--rho", o.rho, "number densities N h^D/V (list; default " + o.rho + ")");
-  ktc::app::option(sub, "--T", o.T, "temperatures kT/ε (list; default " + o.T + ")");
+  ktc::app::option(sub, "--rho", o.rho_list,
+                   "number densities N h^D/V (list; default " + ktc::app::help_value(o.rho) + ktc::app::si_default_help("1/L^D") + ")");
+  ktc::app::add_temperature_options(
+      sub, o.temps, "temperatures kT/ε (list; default " + ktc::app::help_value(o.T) + ktc::app::si_default_help("E/k_B") + ")");
   ktc::app::option(sub, "--N", o.particles, "particles (default " + std::to_string(o.particles) + ")");
   ktc::app::option(sub, "--steps", o.steps, "production steps (default " + std::to_string(o.steps) + ")");
   ktc::app::option(sub, "--equilibration", o.equilibration, "thermostatted steps first (default steps/10)");
-  ktc::app::option(sub, "--dt", o.dt, "time step (default " + ktc::format_value(o.dt) + ")");
+  ktc::app::option(sub, "--dt", o.dt, "time step (default " + ktc::format_value(o.dt) + ktc::app::si_default_help("tau = L (m/E)^1/2") + ")");
   ktc::app::option(sub, "--skin", o.skin, "neighbour-list skin in ranges (default " + ktc::format_value(o.skin) + ")");
   ktc::app::option(sub, "--seed", o.seed, "random seed (default " + std::to_string(o.seed) + ")");
 }
@@ -106,14 +112,34 @@ struct StatePoint {
   double rho, T;
 };
 
-std::vector<StatePoint> state_points(const StateOptions& o) {
+/// The run's units (default_units.hpp), and its time step in them when --dt is not given.
+ktc::app::DefaultUnits in_run_units(StateOptions& o, const CLI::App& sub, const ktc::Potential& pot) {
+  const ktc::app::DefaultUnits u = ktc::app::default_units(o.co, pot);
+  if (!sub.count("--dt")) o.dt = ktc::app::in_units(o.dt, u.time, "--dt");
+  return u;
+}
+
+/// Every --rho at every --T (or --kT), the defaults in the run's units `u`.
+std::vector<StatePoint> state_points(const StateOptions& o, const CLI::App& sub, const ktc::app::DefaultUnits& u) {
+  const std::vector<double> rhos =
+      sub.count("--rho") ? ktc::app::parse_list(o.rho_list, "--rho") : std::vector<double>{ktc::app::in_units(o.rho, u.density, "--rho")};
+  const std::vector<double> Ts = ktc::app::resolve_temperatures(
+      sub, o.temps, o.co.boltzmann(),
+      ktc::app::temperatures_given(sub) ? std::vector<double>{} : std::vector<double>{ktc::app::in_units(o.T, u.temperature, "--T")});
   std::vector<StatePoint> out;
-  for (double r : ktc::app::parse_list(o.rho, "--rho"))
-    for (double t : ktc::app::parse_list(o.T, "--T")) {
-      if (!(r > 0) || !(t > 0)) throw BadInput("--rho and --T must be > 0");
-      out.push_back({r, t});
-    }
+  for (double r : rhos) {
+    if (!(r > 0)) throw BadInput("--rho: " + ktc::format_value(r) + " is not > 0 (every density must be)");
+    for (double t : Ts) out.push_back({r, t});
+  }
   return out;
+}
+
+/// Every state point's refusals before the first run, in one message (ktc::check_all): a time step
+/// too long at the last temperature is not heard of after the first point's minutes.
+void check_points(const std::vector<StatePoint>& points, const std::function<void(const StatePoint&)>& check) {
+  std::vector<std::function<void()>> checks;
+  for (const StatePoint& sp : points) checks.emplace_back([&check, &sp] { check(sp); });
+  ktc::check_all(checks);
 }
 
 /// Counts MD steps across runs and threads into the progress line.
@@ -205,14 +231,29 @@ void write_running(std::ofstream& out, const StatePoint& sp, const ktc::GreenKub
   }
 }
 
-int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& sub) {
+/// The options of the Green–Kubo run at `sp` (its progress attached by the caller).
+ktc::GreenKuboOptions gk_options(const StateOptions& o, const GkOptions& g, const StatePoint& sp, bool lammps) {
+  ktc::GreenKuboOptions opt;
+  opt.state = md_state(o, sp);
+  opt.runs = g.runs;  // not the thread count: the result depends on the seed and the options only
+  opt.blocks = g.blocks, opt.t_max = g.t_max, opt.t_cut = g.t_cut, opt.points = g.points;
+  opt.target = g.target;
+  opt.threads = o.co.threads, opt.diffusion = !g.no_diffusion && !lammps;
+  return opt;
+}
+
+int green_kubo_main(StateOptions o, GkOptions g, const CLI::App& sub) {
   const ktc::Potential pot = ktc::app::resolve_common_options(sub, o.co);
   const auto fmt = ktc::app::parse_format(o.format);
-  const std::vector<StatePoint> points = state_points(o);
+  const ktc::app::DefaultUnits units = in_run_units(o, sub, pot);
+  if (!sub.count("--t-max")) g.t_max = ktc::app::in_units(g.t_max, units.time, "--t-max");
+  const std::vector<StatePoint> points = state_points(o, sub, units);
   ktc::LammpsOptions lo;
   const bool lammps = use_lammps(o, lo);
+  if (!lammps) check_points(points, [&](const StatePoint& sp) { ktc::validate_green_kubo(gk_options(o, g, sp, lammps), pot); });
   ktc::app::Table t;
   t.meta = meta(pot, o, "green-kubo");
+  t.meta.emplace_back("t_max", ktc::format_value(g.t_max));
   t.keys = {"rho", "T", "N"};
   t.columns = {"rho", "T", "N", "eta", "eta_error", "kappa", "kappa_error", "D", "D_error", "D_msd", "D_msd_error", "t_cut_eta",
                "t_cut_kappa", "T_measured", "PV_pot", "PV_pot_error", "energy_drift", "steps", "status", "D_inf", "D_inf_error",
@@ -221,17 +262,10 @@ int green_kubo_main(const StateOptions& o, const GkOptions& g, const CLI::App& s
   std::optional<std::ofstream> running;
   if (!g.running.empty()) running = open_running(g.running);
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
-  const int runs = g.runs;  // not the thread count: the result depends on the seed and the options only
-  const ktc::MdState first = md_state(o, points.front());
-  StepCounter counter(progress, static_cast<double>(points.size()) * runs, first);
+  StepCounter counter(progress, static_cast<double>(points.size()) * g.runs, md_state(o, points.front()));
   for (std::size_t k = 0; k < points.size(); ++k) {
-    ktc::GreenKuboOptions opt;
-    opt.state = md_state(o, points[k]);
-    opt.runs = runs;
-    opt.blocks = g.blocks, opt.t_max = g.t_max, opt.t_cut = g.t_cut, opt.points = g.points;
+    ktc::GreenKuboOptions opt = gk_options(o, g, points[k], lammps);
     attach_progress(g.target, progress, counter, opt.state, opt.target);
-    opt.threads = o.co.threads, opt.diffusion = !g.no_diffusion;
-    if (lammps) opt.diffusion = false;
     const ktc::GreenKuboResult r = lammps ? ktc::lammps_green_kubo(pot, opt, lo) : ktc::green_kubo(pot, opt);
     outcome.add(r.run.status, r.run.reason);
     t.rows.push_back({points[k].rho, points[k].T, r.particles, r.eta.value, r.eta.error, r.kappa.value, r.kappa.error,
@@ -269,17 +303,27 @@ std::vector<Cell> shear_row(const StatePoint& sp, const ktc::SllodResult& r, boo
           std::string(ktc::to_string(r.run.status)), std::string(ktc::stop_name(r.target))};
 }
 
-int shear_main(const StateOptions& o, const ShearCli& c, const CLI::App& sub) {
+/// --rate, or its default in the run's units `u`; each > 0.
+std::vector<double> shear_rates(const ShearCli& c, const CLI::App& sub, const ktc::app::DefaultUnits& u) {
+  std::vector<double> rates = ktc::app::parse_list(c.rates, "--rate");
+  for (double& r : rates) {
+    if (!(r > 0)) throw BadInput("--rate: rates must be > 0");
+    if (!sub.count("--rate")) r = ktc::app::in_units(r, u.rate, "--rate");
+  }
+  return rates;
+}
+
+int shear_main(StateOptions o, const ShearCli& c, const CLI::App& sub) {
   const ktc::Potential pot = ktc::app::resolve_common_options(sub, o.co);
   const auto fmt = ktc::app::parse_format(o.format);
-  const std::vector<StatePoint> points = state_points(o);
-  const std::vector<double> rates = ktc::app::parse_list(c.rates, "--rate");
-  for (double r : rates)
-    if (!(r > 0)) throw BadInput("--rate: rates must be > 0");
+  const ktc::app::DefaultUnits units = in_run_units(o, sub, pot);
+  const std::vector<StatePoint> points = state_points(o, sub, units);
+  const std::vector<double> rates = shear_rates(c, sub, units);
   const ktc::Thermostat th = parse_thermostat(c.thermostat);
   ktc::LammpsOptions lo;
   const bool lammps = use_lammps(o, lo);
   if (lammps && th != ktc::Thermostat::gaussian) throw BadInput("--engine lammps thermostats by Nose-Hoover; --thermostat applies to native");
+  if (!lammps) check_points(points, [&](const StatePoint& sp) { ktc::validate_run("sllod_shear", md_state(o, sp), pot); });
   ktc::app::Table t;
   t.meta = meta(pot, o, "shear");
   t.meta.push_back({"thermostat", c.thermostat});
@@ -325,12 +369,13 @@ struct HeatCli {
   ktc::TargetRequest target;
 };
 
-int heat_main(const StateOptions& o, const HeatCli& c, const CLI::App& sub) {
+int heat_main(StateOptions o, const HeatCli& c, const CLI::App& sub) {
   const ktc::Potential pot = ktc::app::resolve_common_options(sub, o.co);
   const auto fmt = ktc::app::parse_format(o.format);
-  const std::vector<StatePoint> points = state_points(o);
+  const std::vector<StatePoint> points = state_points(o, sub, in_run_units(o, sub, pot));
   ktc::LammpsOptions lo;
   const bool lammps = use_lammps(o, lo);
+  if (!lammps) check_points(points, [&](const StatePoint& sp) { ktc::validate_run("heat_flow", md_state(o, sp), pot); });
   ktc::app::Table t;
   t.meta = meta(pot, o, "heat (Muller-Plathe)");
   t.meta.push_back({"elongation", ktc::format_value(o.elongation)});
@@ -385,11 +430,11 @@ std::pair<double, double> thermal_pressure_ratio(const ktc::Potential& pot, cons
   return {1 + (pv[1] - pv[0]) / h, std::hypot(err[0], err[1]) / h};
 }
 
-int enskog_main(const StateOptions& o, const EnskogCli& c, const CLI::App& sub) {
+int enskog_main(StateOptions o, const EnskogCli& c, const CLI::App& sub) {
   const ktc::Potential pot = ktc::app::resolve_common_options(sub, o.co);
   const auto fmt = ktc::app::parse_format(o.format);
   if (!(c.dT > 0 && c.dT < 1)) throw BadInput("--dT must be in (0, 1)");
-  const std::vector<StatePoint> points = state_points(o);
+  const std::vector<StatePoint> points = state_points(o, sub, in_run_units(o, sub, pot));
   ktc::app::Table t;
   t.meta = meta(pot, o, "enskog");
   t.keys = {"rho", "T", "N"};
@@ -456,14 +501,15 @@ void add_binary_options(CLI::App& sub, StateOptions& o, BinaryCli& b) {
   sub.add_flag("--no-diffusion", b.gk.no_diffusion, "skip the species' self-diffusion (VACF)");
 }
 
-int binary_main(const StateOptions& o, const BinaryCli& b) {
+int binary_main(const StateOptions& o, const BinaryCli& b, const CLI::App& sub) {
   const ktc::Mixture mix = ktc::parse_mixture(b.species, b.pairs, b.rule, b.dim);
   if (mix.size() != 2) throw BadInput("--species: binary takes exactly two species, not " + std::to_string(mix.size()));
+  ktc::app::check_species_scales(mix, o.co);  // reduced units: SI-sized species are refused
   const std::vector<double> x = ktc::app::parse_list(b.x, "--x");
   ktc::check_mole_fractions("ktc-md-transport binary", x, mix.size());
   ktc::validate_threads("--threads", o.co.threads);
   const auto fmt = ktc::app::parse_format(o.format);
-  const std::vector<StatePoint> points = state_points(o);
+  const std::vector<StatePoint> points = state_points(o, sub, ktc::app::DefaultUnits{});  // reduced units only
   const ktc::PairTable table = ktc::pair_table(mix);
   const ktc::MdMixture counts = ktc::md_mixture(mix, x, o.particles);
   const std::string A = mix.species(0).name, B = mix.species(1).name;
@@ -508,14 +554,15 @@ int main(int argc, char** argv) {
   add_state_options(*gk, gs);
   ktc::app::option(*gk, "--runs", g.runs, "independent runs (default " + std::to_string(ktc::GreenKuboOptions{}.runs) + "; each on its own thread up to --threads)");
   ktc::app::option(*gk, "--blocks", g.blocks, "blocks per run, each with its own correlators (default " + std::to_string(g.blocks) + ")");
-  ktc::app::option(*gk, "--t-max", g.t_max, "longest correlation lag (default " + ktc::format_value(g.t_max) + ")");
+  ktc::app::option(*gk, "--t-max", g.t_max,
+                   "longest correlation lag (default " + ktc::format_value(g.t_max) + ktc::app::si_default_help("tau") + ")");
   ktc::app::option(*gk, "--t-cut", g.t_cut, "cut-off of the integrals (default: eta, kappa at the plateau of the blocks' running integrals; without one the value where the correlation is lost in its noise, beside the tail slope: ok in 2D (ln t tails), inaccurate in 3D; D where the VACF is lost in its noise)");
   gk->add_flag("--no-diffusion", g.no_diffusion, "skip the VACF and MSD");
   add_target_options(*gk, g.target, "eta and kappa");
   ktc::app::option(*gk, "--running", g.running, "write the running integrals against the cut-off time to this csv file");
   CLI::App* sh = cli.add_subcommand("shear", "SLLOD shear flow with Lees-Edwards boundaries: eta(rate), N1, N2, zero-rate fit");
   add_state_options(*sh, ss);
-  ktc::app::option(*sh, "--rate", sc.rates, "shear rates (list; default 0.1,0.2,0.4)");
+  ktc::app::option(*sh, "--rate", sc.rates, "shear rates (list; default " + sc.rates + ktc::app::si_default_help("1/tau") + ")");
   ktc::app::option(*sh, "--thermostat", sc.thermostat, "gaussian (default) | rescale");
   ktc::app::option(*sh, "--blocks", sc.blocks, "coarsest blocking level of the errors (default " + std::to_string(sc.blocks) + ")");
   add_target_options(*sh, sc.target, "eta");
@@ -544,7 +591,7 @@ int main(int argc, char** argv) {
     if (gk->parsed()) return green_kubo_main(gs, g, *gk);
     if (sh->parsed()) return shear_main(ss, sc, *sh);
     if (he->parsed()) return heat_main(hs, hc, *he);
-    if (bi->parsed()) return binary_main(bs, bc);
+    if (bi->parsed()) return binary_main(bs, bc, *bi);
     return enskog_main(es, ec, *en);
   });
 }

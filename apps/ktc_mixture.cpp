@@ -5,6 +5,7 @@
 // (docs/mixtures.md). --sequence prints every order; --p adds 𝒟_AB at that pressure.
 #include "app_support.hpp"
 #include "columns.hpp"
+#include "temperatures.hpp"
 #include "threads.hpp"
 
 #include <ktc/mixture_spec.hpp>
@@ -18,9 +19,19 @@
 
 namespace {
 
+/// --T's default.
+const std::vector<double> kDefaultTemperatures{0.1, 0.3, 1, 3, 10};
+
+std::string default_temperature_text() {
+  std::string text;
+  for (double T : kDefaultTemperatures) text += (text.empty() ? "" : ",") + ktc::format_value(T);
+  return text;
+}
+
 struct MixtureAppOptions {
   std::vector<std::string> species, pairs, compositions;
-  std::string rule = "none", t_list = "0.1,0.3,1,3,10", format = "table", order_text = "1";
+  std::string rule = "none", format = "table", order_text = "1";
+  ktc::app::TemperatureOptions temps;
   int dim = ktc::default_mixture_dim, threads = 1;
   double rtol = 1e-10;
   std::optional<double> pressure;  ///< --p: D_A_B beside nD_A_B
@@ -36,7 +47,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
   ktc::app::option(cli, "--rule", o.rule, "unlike potentials not given by --pair: none (default) | lorentz-berthelot | mean-range | mean-kernel");
   cli.add_option("--x", o.compositions, "mole fractions x1,x2,... summing to 1 (repeat for several compositions; default equimolar)")
       ->type_name("LIST");
-  ktc::app::option(cli, "--T", o.t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default 0.1,0.3,1,3,10)");
+  ktc::app::add_temperature_options(cli, o.temps, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default " + default_temperature_text() + ")");
   ktc::app::option(cli, "--dim", o.dim, "dimension of species specs without dim= (default 2; lennard-jones, mie, hard-sphere default to 3)");
   ktc::app::option(cli, "--order", o.order_text,
                    "Sonine order N: 1 (default) … " + std::to_string(ktc::max_mixture_order) +
@@ -198,8 +209,9 @@ int main(int argc, char** argv) {
     if (o.sequence && cli.count("--order"))
       throw ktc::app::BadInput("--order: --sequence prints every order 1 … --max-order; give --max-order instead");
     const ktc::Mixture mix = ktc::parse_mixture(o.species, o.pairs, o.rule, o.dim);
+    ktc::app::check_species_scales(mix, co);  // SI-sized species in reduced units, Å/K in SI
     const auto fmt = ktc::app::parse_format(o.format);
-    const auto Ts = ktc::app::parse_list(o.t_list, "--T");
+    const auto Ts = ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), kDefaultTemperatures);
     const auto xs = compositions(o, mix.size());
     ktc::app::check_columns(column_names(mix, column_options(o, co.boltzmann()), o.sequence));
     ktc::app::Table t;

@@ -3,6 +3,7 @@
 // Columns (docs/design.md): T,B2,B2_error,B3,B3_error, then dB2_dT,dB3_dT,status,evaluations; with --rho one
 // row per (T, rho) and the extra columns rho,PV_pot_2,PV_pot_3,PV_pot_3_error,E_pot_2,E_pot_3,E_pot_3_error.
 #include "app_support.hpp"
+#include "temperatures.hpp"
 
 #include <ktc/parallel.hpp>
 #include <ktc/potential_spec.hpp>
@@ -20,7 +21,8 @@ constexpr const char* kPaperTemperatures =
 
 /// The options of a run besides the common ones.
 struct VirialCli {
-  std::string t_list = kPaperTemperatures, rho_list, format = "table";
+  ktc::app::TemperatureOptions temps;
+  std::string rho_list, format = "table";
 };
 
 void add_options(CLI::App& cli, ktc::app::CommonOptions& co, VirialCli& o) {
@@ -29,7 +31,8 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, VirialCli& o) {
                                "particle mass (accepted for uniformity; B2, B3 do not depend on it)");
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
-  ktc::app::option(cli, "--T", o.t_list, "temperatures: a,b,c | start:stop:n | log:start:stop:n");
+  ktc::app::add_temperature_options(cli, o.temps,
+                                    "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: the paper's Tables 2 and 3)");
   ktc::app::option(cli, "--rho", o.rho_list,
                    "number densities: add the virial-series PV and E parts, one row per (T, rho)");
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
@@ -112,7 +115,8 @@ int main(int argc, char** argv) {
   return ktc::app::run("ktc-virial", cli, argc, argv, [&]() {
     const ktc::Potential pot = ktc::app::resolve_common_options(cli, co);
     const auto fmt = ktc::app::parse_format(o.format);
-    const auto Ts = ktc::app::parse_list(o.t_list, "--T");
+    const auto Ts =
+        ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), ktc::app::parse_list(kPaperTemperatures, "--T"));
     const std::vector<double> rhos = densities(cli, o);
     const Coefficients c = coefficients(pot, Ts, co);
     return virial_mode(pot, Ts, rhos, c, co, fmt);

@@ -8,6 +8,7 @@
 // Boltzmann, BGK and Fokker–Planck ratios (m/k)κ/η; --limits prints the cold and hot limit
 // coefficients; --refit fits the two-term formula.
 #include "app_support.hpp"
+#include "temperatures.hpp"
 
 #include <ktc/chapman_enskog.hpp>
 #include <ktc/potential_registry.hpp>
@@ -21,13 +22,13 @@
 
 namespace {
 
-/// --T's default: the potential's typical temperatures from its registry entry, else `table4`.
-std::string default_temperatures(const ktc::Potential& pot, const std::string& table4) {
+/// Hoover & Hess (1996) Table 4's temperatures (the kernels').
+const std::vector<double> kTable4T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
+
+/// --T's default: the potential's typical temperatures from its registry entry, else Table 4's.
+std::vector<double> default_temperatures(const ktc::Potential& pot) {
   const ktc::PotentialInfo* info = ktc::find_potential_info(pot.name());
-  if (!info || info->temperatures.empty()) return table4;
-  std::string list;
-  for (double T : info->temperatures) list += (list.empty() ? "" : ",") + ktc::format_value(T);
-  return list;
+  return !info || info->temperatures.empty() ? kTable4T : info->temperatures;
 }
 
 /// The paper's η_fit applies to Lucy's potential in 2D (range h); NaN otherwise.
@@ -43,7 +44,8 @@ double paper_fit(const ktc::Potential& p, double T, double m) {
 
 /// The options of a run besides the common ones; the Sonine defaults are the library's.
 struct ViscosityOptions {
-  std::string t_list = "0.01,0.03,0.1,0.3,1,3,10", format = "table", order_text = "1";
+  ktc::app::TemperatureOptions temps;
+  std::string format = "table", order_text = "1";
   bool limits = false, refit = false, omega = false, sequence = false;
   ktc::SonineOrderOptions sonine;
 };
@@ -52,9 +54,10 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ViscosityOptions& o
   ktc::app::add_common_options(cli, co, "relative error target on eta and kappa (default 1e-10)", "particle mass (default 1; k = 1)");
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
-  ktc::app::option(cli, "--T", o.t_list,
-                 "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's 0.01,0.03,0.1,0.3,1,3,10; "
-                 "for lennard-jones and mie their registry's kT/eps = 0.5,1,2,5,10)");
+  ktc::app::add_temperature_options(
+      cli, o.temps,
+      "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's 0.01,0.03,0.1,0.3,1,3,10; "
+      "for lennard-jones and mie their registry's kT/eps = 0.5,1,2,5,10)");
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
   ktc::app::option(cli, "--order", o.order_text,
                  "Sonine order N of eta and kappa: 1 (default, the paper's first approximation) … " +
@@ -205,8 +208,7 @@ int main(int argc, char** argv) {
     t.meta = {{"potential", pot.spec()}, {"order", "1"}};
     if (o.limits) return limits_mode(pot, t, fmt);
     resolve_order(o, t);
-    if (!cli.count("--T")) o.t_list = default_temperatures(pot, o.t_list);
-    const auto Ts = ktc::app::parse_list(o.t_list, "--T");
+    const auto Ts = ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), default_temperatures(pot));
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol, opt.mass = co.mass, opt.boltzmann = co.boltzmann(), opt.max_evaluations = co.max_evaluations;
     ktc::WorkBudget budget(co.max_evaluations);  // one budget for the whole run, reporting its progress

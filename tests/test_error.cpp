@@ -71,3 +71,24 @@ TEST_CASE("check_angle_error: an error beyond the angle, or beyond pi, is not ok
   CHECK(ktc::check_angle_error(Status::max_intervals, 1, 10, tol) == Status::max_intervals);
   CHECK(ktc::check_angle_error(Status::ok, std::nan(""), 0, tol) == Status::inaccurate);
 }
+
+TEST_CASE("check_all: every refusal of a request in one message, the first's function once", "[error]") {
+  auto bad = [](const char* fn, const char* arg) { return [fn, arg] { ktc::require_positive(fn, arg, -1.0); }; };
+  CHECK_NOTHROW(ktc::check_all({[] {}, [] {}}));
+  try {  // one refusal: as it is
+    ktc::check_all({[] {}, bad("f", "dt")});
+    FAIL("no exception");
+  } catch (const ktc::InvalidArgument& e) {
+    CHECK(std::string(e.what()) == "f: invalid argument dt = -1 (must be finite and > 0)");
+  }
+  try {  // two, and a third repeating the first: both once, in order, the function named once
+    ktc::check_all({bad("f", "dt"), [] {}, bad("f", "t_max"), bad("f", "dt"), bad("g", "x")});
+    FAIL("no exception");
+  } catch (const ktc::InvalidArgument& e) {
+    CHECK(std::string(e.what()) ==
+          "f: invalid argument dt = -1 (must be finite and > 0); invalid argument t_max = -1 (must be finite and > 0); "
+          "g: invalid argument x = -1 (must be finite and > 0)");
+    CHECK(e.function() == "f");
+    CHECK(e.argument() == "dt");
+  }
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <ktc/mixture.hpp>
 #include <ktc/potential_spec.hpp>
 #include <ktc/unit_scales.hpp>
 
@@ -379,6 +380,21 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
   // SI-sized numbers in reduced units, Å/K in SI (the mass only when given: B2 does not use it)
   ktc::check_unit_scales(pot, ktc::unit_system_from_string(o.units), cli.count("--m") ? o.mass : 0.0);
   return pot;
+}
+
+void check_species_scales(const Mixture& mix, const CommonOptions& o) {
+  const ktc::UnitSystem units = ktc::unit_system_from_string(o.units);
+  auto check = [units](const std::string& what, const Potential& p, double mass) {
+    try {
+      ktc::check_unit_scales(p, units, mass);
+    } catch (const ktc::InvalidArgument& e) {
+      throw BadInput(what + ": " + e.what());
+    }
+  };
+  for (int i = 0; i < mix.size(); ++i) check("--species " + mix.species(i).name, mix.species(i).potential, mix.mass(i));
+  for (int i = 0; i < mix.size(); ++i)
+    for (int j = i + 1; j < mix.size(); ++j)
+      if (!mix.by_rule(i, j)) check("--pair " + mix.species(i).name + "-" + mix.species(j).name, mix.pair(i, j), 0.0);
 }
 
 Potential resolve_potential(const CLI::App& cli, const std::string& spec_text, int dim, double h) {

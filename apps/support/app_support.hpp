@@ -18,6 +18,10 @@
 #include <variant>
 #include <vector>
 
+namespace ktc {
+class Mixture;
+}
+
 namespace ktc::app {
 
 inline constexpr int exit_ok = 0;
@@ -101,6 +105,10 @@ void add_budget_option(CLI::App& cli, CommonOptions& o);
 void record_tolerance(const std::string& what, double value);
 /// Validates them (BadInput) and returns the potential, with --h and --dim applied.
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o);
+/// The unit check of resolve_common_options (ktc::check_unit_scales) for every species of a mixture,
+/// with its mass, and every unlike pair given by --pair: BadInput naming the species ("--species A:
+/// ...") or the pair.
+void check_species_scales(const Mixture& mix, const CommonOptions& o);
 /// The potential of --potential SPEC with --h and --dim applied (--dim becomes the spec's dim=
 /// unless it has one); BadInput for a bad --dim or one that conflicts with the spec's. For the
 /// apps without the common options (ktc-scatter).

@@ -13,9 +13,48 @@ namespace ktc {
 
 InvalidArgument::InvalidArgument(const std::string& function, const std::string& argument,
                                  const std::string& value, const std::string& why)
-    : Error(function + ": invalid argument " + argument + " = " + value + " (" + why + ")"),
-      function_(function),
-      argument_(argument) {}
+    : InvalidArgument({function + ": invalid argument " + argument + " = " + value + " (" + why + ")"}, function, argument) {}
+
+namespace {
+/// Every single refusal of `all`, each once, in order.
+std::vector<std::string> distinct_refusals(const std::vector<InvalidArgument>& all) {
+  if (all.empty()) throw std::logic_error("InvalidArgument: no refusal to join");
+  std::vector<std::string> out;
+  for (const InvalidArgument& e : all)
+    for (const std::string& r : e.refusals())
+      if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
+  return out;
+}
+
+/// The refusals joined by "; ", a later one of `function` without its name again.
+std::string joined(const std::vector<std::string>& refusals, const std::string& function) {
+  std::string m;
+  const std::string own = function + ": ";
+  for (const std::string& r : refusals)
+    m += m.empty() ? r : "; " + (r.compare(0, own.size(), own) == 0 ? r.substr(own.size()) : r);
+  return m;
+}
+}  // namespace
+
+InvalidArgument::InvalidArgument(const std::vector<std::string>& refusals, const std::string& function,
+                                 const std::string& argument)
+    : Error(joined(refusals, function)), function_(function), argument_(argument), refusals_(refusals) {}
+
+InvalidArgument::InvalidArgument(const std::vector<InvalidArgument>& all)
+    : InvalidArgument(distinct_refusals(all), all.at(0).function(), all.at(0).argument()) {}
+
+void check_all(const std::vector<std::function<void()>>& checks) {
+  std::vector<InvalidArgument> refused;
+  for (const auto& check : checks) {
+    try {
+      check();
+    } catch (const InvalidArgument& e) {
+      refused.push_back(e);
+    }
+  }
+  if (refused.size() == 1) throw refused.front();
+  if (!refused.empty()) throw InvalidArgument(refused);
+}
 
 std::string format_value(double x) {
   if (std::isnan(x)) return "nan";

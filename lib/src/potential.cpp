@@ -66,6 +66,7 @@ std::vector<PotentialInfo> Kernel<Shape>::registry() {
   e.description = Shape::description;
   e.soft = true;
   e.keys = {kDim, {"h", "support radius (the range); default 1"}};
+  e.length_key = "h";  // the energy: the kernel's integral (PotentialInfo::energy_key)
   if constexpr (std::is_same_v<Shape, shapes::HooverPosch>) {
     e.keys = {kDim, {"h", "the range (or sigma); default 1"}, {"sigma", "the range (or h)"}, {"eps", "amplitude; default: unit integral"}};
     e.make = [](const SpecValues& v) -> Potential {
@@ -102,8 +103,8 @@ std::vector<Parameter> HardSphere::parameters() const { return {{"dim", dim_}, {
 std::vector<PotentialInfo> HardSphere::registry() {
   auto make = [](const SpecValues& v) -> Potential { return HardSphere(v.dim(), v.get("sigma", 1)); };
   const std::vector<PotentialKey> keys{kDim, {"sigma", "diameter; default 1"}};
-  return {{"hard-disk", {}, keys, "hard disks of diameter sigma (dim=2)", 2, false, make},
-          {"hard-sphere", {}, keys, "hard spheres of diameter sigma (dim=3)", 3, false, make}};
+  return {{"hard-disk", {}, keys, "hard disks of diameter sigma (dim=2)", 2, false, make, {}, "sigma"},
+          {"hard-sphere", {}, keys, "hard spheres of diameter sigma (dim=3)", 3, false, make, {}, "sigma"}};
 }
 
 InversePower::InversePower(int dim, double n, double eps, double sigma) : dim_(dim), n_(n), eps_(eps), sigma_(sigma) {
@@ -118,7 +119,8 @@ std::vector<Parameter> InversePower::parameters() const {
 std::vector<PotentialInfo> InversePower::registry() {
   return {{"inverse-power", {"ipl"}, {kDim, {"n", "exponent; default 12"}, kEps, kSigma},
            "eps (sigma/r)^n (n=12 unless given)", 0, false,
-           [](const SpecValues& v) -> Potential { return InversePower(v.dim(), v.get("n", 12), v.get("eps", 1), v.get("sigma", 1)); }}};
+           [](const SpecValues& v) -> Potential { return InversePower(v.dim(), v.get("n", 12), v.get("eps", 1), v.get("sigma", 1)); },
+           {}, "sigma", "eps"}};
 }
 
 LennardJones::LennardJones(int dim, double eps, double sigma) : dim_(dim), eps_(eps), sigma_(sigma) {
@@ -130,7 +132,7 @@ std::vector<Parameter> LennardJones::parameters() const { return {{"dim", dim_},
 std::vector<PotentialInfo> LennardJones::registry() {
   return {{"lennard-jones", {"lj"}, {kDim, {"eps", "well depth; default 1"}, kSigma}, "4 eps[(sigma/r)^12-(sigma/r)^6] (dim=3)", 3, false,
            [](const SpecValues& v) -> Potential { return LennardJones(v.dim(), v.get("eps", 1), v.get("sigma", 1)); },
-           {0.5, 1, 2, 5, 10}}};
+           {0.5, 1, 2, 5, 10}, "sigma", "eps"}};
 }
 
 Mie::Mie(int dim, double n, double m, double eps, double sigma) : dim_(dim), n_(n), m_(m), eps_(eps), sigma_(sigma) {
@@ -157,7 +159,7 @@ std::vector<PotentialInfo> Mie::registry() {
            [](const SpecValues& v) -> Potential {
              return Mie(v.dim(), v.get("n", 12), v.get("m", 6), v.get("eps", 1), v.get("sigma", 1));
            },
-           {0.5, 1, 2, 5, 10}}};
+           {0.5, 1, 2, 5, 10}, "sigma", "eps"}};
 }
 
 UserPotential::UserPotential(UserPotentialSpec spec) : spec_(std::move(spec)) {

@@ -17,7 +17,7 @@ A case: {"args": [...], "expect": 0|2|3|4|"contract", "category": "...", "why": 
          "base": false (do not prepend the file's base), "timeout": s,
          "stdout": "/dev/full" | "closed" | "broken_pipe" (a pipe whose reader has gone),
          "stderr_empty": true (exit 4 with nothing on stderr: stdout's reader went away), "files": {"name": "text"}, "signal": ["TERM", after_s],
-         "status": "unstable" (some row has it), "stderr_has": "...", "stdout_has": "...",
+         "status": "unstable" (some row has it), "stderr_has": "..." or ["...", ...] (each), "stdout_has": "...",
          "not_stdout_has": "...", "env": {...}, "then": [further args, run after in the same tmp],
          "same_stdout_as": [another full argument list that must print exactly the same]}
 In args and files, {tmp} is the case's own temporary folder, {faults} this folder.
@@ -135,8 +135,10 @@ def check(case, rc, out, err, app):
     if "status" in case and (statuses is None or case["status"] not in statuses):
         raise Failure(f"no row with status {case['status']}: {statuses}")
     for key, where, text in (("stderr_has", err, "stderr"), ("stdout_has", out, "stdout")):
-        if key in case and case[key] not in where:
-            raise Failure(f"{text} lacks {case[key]!r}: {where[-500:]!r}")
+        wanted = case.get(key, [])
+        for w in [wanted] if isinstance(wanted, str) else wanted:  # a text, or a list of texts all there
+            if w not in where:
+                raise Failure(f"{text} lacks {w!r}: {where[-500:]!r}")
     if "not_stdout_has" in case and case["not_stdout_has"] in out:
         raise Failure(f"stdout has {case['not_stdout_has']!r}")
 

@@ -5,8 +5,10 @@
 /// Convention (docs/design.md, "Errors and status"): bad input throws `ktc::InvalidArgument`, whose message names the
 /// function, the argument and the offending value. A numerical result that failed to converge is
 /// *not* an exception: it carries a `Status` the caller must read.
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ktc {
 
@@ -21,13 +23,28 @@ class InvalidArgument : public Error {
  public:
   InvalidArgument(const std::string& function, const std::string& argument, const std::string& value,
                   const std::string& why);
+  /// Several refusals as one (check_all): the first's function and argument, and every refusal
+  /// they hold, each once in order, joined by "; " (a later one of the same function without its
+  /// name again). At least one.
+  explicit InvalidArgument(const std::vector<InvalidArgument>& refusals);
   const std::string& function() const noexcept { return function_; }
   const std::string& argument() const noexcept { return argument_; }
+  /// The single refusals this one holds (itself alone unless it joins several), each a whole message.
+  const std::vector<std::string>& refusals() const noexcept { return refusals_; }
 
  private:
+  InvalidArgument(const std::vector<std::string>& refusals, const std::string& function, const std::string& argument);
   std::string function_;
   std::string argument_;
+  std::vector<std::string> refusals_;
 };
+
+/// Runs every check (each may throw InvalidArgument) and throws what they refused all at once: one
+/// refusal as it is, several as one InvalidArgument joining them — a request with a bad time step
+/// and a bad correlation time hears of both, not of the second only once the first is fixed. A check
+/// that needs another to pass first (a time step against a valid state) belongs after it in the
+/// same callable.
+void check_all(const std::vector<std::function<void()>>& checks);
 
 /// Formats a double for error messages (shortest round-trip form, "nan", "inf").
 std::string format_value(double x);

@@ -60,6 +60,12 @@ struct PotentialInfo {
   /// (Hoover & Hess), which belong to the kernels — far below kT/ε ~ 0.5 an attractive well
   /// orbits down to E ~ 1e-7 ε and costs more than the default budget.
   std::vector<double> temperatures = {};
+  /// The keys that hold the potential's own scales (ktc/unit_scales.hpp, potential_scales; the unit
+  /// check and the SI defaults of the MD apps read them): its length (σ, or a kernel's range h)
+  /// and its energy (ε). "" when it has none by name: the length is then the reference diameter,
+  /// and the energy a kernel's integral ∫φ d^Dx / h^D (1/h^D for the unit-integral kernels, whose
+  /// reduced units these are; hoover-posch's eps= is an amplitude), else |φ(0)| where finite.
+  std::string length_key = "", energy_key = "";
 
   bool takes(const std::string& key) const;  ///< key is one of `keys`
 };

@@ -6,6 +6,7 @@
 #include <ktc/potential.hpp>
 #include <ktc/si_units.hpp>
 
+#include <limits>
 #include <optional>
 
 namespace ktc {
@@ -19,11 +20,25 @@ inline constexpr double si_molecular_length_max = 1e-6;   ///< m
 inline constexpr double si_molecular_energy_max = 1e-15;  ///< J (7·10⁷ K)
 inline constexpr double si_molecular_mass_max = 1e-15;    ///< kg
 
+/// A potential's own scales: the length L and the energy E its registry entry names
+/// (PotentialInfo::length_key, energy_key: σ and ε, a kernel's range h and its integral
+/// ∫φ d^Dx / h^D) — the units of its reduced numbers. A potential without an entry (a user's)
+/// or without such keys has its reference diameter and |φ(0)| where finite. NaN where it has none
+/// (a hard core has no energy, an infinite-range user potential no length).
+struct PotentialScales {
+  double length = std::numeric_limits<double>::quiet_NaN();
+  double energy = std::numeric_limits<double>::quiet_NaN();
+  /// L (m/E)^{1/2}: the unit of time of a particle of mass m (NaN without an energy or length).
+  double time(double mass) const;
+};
+PotentialScales potential_scales(const Potential& p);
+
 /// Throws InvalidArgument (function "units", every refusal of the call in one message, each with
-/// its hint) when `p`'s length (its reference diameter) or energy (its ε, else a finite φ(0)) or
+/// its hint) when `p`'s length or energy (potential_scales) or
 /// `mass` is outside [reduced_scale_min, reduced_scale_max] in reduced units — "give --units si" —
-/// or, in SI, when a molecular potential's σ, ε or the mass is Å-, K- or u-sized — "σ in m, ε in J,
-/// m in kg". Kernels in SI are not judged: an SPH smoothing length may be metres. A mass of 0 is
+/// or, in SI, when a molecular potential's (an entry naming a length and an energy key, not a
+/// soft one) σ, ε or the mass is Å-, K- or u-sized — "σ in m, ε in J, m in kg". Kernels in SI are
+/// not judged: an SPH smoothing length may be metres. A mass of 0 is
 /// not judged (a caller that did not give one).
 void check_unit_scales(const Potential& p, UnitSystem units, double mass);
 

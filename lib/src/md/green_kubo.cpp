@@ -294,13 +294,16 @@ void add_diffusion(int dim, const GreenKuboOptions& opt, const std::vector<doubl
   }
 }
 
-void validate_gk(const GreenKuboOptions& o, const Potential& p) {
-  validate_run("green_kubo", o.state, p);
-  detail::validate_gk_options("green_kubo", o);
-  if (std::isfinite(p.range())) require_runs_memory("green_kubo", green_kubo_run_memory(o, p), o.runs);
-}
-
 }  // namespace
+
+void validate_green_kubo(const GreenKuboOptions& o, const Potential& p) {
+  validate("green_kubo", o.state);  // what follows is judged against a valid state
+  check_all({[&] { validate_run("green_kubo", o.state, p); },
+             [&] {
+               detail::validate_gk_options("green_kubo", o);
+               if (std::isfinite(p.range())) require_runs_memory("green_kubo", green_kubo_run_memory(o, p), o.runs);
+             }});
+}
 
 namespace {
 
@@ -330,7 +333,7 @@ GreenKuboResult summarise_runs(const Potential& p, const GreenKuboOptions& opt,
 }  // namespace
 
 GreenKuboResult green_kubo(const Potential& p, const GreenKuboOptions& opt) {
-  validate_gk(opt, p);
+  validate_green_kubo(opt, p);
   std::vector<std::unique_ptr<GreenKuboRun>> runs(static_cast<std::size_t>(opt.runs));
   parallel_for(runs.size(), opt.threads, [&](std::size_t r) { runs[r].reset(new GreenKuboRun(p, opt, static_cast<int>(r))); });
   const long round_steps = opt.state.steps / opt.blocks * opt.runs;
@@ -414,16 +417,22 @@ void validate_gk_options(const char* fn, const GreenKuboOptions& o) {
   if (o.runs < 1) throw InvalidArgument(fn, "opt.runs", format_value(o.runs), "must be ≥ 1");
   if (o.blocks < 1) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "must be ≥ 1");
   if (o.runs * o.blocks < 2) throw InvalidArgument(fn, "opt.blocks", format_value(o.blocks), "runs × blocks must be ≥ 2 for an error");
-  require_positive(fn, "opt.t_max", o.t_max);
-  require_nonnegative(fn, "opt.t_cut", o.t_cut);
-  if (o.t_cut > o.t_max) throw InvalidArgument(fn, "opt.t_cut", format_value(o.t_cut), "is beyond t_max (" + format_value(o.t_max) + ")");
   if (o.runs > max_runs || o.blocks > max_runs)
     throw InvalidArgument(fn, "opt.runs", std::to_string(o.runs) + " × " + std::to_string(o.blocks),
                           "runs and blocks must each be at most " + std::to_string(max_runs));
+  // The times and the target, each judged on its own and refused together (check_all).
   const double block = o.state.dt * static_cast<double>(o.state.steps / o.blocks);
-  if (o.t_max > block)
-    throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block (" + format_value(block) + ")");
-  validate(fn, "opt.target", o.target, o.blocks, o.state.steps / o.blocks * o.runs, {"eta", "kappa"});
+  check_all({[&] {
+               require_positive(fn, "opt.t_max", o.t_max);
+               if (o.t_max > block)
+                 throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block (" + format_value(block) + ")");
+             },
+             [&] {
+               require_nonnegative(fn, "opt.t_cut", o.t_cut);
+               if (o.t_cut > o.t_max)
+                 throw InvalidArgument(fn, "opt.t_cut", format_value(o.t_cut), "is beyond t_max (" + format_value(o.t_max) + ")");
+             },
+             [&] { validate(fn, "opt.target", o.target, o.blocks, o.state.steps / o.blocks * o.runs, {"eta", "kappa"}); }});
 }
 
 }  // namespace detail

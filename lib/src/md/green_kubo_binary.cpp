@@ -247,8 +247,8 @@ BinaryGreenKuboResult summarise(const std::vector<BinaryBlocks>& runs, const MdM
 void validate_binary(const PairTable& t, const MdMixture& m, const GreenKuboOptions& o) {
   const char* fn = "green_kubo_binary";
   if (t.species() != 2) throw InvalidArgument(fn, "table", std::to_string(t.species()) + " species", "a binary mixture has 2");
-  validate_run(fn, o.state, m, t);
-  detail::validate_gk_options(fn, o);
+  validate(fn, o.state, m, t);  // what follows is judged against a valid state, and refused together
+  check_all({[&] { validate_run(fn, o.state, m, t); }, [&] { detail::validate_gk_options(fn, o); }});
   if (o.target.error != 0)
     throw InvalidArgument(fn, "opt.target.error", format_value(o.target.error), "a target error is not offered for mixtures");
 }

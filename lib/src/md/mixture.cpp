@@ -72,16 +72,20 @@ void validate(const char* fn, const MdState& s, const MdMixture& m, const PairTa
 }
 
 void validate_run(const char* fn, const MdState& s, const MdMixture& m, const PairTable& t) {
-  validate(fn, s, m, t);
-  MdState pair_state = s;
-  for (int a = 0; a < t.species(); ++a)
-    for (int b = a; b < t.species(); ++b) {
-      pair_state.mass = std::min(m.masses[static_cast<std::size_t>(a)], m.masses[static_cast<std::size_t>(b)]);
-      validate_time_step(fn, pair_state, t.potential(a, b));
-    }
-  // One byte of species per particle beside the single-species arrays.
-  const double bytes = md_memory_estimate(s, t.widest()) + static_cast<double>(s.particles);
-  require_md_memory(fn, bytes, s.particles);
+  validate(fn, s, m, t);  // the time steps and the memory are judged against a valid state, together
+  check_all({[&] {
+               MdState pair_state = s;
+               for (int a = 0; a < t.species(); ++a)
+                 for (int b = a; b < t.species(); ++b) {
+                   pair_state.mass = std::min(m.masses[static_cast<std::size_t>(a)], m.masses[static_cast<std::size_t>(b)]);
+                   validate_time_step(fn, pair_state, t.potential(a, b));
+                 }
+             },
+             [&] {
+               // One byte of species per particle beside the single-species arrays.
+               const double bytes = md_memory_estimate(s, t.widest()) + static_cast<double>(s.particles);
+               require_md_memory(fn, bytes, s.particles);
+             }});
 }
 
 std::vector<std::uint8_t> species_labels(const MdMixture& m, std::uint64_t seed) {

@@ -99,7 +99,7 @@ void validate_time_step(const char* fn, const MdState& s, const Potential& p) {
   const double tau = std::min(crossing, bend);
   if (!(s.dt <= max_step_fraction * tau))
     throw InvalidArgument(fn, "state.dt", format_value(s.dt),
-                          "too large for the potential at this temperature: the fastest time scale is " + format_value(tau) +
+                          "too large for the potential at this temperature, T = " + format_value(s.temperature) + ": the fastest time scale is " + format_value(tau) +
                               " (range/(kT/m)^1/2 = " + format_value(crossing) + ", (m/max|phi''|)^1/2 = " +
                               format_value(bend) + "); at most " + format_value(max_step_fraction * tau));
   require_run_moves(fn, s, tau);
@@ -137,9 +137,8 @@ void require_runs_memory(const char* fn, double bytes_each, long runs) {
 }
 
 void validate_run(const char* fn, const MdState& s, const Potential& p, Integrator integrator) {
-  validate(fn, s);
-  validate_time_step(fn, s, p);
-  validate_memory(fn, s, p, integrator);
+  validate(fn, s);  // the time step and the memory are judged against a valid state
+  check_all({[&] { validate_time_step(fn, s, p); }, [&] { validate_memory(fn, s, p, integrator); }});
 }
 
 void validate_memory(const char* fn, const MdState& s, const Potential& p, Integrator integrator) {

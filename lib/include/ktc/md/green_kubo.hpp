@@ -140,4 +140,9 @@ void summarise_blocks(const GreenKuboBlocks& b, double t_cut, GkTail tail, Green
 /// beyond max_runs, a non-positive t_max, t_max longer than a block, t_cut beyond t_max, or a potential the engine cannot integrate.
 GreenKuboResult green_kubo(const Potential& p, const GreenKuboOptions& opt);
 
+/// What green_kubo refuses before it runs, every independent refusal at once (check_all: a time
+/// step and a t_max that are both wrong in one message): for a caller that checks every state
+/// point before the first run.
+void validate_green_kubo(const GreenKuboOptions& opt, const Potential& p);
+
 }  // namespace ktc
