@@ -115,12 +115,12 @@ int unconverged(const ktc::TransportData& d, const std::string& why, const ktc::
 /// The points of the fits: --E for the cross-section tables, else --T or --kT; the other refused.
 void check_points_given(const CLI::App& cli, const ktc::ExportFormatInfo& format, bool energies) {
   const bool temperatures = ktc::app::temperatures_given(cli), given = energies ? cli.count("--E") > 0 : temperatures;
-  if (!given)
-    throw ktc::app::BadInput(std::string(energies ? "--E" : "--T (or --kT)") + " is required: the " +
-                             (energies ? "energies" : "temperatures") + " of " + format.name);
   if (energies ? temperatures : cli.count("--E") > 0)
     throw ktc::app::BadInput((energies ? ktc::app::temperature_option(cli) : std::string("--E")) + " does not apply to " +
                              format.name + " (give " + (energies ? "--E" : "--T") + ")");
+  if (!given)
+    throw ktc::app::BadInput(std::string(energies ? "--E" : "--T (or --kT)") + " is required: the " +
+                             (energies ? "energies" : "temperatures") + " of " + format.name);
 }
 
 std::string command_line(int argc, char** argv) {

@@ -384,17 +384,19 @@ Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o) {
 
 void check_species_scales(const Mixture& mix, const CommonOptions& o) {
   const ktc::UnitSystem units = ktc::unit_system_from_string(o.units);
-  auto check = [units](const std::string& what, const Potential& p, double mass) {
+  std::string refused;  // every species' and pair's refusal, in one message
+  auto check = [units, &refused](const std::string& what, const Potential& p, double mass) {
     try {
       ktc::check_unit_scales(p, units, mass);
     } catch (const ktc::InvalidArgument& e) {
-      throw BadInput(what + ": " + e.what());
+      refused += (refused.empty() ? "" : "; ") + what + ": " + e.what();
     }
   };
   for (int i = 0; i < mix.size(); ++i) check("--species " + mix.species(i).name, mix.species(i).potential, mix.mass(i));
   for (int i = 0; i < mix.size(); ++i)
     for (int j = i + 1; j < mix.size(); ++j)
       if (!mix.by_rule(i, j)) check("--pair " + mix.species(i).name + "-" + mix.species(j).name, mix.pair(i, j), 0.0);
+  if (!refused.empty()) throw BadInput(refused);
 }
 
 Potential resolve_potential(const CLI::App& cli, const std::string& spec_text, int dim, double h) {

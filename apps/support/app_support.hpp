@@ -106,8 +106,8 @@ void record_tolerance(const std::string& what, double value);
 /// Validates them (BadInput) and returns the potential, with --h and --dim applied.
 Potential resolve_common_options(const CLI::App& cli, const CommonOptions& o);
 /// The unit check of resolve_common_options (ktc::check_unit_scales) for every species of a mixture,
-/// with its mass, and every unlike pair given by --pair: BadInput naming the species ("--species A:
-/// ...") or the pair.
+/// with its mass, and every unlike pair given by --pair: one BadInput with every refusal, each naming
+/// its species ("--species A: ...") or pair ("--pair A-B: ...").
 void check_species_scales(const Mixture& mix, const CommonOptions& o);
 /// The potential of --potential SPEC with --h and --dim applied (--dim becomes the spec's dim=
 /// unless it has one); BadInput for a bad --dim or one that conflicts with the spec's. For the

@@ -5,6 +5,7 @@ at the build tree, so the apps there are the reference.
 """
 import csv
 import io
+import json
 import os
 import subprocess
 import warnings
@@ -217,6 +218,52 @@ def test_md_apps_in_si_units_are_the_reduced_runs_at_the_same_kT():
     g = ktc.green_kubo(ktc.potential("lucy"), 4, 1 / ktc.k_B, N=64, steps=1000, t_max=0.5, t_cut=0.4, blocks=4,
                        k_B=ktc.k_B)
     assert g.eta.tolist() == float(b["eta"]) and g.kappa.tolist() == float(b["kappa"])
+
+
+def md_json(*args):
+    """ktc-md-transport's JSON (meta and rows) and its exit status."""
+    p = subprocess.run([os.path.join(BUILD, "apps", "ktc-md-transport"), *map(str, args), "--format", "json", "--quiet"],
+                       capture_output=True, text=True)
+    return (json.loads(p.stdout) if p.stdout else None), p.returncode, p.stderr
+
+
+def test_md_in_si_units_takes_its_defaults_in_the_potentials_own_units():
+    # Issue 31: with --units si the MD apps read their reduced defaults as SI (dt = 0.01 s, t_max = 4 s:
+    # refused). They are now the reduced default times the potential's own unit: tau = sigma (m/eps)^1/2
+    # for the times. Argon near its triple point (rho* = 0.84, T* = 0.7, where Green-Kubo's default
+    # dt = 0.01 tau passes the time-step check), on the default dt and t_max, short.
+    sigma, eps, m = 3.405e-10, 119.8 * ktc.k_B, 39.948 * ktc.u
+    tau = sigma * (m / eps) ** 0.5
+    run = ("--N", 108, "--steps", 3200, "--threads", 2)
+    si, rc, err = md_json("green-kubo", "--units", "si", "--potential", f"lj:sigma={sigma!r},eps={eps!r},rc={2.5 * sigma!r}",
+                          "--m", repr(m), "--rho", repr(0.84 / sigma ** 3), "--T", repr(0.7 * eps / ktc.k_B), *run)
+    assert rc in (0, 3), err  # taken: a table, whatever the statistics say of it
+    red, rc_red, err = md_json("green-kubo", "--potential", "lj:rc=2.5", "--rho", 0.84, "--T", 0.7, *run)
+    assert rc_red in (0, 3), err
+    for key in ("dt", "t_max"):  # L (m/E)^1/2 times the reduced default, as the app computes it (to an ulp)
+        assert float(si["meta"][key]) == pytest.approx(float(red["meta"][key]) * tau, rel=4e-16), key
+    # the same run in other units: eta* = eta sigma^2/(m eps)^1/2 agrees within the errors (same seed)
+    a, b = si["rows"][0], red["rows"][0]
+    scale = (m * eps) ** 0.5 / sigma ** 2
+    assert abs(a["eta"] / scale - b["eta"]) < 3 * ((a["eta_error"] / scale) ** 2 + b["eta_error"] ** 2) ** 0.5
+
+
+def test_md_in_si_units_takes_the_default_state_in_the_potentials_own_units():
+    # rho and T when not given: 1/L^D and E/k_B times the reduced defaults (L = h, E = 1/h^2 for a
+    # unit-integral kernel in 2D), so that the run is the reduced one: PV_pot/(kT) agrees within its
+    # standard error (the two runs round differently, and MD amplifies it: 8e-7 apart here).
+    h, m = 2e-9, 1e-25
+    si, rc, err = md_json("green-kubo", "--units", "si", "--potential", f"lucy:h={h!r}", "--m", repr(m), "--N", 64,
+                          "--steps", 1000, "--runs", 1, "--blocks", 2, "--threads", 1)
+    red, rc_red, _ = md_json("green-kubo", "--N", 64, "--steps", 1000, "--runs", 1, "--blocks", 2, "--threads", 1)
+    assert rc in (0, 3) and rc_red in (0, 3), err
+    a, b = si["rows"][0], red["rows"][0]
+    assert a["rho"] == pytest.approx(b["rho"] / h ** 2, rel=4e-16)
+    assert a["T"] == pytest.approx(b["T"] * (1 / h ** 2) / ktc.k_B, rel=4e-16)
+    assert float(si["meta"]["dt"]) == pytest.approx(float(red["meta"]["dt"]) * h * (m * h ** 2) ** 0.5, rel=4e-16)
+    pv_si, pv_si_error = a["PV_pot"] / (ktc.k_B * a["T"]), a["PV_pot_error"] / (ktc.k_B * a["T"])
+    pv, pv_error = b["PV_pot"] / b["T"], b["PV_pot_error"] / b["T"]
+    assert abs(pv_si - pv) < 3 * (pv_si_error ** 2 + pv_error ** 2) ** 0.5
 
 
 def test_bird_in_si_units_scales_to_the_reduced_run():
