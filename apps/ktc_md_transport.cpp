@@ -88,7 +88,8 @@ bool use_lammps(const StateOptions& o, ktc::LammpsOptions& lo) {
 /// The run's state point and length (every subcommand, binary included).
 void add_run_options(CLI::App& sub, StateOptions& o) {
   ktc::app::option(sub, "--rho", o.rho_list,
-                   "number densities N h^D/V (list; default " + ktc::app::help_value(o.rho) + ktc::app::si_default_help("1/L^D") + ")");
+                   "number densities N h^D/V (list; default " + ktc::app::help_value(o.rho) + ktc::app::si_default_help("1/L^D") + ")")
+      ->type_name("LIST");
   ktc::app::add_temperature_options(
       sub, o.temps, "temperatures kT/ε (list; default " + ktc::app::help_value(o.T) + ktc::app::si_default_help("E/k_B") + ")");
   ktc::app::option(sub, "--N", o.particles, "particles (default " + std::to_string(o.particles) + ")");
@@ -253,7 +254,7 @@ int green_kubo_main(StateOptions o, GkOptions g, const CLI::App& sub) {
   if (!lammps) check_points(points, [&](const StatePoint& sp) { ktc::validate_green_kubo(gk_options(o, g, sp, lammps), pot); });
   ktc::app::Table t;
   t.meta = meta(pot, o, "green-kubo");
-  t.meta.emplace_back("t_max", ktc::format_value(g.t_max));
+  t.meta.insert(t.meta.begin() + 4, {"t_max", ktc::format_value(g.t_max)});  // after dt
   t.keys = {"rho", "T", "N"};
   t.columns = {"rho", "T", "N", "eta", "eta_error", "kappa", "kappa_error", "D", "D_error", "D_msd", "D_msd_error", "t_cut_eta",
                "t_cut_kappa", "T_measured", "PV_pot", "PV_pot_error", "energy_drift", "steps", "status", "D_inf", "D_inf_error",

@@ -3,7 +3,16 @@
 # the build tree (PYTHONPATH=${CMAKE_BINARY_DIR}/python), and installed to
 # <prefix>/lib/python3.X/dist-packages/ktc — on Debian's python3 path for the default prefix
 # /usr/local — or to KTC_PYTHON_INSTALL_DIR (relative to the prefix, so --prefix is honoured).
+# Link-time optimisation by CMake's IPO (GCC: -flto=auto), not pybind11's plain -flto, which GCC's
+# lto-wrapper ran serially with a warning on every build ("using serial compilation of 8 LTRANS
+# jobs"): pybind11_add_module leaves LTO alone when CMAKE_INTERPROCEDURAL_OPTIMIZATION is defined.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT KTC_PYTHON_IPO LANGUAGES CXX)
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_ktc ktc_python.cpp ktc_defaults.cpp ktc_mixture.cpp ktc_export.cpp)
+if(KTC_PYTHON_IPO)
+  set_target_properties(_ktc PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON INTERPROCEDURAL_OPTIMIZATION_MINSIZEREL ON)
+endif()
 target_link_libraries(_ktc PRIVATE ktc::ktc)
 set_target_properties(_ktc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/ktc)
 configure_file(ktc/__init__.py ${CMAKE_BINARY_DIR}/python/ktc/__init__.py COPYONLY)
