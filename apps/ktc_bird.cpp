@@ -10,10 +10,10 @@
 #include "parallel_rows.hpp"
 #include "temperatures.hpp"
 
-#include <ktc/bird.hpp>
-#include <ktc/chi_table.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/seeds.hpp>
+#include <ktc/bird/bird.hpp>
+#include <ktc/bird/chi_table.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/core/seeds.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -156,7 +156,7 @@ ktc::app::Table bird_table(const ktc::Potential& pot, const BirdCli& o, const kt
   return t;
 }
 
-/// Row k's options: the run's, with the seed of state point k (ktc/seeds.hpp: --seed + k).
+/// Row k's options: the run's, with the seed of state point k (ktc/core/seeds.hpp: --seed + k).
 ktc::BirdOptions row_options(const ktc::BirdOptions& options, std::size_t k) {
   ktc::BirdOptions bo = options;
   bo.seed = ktc::state_point_seed(options.seed, k);

@@ -11,9 +11,9 @@
 #include "temperatures.hpp"
 
 #include <ktc/md/eos.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/seeds.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/core/seeds.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <cmath>
 #include <cstdio>

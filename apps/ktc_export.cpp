@@ -8,10 +8,10 @@
 #include "columns.hpp"
 #include "temperatures.hpp"
 
-#include <ktc/export.hpp>
-#include <ktc/mixture_spec.hpp>
-#include <ktc/potential_registry.hpp>
-#include <ktc/sonine.hpp>
+#include <ktc/export/export.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/potential/potential_registry.hpp>
+#include <ktc/dilute/sonine.hpp>
 
 #include <cstdio>
 #include <iostream>

@@ -6,27 +6,27 @@
 //   enskog      Enskog theory with the equivalent hard body from the thermal pressure (MD) and the
 //               converged dilute Chapman–Enskog values.
 // Every row is one state point (every --rho at every --T); columns begin rho,T,N,eta,eta_error.
-// State point k runs on its own seeds, ktc::state_point_seed(--seed, k, streams) (ktc/seeds.hpp),
+// State point k runs on its own seeds, ktc::state_point_seed(--seed, k, streams) (ktc/core/seeds.hpp),
 // as Python's element k.
-// green-kubo, shear and heat also run in LAMMPS (--engine lammps; ktc/md/lammps.hpp), same columns.
+// green-kubo, shear and heat also run in LAMMPS (--engine lammps; ktc/md/lammps/lammps.hpp), same columns.
 #include "app_support.hpp"
 #include "default_units.hpp"
 #include "temperatures.hpp"
 #include "threads.hpp"
 
-#include <ktc/md/enskog.hpp>
+#include <ktc/dense/enskog.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
 #include <ktc/md/heat_flow.hpp>
-#include <ktc/md/lammps.hpp>
+#include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/eos.hpp>
-#include <ktc/parallel.hpp>
-#include <ktc/mixture_spec.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/seeds.hpp>
+#include <ktc/core/parallel.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/core/seeds.hpp>
 #include <ktc/md/sllod.hpp>
-#include <ktc/sonine_transport.hpp>
-#include <ktc/suggest.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
+#include <ktc/core/suggest.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -166,7 +166,7 @@ class StepCounter {
 };
 
 /// State point `index`'s state: its seed ktc::state_point_seed(--seed, index, streams), `streams`
-/// the seeds one state point takes (Green–Kubo's runs, Enskog's two EOS runs; ktc/seeds.hpp).
+/// the seeds one state point takes (Green–Kubo's runs, Enskog's two EOS runs; ktc/core/seeds.hpp).
 ktc::MdState md_state(const StateOptions& o, const StatePoint& sp, std::size_t index, std::uint64_t streams = 1) {
   if (o.particles < 2) throw BadInput("--N must be >= 2");
   if (!(o.dt > 0)) throw BadInput("--dt must be > 0");
@@ -489,7 +489,7 @@ int enskog_main(StateOptions o, const EnskogCli& c, const CLI::App& sub) {
 
 // ---- binary --------------------------------------------------------------------------------
 
-/// A two-species mixture (ktc/mixture_spec.hpp) and the Green–Kubo options of `binary`.
+/// A two-species mixture (ktc/mixture/mixture_spec.hpp) and the Green–Kubo options of `binary`.
 struct BinaryCli {
   std::vector<std::string> species, pairs;
   std::string rule = "none", x = "0.5,0.5";

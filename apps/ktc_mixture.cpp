@@ -10,10 +10,10 @@
 #include "temperatures.hpp"
 #include "threads.hpp"
 
-#include <ktc/mixture_spec.hpp>
-#include <ktc/mixture_transport.hpp>
-#include <ktc/parallel.hpp>
-#include <ktc/potential_registry.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
+#include <ktc/core/parallel.hpp>
+#include <ktc/potential/potential_registry.hpp>
 
 #include <cmath>
 #include <limits>

@@ -1,7 +1,7 @@
 // ktc-mixture --enskog: see ktc_mixture_enskog.hpp.
 #include "ktc_mixture_enskog.hpp"
 
-#include <ktc/md/enskog_mixture_columns.hpp>
+#include <ktc/dense/enskog_mixture_columns.hpp>
 
 #include <variant>
 

@@ -1,10 +1,10 @@
 #pragma once
-// ktc-mixture --enskog: Enskog's η and κ of a hard-body mixture (ktc/md/enskog_mixture.hpp) at
+// ktc-mixture --enskog: Enskog's η and κ of a hard-body mixture (ktc/dense/enskog_mixture.hpp) at
 // every temperature, total number density and composition; the columns are the library's
 // (ktc::enskog_mixture_columns), after T, n and the mole fractions.
 #include "app_support.hpp"
 
-#include <ktc/mixture.hpp>
+#include <ktc/mixture/mixture.hpp>
 
 #include <string>
 #include <vector>

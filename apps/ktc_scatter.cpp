@@ -3,8 +3,8 @@
 // --small-angle the extra columns E2_sin2_chi and chi_small_angle.
 #include "app_support.hpp"
 
-#include <ktc/potential_spec.hpp>
-#include <ktc/scattering.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/scattering.hpp>
 
 #include <cmath>
 #include <cstdio>

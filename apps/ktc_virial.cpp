@@ -5,9 +5,9 @@
 #include "app_support.hpp"
 #include "temperatures.hpp"
 
-#include <ktc/parallel.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/core/parallel.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <cmath>
 #include <cstdio>

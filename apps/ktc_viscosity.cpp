@@ -10,11 +10,11 @@
 #include "app_support.hpp"
 #include "temperatures.hpp"
 
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/potential_registry.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/sonine_transport.hpp>
-#include <ktc/viscosity_fit.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/potential/potential_registry.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
+#include <ktc/sph/viscosity_fit.hpp>
 
 #include <cmath>
 #include <cstdio>

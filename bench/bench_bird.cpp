@@ -1,8 +1,8 @@
 // Bird's estimators: collisions per second (the targets: ≥ 2e7/s per core for the
 // equilibrium chain, ≥ 1e7/s for shear, Lucy 2D), the χ-table look-up and its build.
 // Run: build/bench/ktc-bench-bird --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-#include <ktc/bird.hpp>
-#include <ktc/chi_table.hpp>
+#include <ktc/bird/bird.hpp>
+#include <ktc/bird/chi_table.hpp>
 
 #include <benchmark/benchmark.h>
 

@@ -1,10 +1,10 @@
 // Repeated calls (issue 31): Lennard-Jones η at 50 temperatures, T* = 0.8 … 10, Sonine order 3,
 // rtol 1e-10 — the notebook case KineticGas caches — on a first call (the cache cleared before
 // every iteration: the table is built) and on a repeated call (served by the cache of tables,
-// ktc/cross_section_cache.hpp: only the γ-quadratures over the table).
+// ktc/dilute/cross_section_cache.hpp: only the γ-quadratures over the table).
 // Run: build/bench/ktc-bench-cache --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-#include <ktc/cross_section_cache.hpp>
-#include <ktc/sonine_transport.hpp>
+#include <ktc/dilute/cross_section_cache.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
 
 #include <benchmark/benchmark.h>
 

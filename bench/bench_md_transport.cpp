@@ -6,8 +6,8 @@
 // the test fluid of the field (bench/lammps_compare_transport.sh compares both with LAMMPS).
 // Run: build/bench/ktc-bench-md-transport --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <ktc/md/green_kubo.hpp>
-#include <ktc/potential.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include <benchmark/benchmark.h>
 

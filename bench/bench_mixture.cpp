@@ -2,12 +2,12 @@
 // collision integrals against the brackets and the solve — and S single-species runs beside them.
 //   build/bench/ktc-bench-mixture --benchmark_filter=. (each case once: the bracket cache is
 //   process-wide, so BM_brackets builds its objects directly)
-#include <ktc/mixture_brackets.hpp>
-#include <ktc/mixture_transport.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/sonine_transport.hpp>
+#include <ktc/dilute/mixture_brackets.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
 
-#include <ktc/cross_section_cache.hpp>
+#include <ktc/dilute/cross_section_cache.hpp>
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -15,7 +15,7 @@
 
 namespace {
 
-// Every iteration measures the cold cost: the cache of tables (ktc/cross_section_cache.hpp) would
+// Every iteration measures the cold cost: the cache of tables (ktc/dilute/cross_section_cache.hpp) would
 // otherwise serve every iteration after the first. bench_cache.cpp measures the cache itself.
 const bool cold_tables = (ktc::set_cross_section_cache_capacity(0), true);
 

@@ -1,7 +1,7 @@
 // χ(E, b) for Lucy's 2D potential: time per call and potential evaluations per call.
 // Run: build/bench/ktc-bench-scattering --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include <ktc/potential.hpp>
-#include <ktc/scattering.hpp>
+#include <ktc/potential/potential.hpp>
+#include <ktc/dilute/scattering.hpp>
 
 #include <benchmark/benchmark.h>
 

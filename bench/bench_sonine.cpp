@@ -5,9 +5,9 @@
 //   - hard spheres at order 10 from closed-form Ω (the bracket coefficients cached after the first
 //     call), and the one-off cost of building the coefficients.
 // Run: build/bench/ktc-bench-sonine --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-#include <ktc/sonine_transport.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
 
-#include <ktc/cross_section_cache.hpp>
+#include <ktc/dilute/cross_section_cache.hpp>
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -15,7 +15,7 @@
 
 namespace {
 
-// Every iteration measures the cold cost: the cache of tables (ktc/cross_section_cache.hpp) would
+// Every iteration measures the cold cost: the cache of tables (ktc/dilute/cross_section_cache.hpp) would
 // otherwise serve every iteration after the first. bench_cache.cpp measures the cache itself.
 const bool cold_tables = (ktc::set_cross_section_cache_capacity(0), true);
 

@@ -1,6 +1,6 @@
 // Virial coefficients: time and potential evaluations per call.
 // Run: build/bench/ktc-bench-virial --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-#include <ktc/virial.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <benchmark/benchmark.h>
 

@@ -1,12 +1,12 @@
 // First Chapman–Enskog viscosity: time and work (Q evaluations, χ evaluations, potential
 // evaluations) per temperature, per Table 4, and for a 50-temperature Lennard-Jones table.
 // Run: build/bench/ktc-bench-viscosity --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/cross_section.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/tabulated_potential.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/dilute/cross_section.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/potential/tabulated_potential.hpp>
 
-#include <ktc/cross_section_cache.hpp>
+#include <ktc/dilute/cross_section_cache.hpp>
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -14,7 +14,7 @@
 
 namespace {
 
-// Every iteration measures the cold cost: the cache of tables (ktc/cross_section_cache.hpp) would
+// Every iteration measures the cold cost: the cache of tables (ktc/dilute/cross_section_cache.hpp) would
 // otherwise serve every iteration after the first. bench_cache.cpp measures the cache itself.
 const bool cold_tables = (ktc::set_cross_section_cache_capacity(0), true);
 

@@ -5,7 +5,7 @@
 //   binary_diffusion DIM RHO N STEPS T_MAX DT RUNS [identical]
 // Build in the source tree: g++ -O2 -std=c++17 -Ilib/include examples/binary_diffusion.cpp build/lib/libktc.a -pthread
 #include <ktc/md/green_kubo_binary.hpp>
-#include <ktc/mixture_transport.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -15,11 +15,11 @@
 //   ./dense_binary_enskog 256 100000 2000000 10 20 0.02 2
 // Build in the source tree:
 //   g++ -O2 -std=c++17 -Ilib/include examples/dense_binary_enskog.cpp build/lib/libktc.a -pthread -o dense_binary_enskog
-#include <ktc/md/enskog_mixture.hpp>
+#include <ktc/dense/enskog_mixture.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
 #include <ktc/md/simulation.hpp>
-#include <ktc/mixture_spec.hpp>
-#include <ktc/mixture_transport.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
 
 #include <chrono>
 #include <cmath>

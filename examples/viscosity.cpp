@@ -1,7 +1,7 @@
 // The C++ API from an installed ktc (find_package(ktc) in CMake; see tests/downstream): Lucy's
 // converged viscosity at kT = 1 with its error, Sonine order and status.
-#include <ktc/potential.hpp>
-#include <ktc/sonine_transport.hpp>
+#include <ktc/potential/potential.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
 
 #include <cstdio>
 

@@ -1,60 +1,90 @@
-add_library(ktc
-  src/error.cpp
-  src/suggest.cpp
-  src/si_units.cpp
-  src/json.cpp
-  src/potential.cpp
-  src/potential_spec.cpp
-  src/potential_registry.cpp
-  src/scattering.cpp
-  src/cross_section.cpp
-  src/cross_section_table.cpp
-  src/cross_section_cache.cpp
-  src/unit_scales.cpp
-  src/collision.cpp
-  src/chapman_enskog.cpp
-  src/sonine.cpp
-  src/sonine_transport.cpp
-  src/mixture_brackets.cpp
-  src/mixture.cpp
-  src/mixture_spec.cpp
-  src/mixture_transport.cpp
-  src/chi_table.cpp
-  src/bird.cpp
-  src/md/eos.cpp
+# The library, a folder per stage (docs/design.md, "Stages"); lib/include/ktc/<stage>/ mirrors lib/src/<stage>/.
+add_library(ktc)
+# core/: errors, budgets, quadrature, JSON, units, suggestions
+target_sources(ktc PRIVATE
+  src/core/error.cpp
+  src/core/json.cpp
+  src/core/si_units.cpp
+  src/core/suggest.cpp
+)
+# potential/: the potentials, their specs and registry
+target_sources(ktc PRIVATE
+  src/potential/potential.cpp
+  src/potential/potential_registry.cpp
+  src/potential/potential_spec.cpp
+  src/potential/tabulated_potential.cpp
+  src/potential/unit_scales.cpp
+)
+# dilute/: scattering, cross sections, collision integrals, Sonine transport, virial coefficients
+target_sources(ktc PRIVATE
+  src/dilute/chapman_enskog.cpp
+  src/dilute/collision.cpp
+  src/dilute/cross_section.cpp
+  src/dilute/cross_section_cache.cpp
+  src/dilute/cross_section_table.cpp
+  src/dilute/mixture_brackets.cpp
+  src/dilute/scattering.cpp
+  src/dilute/sonine.cpp
+  src/dilute/sonine_transport.cpp
+  src/dilute/virial.cpp
+)
+# mixture/: mixtures: brackets, specs, transport
+target_sources(ktc PRIVATE
+  src/mixture/mixture.cpp
+  src/mixture/mixture_spec.cpp
+  src/mixture/mixture_transport.cpp
+)
+# bird/: Bird's chain and shear
+target_sources(ktc PRIVATE
+  src/bird/bird.cpp
+  src/bird/chi_table.cpp
+)
+# dense/: Enskog's dense-gas theory
+target_sources(ktc PRIVATE
+  src/dense/enskog.cpp
+  src/dense/enskog_mixture.cpp
+  src/dense/enskog_mixture_columns.cpp
+  src/dense/enskog_mixture_transport.cpp
+)
+# md/: molecular dynamics
+target_sources(ktc PRIVATE
+  src/md/correlator.cpp
   src/md/engine.cpp
   src/md/engine_species.cpp
-  src/md/pair_table.cpp
-  src/md/mixture.cpp
-  src/md/state.cpp
-  src/md/simulation.cpp
-  src/md/correlator.cpp
+  src/md/eos.cpp
+  src/md/finite_size.cpp
+  src/md/gk_plateau.cpp
   src/md/green_kubo.cpp
   src/md/green_kubo_binary.cpp
-  src/md/sllod.cpp
-  src/md/enskog.cpp
-  src/md/enskog_mixture.cpp
-  src/md/enskog_mixture_transport.cpp
-  src/md/enskog_mixture_columns.cpp
   src/md/heat_flow.cpp
-  src/md/lammps.cpp
-  src/md/subprocess.cpp
-  src/tabulated_potential.cpp
-  src/viscosity_fit.cpp
-  src/transport_fit.cpp
-  src/export/export.cpp
-  src/export/common.cpp
-  src/export/openfoam.cpp
-  src/export/cantera.cpp
-  src/export/sparta.cpp
-  src/export/mutationpp.cpp
-  src/export/plain_tables.cpp
-  src/export/mixture_data.cpp
-  src/virial.cpp
-  src/scaling.cpp
-  src/md/gk_plateau.cpp
+  src/md/mixture.cpp
+  src/md/pair_table.cpp
+  src/md/simulation.cpp
+  src/md/sllod.cpp
+  src/md/state.cpp
   src/md/target_error.cpp
-  src/md/finite_size.cpp
+)
+# md/lammps/: LAMMPS as the engine
+target_sources(ktc PRIVATE
+  src/md/lammps/lammps.cpp
+  src/md/lammps/subprocess.cpp
+)
+# export/: exports and their fits
+target_sources(ktc PRIVATE
+  src/export/cantera.cpp
+  src/export/common.cpp
+  src/export/export.cpp
+  src/export/mixture_data.cpp
+  src/export/mutationpp.cpp
+  src/export/openfoam.cpp
+  src/export/plain_tables.cpp
+  src/export/sparta.cpp
+  src/export/transport_fit.cpp
+)
+# sph/: the paper's scaling and viscosity fit
+target_sources(ktc PRIVATE
+  src/sph/scaling.cpp
+  src/sph/viscosity_fit.cpp
 )
 add_library(ktc::ktc ALIAS ktc)
 target_compile_features(ktc PUBLIC cxx_std_17)

@@ -44,7 +44,7 @@ add_executable(ktc_tests
   test_unit_scales.cpp
 )
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2 GSL::gsl Eigen3::Eigen)
-# White-box tests of private headers (lib/src/table_truncation.hpp).
+# White-box tests of private headers (lib/src/dilute/table_truncation.hpp).
 target_include_directories(ktc_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_compile_definitions(ktc_tests PRIVATE KTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                             KTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -78,11 +78,11 @@ endif()
 # the sanitizer build would only repeat it).
 if(NOT KTC_SANITIZE)
   # Each public header compiles on its own: one translation unit per header.
-  set(KTC_PUBLIC_HEADERS constants error quadrature potential potential_spec potential_registry scattering cross_section collision
-      chapman_enskog viscosity_fit cross_section_table virial scaling parallel sonine sonine_transport mixture_brackets mixture mixture_spec mixture_transport chi_table bird
-      md/eos md/enskog_mixture md/engine md/state md/simulation md/correlator md/green_kubo md/sllod md/enskog md/heat_flow md/lammps interrupt
-      tabulated_potential chebyshev budget cross_section_source md/gk_plateau md/target_error md/finite_size
-      md/pair_table md/mixture md/green_kubo_binary named_value suggest json seeds md/enskog_mixture_columns)
+  # Every public header (lib/include/ktc/<stage>/*.hpp and the umbrella ktc.hpp), none left out.
+  file(GLOB_RECURSE KTC_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/lib/include/ktc
+       ${PROJECT_SOURCE_DIR}/lib/include/ktc/*.hpp)
+  list(FILTER KTC_PUBLIC_HEADERS EXCLUDE REGEX "^detail/")
+  list(TRANSFORM KTC_PUBLIC_HEADERS REPLACE "\\.hpp$" "")
   set(_header_tus)
   foreach(h IN LISTS KTC_PUBLIC_HEADERS)
     string(REPLACE "/" "_" _name ${h})

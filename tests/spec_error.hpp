@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the spec-parser and table-file tests: what parsing a spec throws.
-#include <ktc/error.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/core/error.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include <exception>
 #include <string>

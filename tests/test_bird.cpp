@@ -1,8 +1,8 @@
-#include <ktc/bird.hpp>
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/chi_table.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/sonine_transport.hpp>
+#include <ktc/bird/bird.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/bird/chi_table.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -123,7 +123,7 @@ TEST_CASE("equilibrium chain: deterministic for a seed, different for another", 
 TEST_CASE("homogeneous shear of hard disks tends to the converged Boltzmann viscosity, not the first order",
           "[bird][shear][long]") {
   // At 2ε̇/Γ₁ = 0.1 (ε̇ ≈ 0.05 of the stress relaxation rate) the nonlinear effects are below 0.3 %;
-  // the converged factor is 1.02197 (ktc/sonine_transport.hpp), so the first order is 2.2 % low.
+  // the converged factor is 1.02197 (ktc/dilute/sonine_transport.hpp), so the first order is 2.2 % low.
   const Potential hd = parse_potential("hard-disk");
   const ChiTable t(hd, 1e-4, 40);
   BirdShearOptions o;

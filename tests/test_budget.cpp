@@ -1,9 +1,9 @@
 // Bounded work (docs/design.md, "Bounded work"): every run ends, within its budget, with its best
 // value, an honest error and a status that says whether it converged.
-#include <ktc/budget.hpp>
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/core/budget.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/viscosity_fit.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/sph/viscosity_fit.hpp>
 
 #include <catch2/catch.hpp>
 

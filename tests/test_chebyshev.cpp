@@ -1,9 +1,9 @@
-// Chebyshev series (ktc/chebyshev.hpp): Clenshaw's value and derivative against the closed form of
+// Chebyshev series (ktc/core/chebyshev.hpp): Clenshaw's value and derivative against the closed form of
 // T_k, the cancellation-free increment against an independent closed form (Lucy's divided
 // difference) where the plain difference of values loses most of its digits.
-#include <ktc/chebyshev.hpp>
-#include <ktc/potential.hpp>
-#include <ktc/tabulated_potential.hpp>
+#include <ktc/core/chebyshev.hpp>
+#include <ktc/potential/potential.hpp>
+#include <ktc/potential/tabulated_potential.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-#include <ktc/collision.hpp>
+#include <ktc/dilute/collision.hpp>
 
 #include <catch2/catch.hpp>
 

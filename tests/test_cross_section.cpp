@@ -1,4 +1,4 @@
-#include <ktc/cross_section.hpp>
+#include <ktc/dilute/cross_section.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,11 +1,11 @@
-// The cache of cross-section tables (ktc/cross_section_cache.hpp, issue 31): an equal request is
+// The cache of cross-section tables (ktc/dilute/cross_section_cache.hpp, issue 31): an equal request is
 // served from it with the same digits and no work; any difference in the potential, tolerance,
 // range or orders is a miss; a caller's callables, a budget-cut table and capacity 0 are never kept.
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/cross_section_cache.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/sonine_transport.hpp>
-#include <ktc/tabulated_potential.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/dilute/cross_section_cache.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
+#include <ktc/potential/tabulated_potential.hpp>
 
 #include <catch2/catch.hpp>
 

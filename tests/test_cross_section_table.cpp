@@ -1,7 +1,7 @@
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/cross_section_table.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/dilute/cross_section_table.hpp>
 
-#include "table_truncation.hpp"
+#include "dilute/table_truncation.hpp"
 
 #include <catch2/catch.hpp>
 

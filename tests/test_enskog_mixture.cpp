@@ -1,14 +1,14 @@
-// Enskog's η and κ of hard-body mixtures (ktc/md/enskog_mixture.hpp, enskog_mixture_transport)
+// Enskog's η and κ of hard-body mixtures (ktc/dense/enskog_mixture.hpp, enskog_mixture_transport)
 // against an independent derivation and script (tools/enskog_mixture_reference.py: closed forms in
 // D dimensions and an exact bracket engine built from the collision rule, written without reading
 // ktc's code; docs/enskog_mixture_derivation.md), the one-species Enskog constants, and the dilute
 // limit of ktc's multicomponent Chapman–Enskog.
-#include <ktc/constants.hpp>
-#include <ktc/md/enskog.hpp>
-#include <ktc/md/enskog_mixture.hpp>
-#include <ktc/md/enskog_mixture_columns.hpp>
-#include <ktc/mixture_spec.hpp>
-#include <ktc/mixture_transport.hpp>
+#include <ktc/core/constants.hpp>
+#include <ktc/dense/enskog.hpp>
+#include <ktc/dense/enskog_mixture.hpp>
+#include <ktc/dense/enskog_mixture_columns.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -70,7 +70,7 @@ TEST_CASE("enskog mixture: identical species are the one-species Enskog fluid (f
   }
 }
 
-TEST_CASE("enskog mixture: identical species are the one-species Enskog fluid of ktc/md/enskog.hpp (contact value, D, converged eta and kappa)",
+TEST_CASE("enskog mixture: identical species are the one-species Enskog fluid of ktc/dense/enskog.hpp (contact value, D, converged eta and kappa)",
           "[enskog][mixture]") {
   // The one-species theory's χ (Henderson, Carnahan–Starling), D/D0 = 1/χ and η/η0, κ/κ0 with the
   // literature's constants relative to the converged dilute values (docs/mixtures.md): the mixture of

@@ -1,4 +1,4 @@
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 #include <catch2/catch.hpp>
 

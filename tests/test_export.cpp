@@ -1,4 +1,4 @@
-#include <ktc/export.hpp>
+#include <ktc/export/export.hpp>
 
 #include <catch2/catch.hpp>
 

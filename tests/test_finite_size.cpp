@@ -1,5 +1,5 @@
 // The Yeh–Hummer correction of D (ktc/md/finite_size.hpp) against hand values.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/finite_size.hpp>
 
 #include <catch2/catch.hpp>

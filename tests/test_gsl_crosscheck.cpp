@@ -1,10 +1,10 @@
 // Someone else's quadrature against ours: GSL's QAGIU/QAG (QUADPACK's QAGS extrapolation on a
 // mapped or finite interval) for B2 and for the γ-integral of Ω^(2,2), given the same cross
 // sections. GSL is used only here (docs/design.md, "Dependencies").
-#include <ktc/collision.hpp>
-#include <ktc/constants.hpp>
-#include <ktc/cross_section.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/dilute/collision.hpp>
+#include <ktc/core/constants.hpp>
+#include <ktc/dilute/cross_section.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <catch2/catch.hpp>
 #include <gsl/gsl_errno.h>

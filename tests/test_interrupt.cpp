@@ -1,7 +1,7 @@
-// Interrupt requests (ktc/interrupt.hpp) and MD that knows when it has failed (ktc/md/state.hpp).
+// Interrupt requests (ktc/core/interrupt.hpp) and MD that knows when it has failed (ktc/md/state.hpp).
 #include <catch2/catch.hpp>
 
-#include <ktc/interrupt.hpp>
+#include <ktc/core/interrupt.hpp>
 
 TEST_CASE("an interrupt request is seen, thrown once asked, and cleared", "[interrupt]") {
   ktc::clear_interrupt();
@@ -19,14 +19,14 @@ TEST_CASE("an interrupt request is seen, thrown once asked, and cleared", "[inte
   CHECK_FALSE(ktc::interrupt_requested());
 }
 
-#include <ktc/bird.hpp>
+#include <ktc/bird/bird.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/eos.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
 #include <ktc/md/sllod.hpp>
-#include <ktc/sonine_transport.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,5 @@
-// The JSON string escaper (ktc/json.hpp): RFC 8259 escapes, and well-formed UTF-8 whatever the input.
-#include <ktc/json.hpp>
+// The JSON string escaper (ktc/core/json.hpp): RFC 8259 escapes, and well-formed UTF-8 whatever the input.
+#include <ktc/core/json.hpp>
 
 #include <catch2/catch.hpp>
 

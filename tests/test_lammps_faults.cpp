@@ -1,14 +1,14 @@
 // The LAMMPS engine under faults: fake `lmp` programs (tests/faults/fake_lmp) that fail, crash,
 // hang, leave children, write nothing, or write truncated, cut, short or garbage output
-// (ktc/md/lammps.hpp; docs/md_transport.md, "LAMMPS as an untrusted program"). The well-behaved
+// (ktc/md/lammps/lammps.hpp; docs/md_transport.md, "LAMMPS as an untrusted program"). The well-behaved
 // fake plays back a real LAMMPS run of the same deck (fake_lmp/recorded), so the options below
 // are the ones it was recorded with. Each fault test fails on an engine that trusts LAMMPS.
 #include <catch2/catch.hpp>
 
-#include <ktc/interrupt.hpp>
-#include <ktc/md/lammps.hpp>
-#include <ktc/parallel.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/core/interrupt.hpp>
+#include <ktc/md/lammps/lammps.hpp>
+#include <ktc/core/parallel.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include <atomic>
 #include <cerrno>

@@ -2,7 +2,7 @@
 // paper's Tables 2 and 3, finite size, the mean-field limit, bad input.
 #include <ktc/md/engine.hpp>
 #include <ktc/md/eos.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,12 +1,12 @@
 // Green–Kubo mutual diffusion of a binary mixture (ktc/md/green_kubo_binary.hpp) against two
 // independent references: the dilute Chapman–Enskog 𝒟_12 at low density (ktc's multicomponent
-// Chapman–Enskog, ktc/mixture_transport.hpp, converged in the Sonine order; its first
+// Chapman–Enskog, ktc/mixture/mixture_transport.hpp, converged in the Sonine order; its first
 // approximation, from the collision integral alone, beside it), and for two species that differ
 // only in name the exact Đ_12 = N/(N − 1) D from the same run's velocity autocorrelation.
-#include <ktc/collision.hpp>
-#include <ktc/constants.hpp>
+#include <ktc/dilute/collision.hpp>
+#include <ktc/core/constants.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
-#include <ktc/mixture_transport.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // Newton's third law across the sliding boundary, the correlator against direct sums.
 #include <ktc/md/correlator.hpp>
 #include <ktc/md/engine.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include "md_particles.hpp"
 

@@ -3,7 +3,7 @@
 // across list rebuilds, and the run loop.
 #include <ktc/md/eos.hpp>
 #include <ktc/md/simulation.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -7,7 +7,7 @@
 #include <ktc/md/mixture.hpp>
 #include <ktc/md/pair_table.hpp>
 #include <ktc/md/simulation.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include "md_particles.hpp"
 

@@ -1,5 +1,5 @@
-#include <ktc/mixture_brackets.hpp>
-#include <ktc/sonine.hpp>
+#include <ktc/dilute/mixture_brackets.hpp>
+#include <ktc/dilute/sonine.hpp>
 
 #include <catch2/catch.hpp>
 

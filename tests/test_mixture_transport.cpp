@@ -1,10 +1,10 @@
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/md/enskog.hpp>
-#include <ktc/md/enskog_mixture.hpp>
-#include <ktc/mixture_spec.hpp>
-#include <ktc/mixture_transport.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/sonine_transport.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/dense/enskog.hpp>
+#include <ktc/dense/enskog_mixture.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
 
 #include <catch2/catch.hpp>
 

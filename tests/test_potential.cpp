@@ -1,5 +1,5 @@
-#include <ktc/potential.hpp>
-#include <ktc/quadrature.hpp>
+#include <ktc/potential/potential.hpp>
+#include <ktc/core/quadrature.hpp>
 
 #include <boost/math/differentiation/finite_difference.hpp>
 #include <catch2/catch.hpp>

@@ -2,11 +2,11 @@
 // catalogue-wide pass through χ, η and a short MD run — a potential added to the registry is
 // tested here without a line of its own. The docs' catalogue (docs/apps.md) is checked against
 // the registry.
-#include <ktc/chapman_enskog.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
 #include <ktc/md/eos.hpp>
-#include <ktc/potential_registry.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/scattering.hpp>
+#include <ktc/potential/potential_registry.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/scattering.hpp>
 
 #include <catch2/catch.hpp>
 

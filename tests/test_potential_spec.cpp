@@ -1,4 +1,4 @@
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include <catch2/catch.hpp>
 

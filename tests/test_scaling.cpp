@@ -1,8 +1,8 @@
-#include <ktc/bird.hpp>
-#include <ktc/chapman_enskog.hpp>
+#include <ktc/bird/bird.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
 #include <ktc/md/eos.hpp>
-#include <ktc/scaling.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/sph/scaling.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-#include <ktc/potential_spec.hpp>
-#include <ktc/scattering.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/scattering.hpp>
 
 #include <catch2/catch.hpp>
 

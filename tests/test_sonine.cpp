@@ -1,6 +1,6 @@
-#include <ktc/potential_spec.hpp>
-#include <ktc/sonine.hpp>
-#include <ktc/sonine_transport.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/sonine.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
 
 #include <catch2/catch.hpp>
 

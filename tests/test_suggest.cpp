@@ -1,12 +1,12 @@
-// "Did you mean": the one close-match rule (ktc/suggest.hpp) and the refusals that use it — enum
+// "Did you mean": the one close-match rule (ktc/core/suggest.hpp) and the refusals that use it — enum
 // words, potential names and keys, mixture specs (issue 31, item 4).
-#include <ktc/error.hpp>
-#include <ktc/export.hpp>
+#include <ktc/core/error.hpp>
+#include <ktc/export/export.hpp>
 #include <ktc/md/state.hpp>
-#include <ktc/mixture.hpp>
-#include <ktc/mixture_spec.hpp>
-#include <ktc/si_units.hpp>
-#include <ktc/suggest.hpp>
+#include <ktc/mixture/mixture.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/core/si_units.hpp>
+#include <ktc/core/suggest.hpp>
 
 #include <catch2/catch.hpp>
 

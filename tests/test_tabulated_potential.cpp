@@ -1,8 +1,8 @@
 // Tabulated potentials: a table of Lucy's φ reproduces Lucy's φ, φ′ and η(T) within the stated
 // interpolation error; the file form parses; bad tables are refused.
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/tabulated_potential.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/potential/tabulated_potential.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // Precision on demand (ktc/md/target_error.hpp): the stopping rule with a fake estimator whose
 // error falls like 1/√blocks, the budget, the enum's spelling, and the bias of sequential stopping.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/target_error.hpp>
 
 #include <catch2/catch.hpp>

@@ -1,10 +1,10 @@
 // Precision on demand in the MD methods (ktc/md/target_error.hpp's TargetRequest): rounds of
 // blocks added to the stated run until the errors reach the target or the budget ends.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/sllod.hpp>
-#include <ktc/potential_spec.hpp>
+#include <ktc/potential/potential_spec.hpp>
 
 #include <catch2/catch.hpp>
 

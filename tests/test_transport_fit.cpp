@@ -1,4 +1,4 @@
-#include <ktc/transport_fit.hpp>
+#include <ktc/export/transport_fit.hpp>
 
 #include <catch2/catch.hpp>
 

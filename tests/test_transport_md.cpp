@@ -1,11 +1,11 @@
 // Dense-fluid transport by MD: Green–Kubo against SLLOD, VACF against MSD, Enskog theory.
-#include <ktc/md/enskog.hpp>
+#include <ktc/dense/enskog.hpp>
 #include <ktc/md/eos.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/heat_flow.hpp>
-#include <ktc/md/lammps.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/scaling.hpp>
+#include <ktc/md/lammps/lammps.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/sph/scaling.hpp>
 #include <ktc/md/sllod.hpp>
 
 #include <catch2/catch.hpp>
@@ -273,7 +273,7 @@ TEST_CASE("lammps engine: the same heat-flow kappa as the native engine", "[lamm
 }
 
 TEST_CASE("corresponding states (Table 1): the range-h fluid's eta, kappa, D and SLLOD eta map onto h = 1", "[green_kubo][sllod][scaling]") {
-  // Hoover & Hess's mapping (ktc/scaling.hpp): density h^-D, temperature h^-D, mass h^-D-2, time
+  // Hoover & Hess's mapping (ktc/sph/scaling.hpp): density h^-D, temperature h^-D, mass h^-D-2, time
   // kept. The scaled run is the same trajectory in a scaled space, so short runs agree to rounding
   // (chaos has no time to amplify it), not just within errors.
   for (int dim : {2, 3}) {

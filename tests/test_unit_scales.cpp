@@ -1,10 +1,10 @@
-// A potential's own scales (ktc/unit_scales.hpp): the length and energy its registry entry names,
+// A potential's own scales (ktc/potential/unit_scales.hpp): the length and energy its registry entry names,
 // a kernel's energy against an independent quadrature of its integral, and the catalogue's keys.
-#include <ktc/constants.hpp>
-#include <ktc/potential_registry.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/quadrature.hpp>
-#include <ktc/unit_scales.hpp>
+#include <ktc/core/constants.hpp>
+#include <ktc/potential/potential_registry.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/core/quadrature.hpp>
+#include <ktc/potential/unit_scales.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-#include <ktc/tabulated_potential.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/potential/tabulated_potential.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <boost/math/special_functions/expint.hpp>
 #include <boost/math/special_functions/gamma.hpp>

@@ -1,4 +1,4 @@
-#include <ktc/viscosity_fit.hpp>
+#include <ktc/sph/viscosity_fit.hpp>
 
 #include <catch2/catch.hpp>
 

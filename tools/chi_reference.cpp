@@ -9,7 +9,7 @@
 // nearest to the printed value, b likewise), so the double-precision code sees the same inputs.
 //
 // Usage: ktc-chi-reference > data/chi_lucy_reference.csv   (a few seconds)
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>

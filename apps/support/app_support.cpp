@@ -6,14 +6,14 @@
 #include <cmath>
 #include <cstdio>
 
-#include <ktc/mixture.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/unit_scales.hpp>
+#include <ktc/mixture/mixture.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/potential/unit_scales.hpp>
 
-#include <ktc/error.hpp>
-#include <ktc/interrupt.hpp>
-#include <ktc/parallel.hpp>
-#include <ktc/suggest.hpp>
+#include <ktc/core/error.hpp>
+#include <ktc/core/interrupt.hpp>
+#include <ktc/core/parallel.hpp>
+#include <ktc/core/suggest.hpp>
 #include <ktc/version.hpp>
 
 #include <fmt/core.h>
@@ -252,7 +252,7 @@ std::string one_line(std::string m) {
   return m;
 }
 
-/// SIGINT/SIGTERM ask the computation to stop (ktc/interrupt.hpp); a second one acts at once.
+/// SIGINT/SIGTERM ask the computation to stop (ktc/core/interrupt.hpp); a second one acts at once.
 extern "C" void on_stop_signal(int sig) {
   ktc::request_interrupt(sig);
   std::signal(sig, SIG_DFL);

@@ -2,10 +2,10 @@
 // Plumbing shared by the ktc apps: number lists, output formats (docs/design.md, "App
 // conventions"), and the exit-status convention (0 ok, 2 bad input, 3 not converged or budget
 // exhausted).
-#include <ktc/budget.hpp>
-#include <ktc/json.hpp>
-#include <ktc/potential.hpp>
-#include <ktc/si_units.hpp>
+#include <ktc/core/budget.hpp>
+#include <ktc/core/json.hpp>
+#include <ktc/potential/potential.hpp>
+#include <ktc/core/si_units.hpp>
 
 #include "progress.hpp"
 
@@ -99,7 +99,7 @@ void add_units_option(CLI::App& cli, CommonOptions& o);
 /// The units line of the header and the JSON meta for the chosen units, in dimension `dim`
 /// (2D transport coefficients carry one length less: η in kg/s, κ in W/K).
 std::string units_description(const CommonOptions& o, int dim);
-/// Registers --max-evaluations (the work budget of the Chapman–Enskog chain, ktc/budget.hpp).
+/// Registers --max-evaluations (the work budget of the Chapman–Enskog chain, ktc/core/budget.hpp).
 void add_budget_option(CLI::App& cli, CommonOptions& o);
 /// Records the run's tolerance ("rtol 1e-10") for the JSON meta (resolve_common_options does it).
 void record_tolerance(const std::string& what, double value);
@@ -145,7 +145,7 @@ int conclude(const std::string& prog, bool ok, const std::string& warning);
 /// potential without a range parameter rejects it as an unknown key).
 std::string with_range(const std::string& spec, double h);
 
-/// A JSON string literal: the library's one escaper (ktc/json.hpp; invalid UTF-8 becomes \ufffd).
+/// A JSON string literal: the library's one escaper (ktc/core/json.hpp; invalid UTF-8 becomes \ufffd).
 using ktc::json_string;
 
 /// Runs `body` with the ktc exit conventions: CLI11 parse errors and ktc::InvalidArgument and

@@ -1,8 +1,8 @@
 // --columns: see columns.hpp.
 #include "columns.hpp"
 
-#include <ktc/potential_spec.hpp>
-#include <ktc/suggest.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/core/suggest.hpp>
 
 #include <algorithm>
 #include <sstream>

@@ -1,7 +1,7 @@
 // The units of the apps' dimensional defaults: see default_units.hpp.
 #include "default_units.hpp"
 
-#include <ktc/unit_scales.hpp>
+#include <ktc/potential/unit_scales.hpp>
 
 #include <cmath>
 

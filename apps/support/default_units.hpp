@@ -5,7 +5,7 @@
 // 0.01 s (docs/apps.md, "Units").
 #include "app_support.hpp"
 
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #include "parallel_rows.hpp"
 
-#include <ktc/parallel.hpp>
+#include <ktc/core/parallel.hpp>
 
 #include <algorithm>
 

@@ -4,7 +4,7 @@
 // does not depend on --threads.
 #include "app_support.hpp"
 
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 #include <cstddef>
 #include <functional>

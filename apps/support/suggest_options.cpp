@@ -1,8 +1,8 @@
 // The command line's unknown options and subcommands, with the closest names: see suggest_options.hpp.
 #include "suggest_options.hpp"
 
-#include <ktc/potential_spec.hpp>
-#include <ktc/suggest.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/core/suggest.hpp>
 
 #include <algorithm>
 #include <optional>

@@ -3,7 +3,7 @@
 
 #include "app_support.hpp"
 
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 namespace ktc::app {
 

@@ -3,7 +3,7 @@
 
 #include "app_support.hpp"
 
-#include <ktc/parallel.hpp>
+#include <ktc/core/parallel.hpp>
 
 #include <string>
 

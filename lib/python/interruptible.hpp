@@ -1,6 +1,6 @@
 #pragma once
 // Ctrl-C for the compiled module: every binding that computes runs its work through here.
-#include <ktc/interrupt.hpp>
+#include <ktc/core/interrupt.hpp>
 
 #include <pybind11/pybind11.h>
 

@@ -2,20 +2,20 @@
 // its signatures' defaults from here (lib/python/ktc/__init__.py), so that each default is defined
 // once — in the options structs of the library — and a test (tests/python/test_ktc.py) compares
 // every numeric default of the package with this table.
-#include <ktc/bird.hpp>
-#include <ktc/chi_table.hpp>
-#include <ktc/collision.hpp>
-#include <ktc/cross_section.hpp>
-#include <ktc/export.hpp>
-#include <ktc/scattering.hpp>
-#include <ktc/sonine_transport.hpp>
-#include <ktc/mixture_spec.hpp>
+#include <ktc/bird/bird.hpp>
+#include <ktc/bird/chi_table.hpp>
+#include <ktc/dilute/collision.hpp>
+#include <ktc/dilute/cross_section.hpp>
+#include <ktc/export/export.hpp>
+#include <ktc/dilute/scattering.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
 #include <ktc/md/eos.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/heat_flow.hpp>
-#include <ktc/md/lammps.hpp>
+#include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/sllod.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <pybind11/pybind11.h>
 

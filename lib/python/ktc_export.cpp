@@ -1,11 +1,11 @@
-// ktc._ktc.export() and export_formats(): the library's exports (ktc/export.hpp) — the same
+// ktc._ktc.export() and export_formats(): the library's exports (ktc/export/export.hpp) — the same
 // formats, fits, errors and refusals as ktc-export — returned as the files' texts and the fits'
 // reports, and written (whole or not at all) when an output path is given.
 #include "interruptible.hpp"
 
-#include <ktc/export.hpp>
-#include <ktc/parallel.hpp>
-#include <ktc/si_units.hpp>
+#include <ktc/export/export.hpp>
+#include <ktc/core/parallel.hpp>
+#include <ktc/core/si_units.hpp>
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

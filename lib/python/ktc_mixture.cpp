@@ -1,11 +1,11 @@
-// ktc._ktc.mixture() and mixture_transport(): the library's mixture (ktc/mixture_spec.hpp) and its
-// Chapman–Enskog transport (ktc/mixture_transport.hpp) over temperatures × compositions, as flat
+// ktc._ktc.mixture() and mixture_transport(): the library's mixture (ktc/mixture/mixture_spec.hpp) and its
+// Chapman–Enskog transport (ktc/mixture/mixture_transport.hpp) over temperatures × compositions, as flat
 // columns named by ktc::mixture_columns (ktc-mixture's names); shapes are the Python layer's.
 #include "interruptible.hpp"
 
-#include <ktc/mixture_spec.hpp>
-#include <ktc/mixture_transport.hpp>
-#include <ktc/parallel.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
+#include <ktc/core/parallel.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>

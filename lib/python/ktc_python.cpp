@@ -3,38 +3,38 @@
 // reaches them: `interruptible`) and the elements shared among threads. Broadcasting, shapes,
 // dtypes, the type and integer rules, names and warnings are the pure-Python layer's
 // (ktc/__init__.py); every range check is the library's.
-#include <ktc/bird.hpp>
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/chi_table.hpp>
-#include <ktc/collision.hpp>
-#include <ktc/cross_section_cache.hpp>
-#include <ktc/unit_scales.hpp>
-#include <ktc/cross_section.hpp>
-#include <ktc/md/enskog.hpp>
-#include <ktc/md/enskog_mixture.hpp>
-#include <ktc/error.hpp>
+#include <ktc/bird/bird.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/bird/chi_table.hpp>
+#include <ktc/dilute/collision.hpp>
+#include <ktc/dilute/cross_section_cache.hpp>
+#include <ktc/potential/unit_scales.hpp>
+#include <ktc/dilute/cross_section.hpp>
+#include <ktc/dense/enskog.hpp>
+#include <ktc/dense/enskog_mixture.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
 #include <ktc/md/heat_flow.hpp>
-#include <ktc/interrupt.hpp>
-#include <ktc/md/lammps.hpp>
+#include <ktc/core/interrupt.hpp>
+#include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/eos.hpp>
-#include <ktc/parallel.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/scattering.hpp>
-#include <ktc/seeds.hpp>
+#include <ktc/core/parallel.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/scattering.hpp>
+#include <ktc/core/seeds.hpp>
 #include <ktc/md/sllod.hpp>
-#include <ktc/sonine_transport.hpp>
-#include <ktc/suggest.hpp>
-#include <ktc/tabulated_potential.hpp>
+#include <ktc/dilute/sonine_transport.hpp>
+#include <ktc/core/suggest.hpp>
+#include <ktc/potential/tabulated_potential.hpp>
 #include <ktc/version.hpp>
-#include <ktc/virial.hpp>
-#include <ktc/viscosity_fit.hpp>
+#include <ktc/dilute/virial.hpp>
+#include <ktc/sph/viscosity_fit.hpp>
 
 #include "interruptible.hpp"
 
 #include <pybind11/numpy.h>
-#include <ktc/si_units.hpp>
+#include <ktc/core/si_units.hpp>
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -255,7 +255,7 @@ struct MdSettings {
   }
   bool use_lammps() const { return engine == "lammps"; }
   /// The state of element i: its density and temperature, its seed ktc::state_point_seed(seed, i,
-  /// streams) (ktc/seeds.hpp; `streams` = Green–Kubo's runs), as the apps' row i.
+  /// streams) (ktc/core/seeds.hpp; `streams` = Green–Kubo's runs), as the apps' row i.
   ktc::MdState at(double rho, double T, std::size_t i, int streams = 1) const {
     ktc::MdState s = base;
     s.density = rho, s.temperature = T, s.seed = ktc::state_point_seed(base.seed, i, static_cast<std::uint64_t>(streams));
@@ -300,7 +300,7 @@ py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, 
   const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
   return to_dict(for_each_element(t.size(), threads, names,
                                   [&](std::size_t i, Columns& c) {
-                                    ktc::BirdShearOptions so;  // Bird's (ktc/bird.hpp)
+                                    ktc::BirdShearOptions so;  // Bird's (ktc/bird/bird.hpp)
                                     so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = ktc::state_point_seed(seed, i);
                                     so.bird.mass = mass, so.bird.boltzmann = boltzmann, so.step = step;
                                     const ktc::BirdShearResult r = ktc::bird_shear(*table, t[i], g[i], so);
@@ -424,7 +424,7 @@ void put_sequence(py::dict& d, const std::string& name, const ktc::SonineSequenc
   d[py::str(name + "_status")] = std::string(ktc::to_string(s.status));
 }
 
-/// Enskog's hard-body mixture (ktc/md/enskog_mixture.hpp): the sequences of η and κ, the
+/// Enskog's hard-body mixture (ktc/dense/enskog_mixture.hpp): the sequences of η and κ, the
 /// Maxwellian parts, K per species, χ and the diffusion ratios S × S, the status.
 py::dict enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
                                   const std::vector<double>& n, double T, int order, const std::vector<double>& chi,
@@ -530,17 +530,17 @@ void bind_errors(py::module_& m) {
   }, py::arg("function"), py::arg("argument"), py::arg("value"), py::arg("why"),
         "ktc's message for a refused argument (the Python layer's type and integer rules use it)");
   m.def("match_word", &ktc::match_word, py::arg("word"), py::arg("candidates"),
-        "the index of `word` among `candidates` (exact, else the one equal but for case), or None (ktc/suggest.hpp)");
+        "the index of `word` among `candidates` (exact, else the one equal but for case), or None (ktc/core/suggest.hpp)");
   m.def("did_you_mean", &ktc::did_you_mean, py::arg("word"), py::arg("candidates"), py::arg("quoted") = true,
-        "'did you mean \"x\"?' for the candidates close to `word`, or '' (ktc/suggest.hpp)");
+        "'did you mean \"x\"?' for the candidates close to `word`, or '' (ktc/core/suggest.hpp)");
   m.def("unknown_word_reason", &ktc::unknown_word_reason, py::arg("word"), py::arg("candidates"),
-        "'must be one of a, b; did you mean \"b\"?' (ktc/suggest.hpp)");
+        "'must be one of a, b; did you mean \"b\"?' (ktc/core/suggest.hpp)");
   m.def("check_unit_scales", [](const ktc::Potential& p, double k_B, double mass) {
     if (const auto u = ktc::unit_system_of(k_B)) ktc::check_unit_scales(p, *u, mass);  // a mass of 0: not given
   });
   m.def("unit_systems", [] {
     return std::vector<std::string>{ktc::to_string(ktc::UnitSystem::reduced), ktc::to_string(ktc::UnitSystem::si)};
-  }, "the names of units= (ktc/si_units.hpp)");
+  }, "the names of units= (ktc/core/si_units.hpp)");
   m.def("default_threads", &ktc::default_threads, "the library's default thread count (every core)");
   m.def("validate_threads", [](int threads) { ktc::validate_threads("threads", threads); return threads; },
         py::arg("threads"), "the library's rule for a thread count (1 … ktc::max_threads), InvalidArgument otherwise");
@@ -636,6 +636,6 @@ PYBIND11_MODULE(_ktc, m) {
   m.def("clear_cache", &ktc::clear_cross_section_cache);
   m.def("set_cache_capacity", &ktc::set_cross_section_cache_capacity, py::arg("bytes"));
   m.attr("__version__") = ktc::version_string;
-  m.attr("boltzmann_si") = ktc::boltzmann_si;  // ktc.k_B, ktc.u: the library's constants (ktc/si_units.hpp)
+  m.attr("boltzmann_si") = ktc::boltzmann_si;  // ktc.k_B, ktc.u: the library's constants (ktc/core/si_units.hpp)
   m.attr("atomic_mass_unit_si") = ktc::atomic_mass_unit_si;
 }

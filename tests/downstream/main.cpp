@@ -1,9 +1,9 @@
 // A downstream program: the example of the README, checked. χ for hard disks must be
 // π − 2 arcsin(b/σ); η for hard disks (1/2σ)(mkT/π)^{1/2}; B3/B2² for hard disks 4/3 − √3/π.
-#include <ktc/chapman_enskog.hpp>
-#include <ktc/potential_spec.hpp>
-#include <ktc/scattering.hpp>
-#include <ktc/virial.hpp>
+#include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/potential/potential_spec.hpp>
+#include <ktc/dilute/scattering.hpp>
+#include <ktc/dilute/virial.hpp>
 
 #include <cmath>
 #include <cstdio>

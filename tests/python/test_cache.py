@@ -1,4 +1,4 @@
-"""The cache of cross-section tables from Python (ktc/cross_section_cache.hpp, issue 31): a repeated
+"""The cache of cross-section tables from Python (ktc/dilute/cross_section_cache.hpp, issue 31): a repeated
 call is served by it with the same digits and no table work; a different tolerance is a miss."""
 import numpy as np
 

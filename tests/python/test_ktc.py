@@ -181,7 +181,7 @@ def test_md_entry_points_equal_the_apps_for_the_same_seed():
 
 
 def test_state_point_i_is_the_apps_row_i_for_the_same_seed():
-    # One rule, the library's ktc::state_point_seed (ktc/seeds.hpp): state point i runs on seed + i
+    # One rule, the library's ktc::state_point_seed (ktc/core/seeds.hpp): state point i runs on seed + i
     # (times the runs for Green–Kubo), in every app as in Python — the same numbers, point by point.
     lucy = ktc.potential("lucy")
     gk = ("--N", 64, "--steps", 1000, "--t-max", 0.5, "--t-cut", 0.4, "--blocks", 4, "--runs", 2, "--seed", 5)

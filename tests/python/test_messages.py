@@ -1,6 +1,6 @@
 """Errors that say what to do (issue 31, item 4): a wrong keyword names the function and the closest
 keyword; words (orders, units, engines, thermostats, rules) in any case, else the accepted words and
-the closest — the library's one rule (ktc/suggest.hpp) behind the apps and Python alike."""
+the closest — the library's one rule (ktc/core/suggest.hpp) behind the apps and Python alike."""
 import pytest
 
 import ktc

@@ -193,7 +193,7 @@ def test_enskog_mixture_gives_the_numbers_of_the_cpp_test():
 
 
 def test_enskog_mixture_of_identical_species_is_the_one_species_fluid():
-    # The one-species theory (ktc.equivalent_hard_body, ktc.enskog_ratios; ktc/md/enskog.hpp): the
+    # The one-species theory (ktc.equivalent_hard_body, ktc.enskog_ratios; ktc/dense/enskog.hpp): the
     # hard body of the mixture's thermal pressure is σ = 1 with the mixture's χ; D/D0 = 1/χ; η/η0 and
     # κ/κ0 at the converged order within the four digits of the literature's constants, 2e-4 (bρ)²χ
     # (as tests/test_enskog_mixture.cpp).

@@ -29,9 +29,9 @@ Potential = _ktc.Potential
 Mixture = _ktc.Mixture
 InvalidArgument = _ktc.InvalidArgument  #: a ValueError: ktc refused an argument (its message says which)
 Error = _ktc.Error                      #: a RuntimeError: a computation failed
-k_B = _ktc.boltzmann_si      #: Boltzmann's constant, J/K (exact, SI 2019; ktc/si_units.hpp)
-u = _ktc.atomic_mass_unit_si  #: atomic mass constant, kg (CODATA 2018; ktc/si_units.hpp)
-_DEFAULT_THREADS = _ktc.default_threads()  # the library's one default (ktc/parallel.hpp), the apps' too
+k_B = _ktc.boltzmann_si      #: Boltzmann's constant, J/K (exact, SI 2019; ktc/core/si_units.hpp)
+u = _ktc.atomic_mass_unit_si  #: atomic mass constant, kg (CODATA 2018; ktc/core/si_units.hpp)
+_DEFAULT_THREADS = _ktc.default_threads()  # the library's one default (ktc/core/parallel.hpp), the apps' too
 #: The library's defaults by function and keyword: the signatures below read theirs from it.
 _D = _ktc.defaults()
 _ALIASES = {"epsilon": "eps"}
@@ -556,7 +556,7 @@ def limits(pot):
 
 
 # ---- stochastic methods: one independent run per element (seed + element index) ------------
-# Element i runs on the seed ktc::state_point_seed(seed, i, streams) of the library (ktc/seeds.hpp):
+# Element i runs on the seed ktc::state_point_seed(seed, i, streams) of the library (ktc/core/seeds.hpp):
 # seed + i, times the runs for green_kubo and green_kubo_binary — the apps' row i, digit for digit.
 
 def _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, **extra):
@@ -767,7 +767,7 @@ def export(format, pot, T, units="reduced", m=_X["m"], order=_X["order"], rtol=_
                        output or "", units == "si", threads)
 
 
-# ---- the cache of cross-section tables (ktc/cross_section_cache.hpp) ----------------------------
+# ---- the cache of cross-section tables (ktc/dilute/cross_section_cache.hpp) ----------------------------
 
 def cache_info():
     """What the process-wide cache of cross-section tables holds and has done: a dict with

@@ -1,8 +1,8 @@
 #pragma once
 // Private: what the export writers share (lib/src/export/*.cpp) and their declarations for the
 // registry (export.cpp).
-#include <ktc/export.hpp>
-#include <ktc/suggest.hpp>
+#include <ktc/export/export.hpp>
+#include <ktc/core/suggest.hpp>
 
 #include <string>
 #include <vector>

@@ -2,9 +2,9 @@
 // and mass), and the unlike pairs' first-order binary diffusion from one multicomponent run.
 #include "export_detail.hpp"
 
-#include <ktc/mixture_spec.hpp>
-#include <ktc/mixture_transport.hpp>
-#include <ktc/suggest.hpp>
+#include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/mixture/mixture_transport.hpp>
+#include <ktc/core/suggest.hpp>
 
 namespace ktc {
 

@@ -4,7 +4,7 @@
 // written at the temperatures given and checked at the geometric midpoints between them.
 #include "export_detail.hpp"
 
-#include <ktc/si_units.hpp>
+#include <ktc/core/si_units.hpp>
 
 #include <algorithm>
 #include <sstream>

@@ -4,7 +4,7 @@
 // ktc's values with their errors; there is no fit.
 #include "export_detail.hpp"
 
-#include <ktc/json.hpp>
+#include <ktc/core/json.hpp>
 
 #include <sstream>
 

@@ -6,8 +6,8 @@
 // Schmidt number, d_ref from η(T_ref).
 #include "export_detail.hpp"
 
-#include <ktc/constants.hpp>
-#include <ktc/si_units.hpp>
+#include <ktc/core/constants.hpp>
+#include <ktc/core/si_units.hpp>
 
 #include <cmath>
 #include <sstream>

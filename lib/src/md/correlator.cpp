@@ -1,7 +1,7 @@
 // The multiple-tau correlator: see ktc/md/correlator.hpp.
 #include <ktc/md/correlator.hpp>
 
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 // The pair-force engine of the MD: see ktc/md/engine.hpp and docs/design.md, "Dense fluid".
 #include <ktc/md/engine.hpp>
 
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/state.hpp>
 
 #include "md/masses.hpp"

@@ -1,7 +1,7 @@
 // The pair forces of a mixture (PairEngine with a PairTable): see ktc/md/engine.hpp.
 #include <ktc/md/engine.hpp>
 
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 #include "md/pair_kernel.hpp"
 

@@ -3,8 +3,8 @@
 
 #include <ktc/md/simulation.hpp>
 
-#include "blocking.hpp"
-#include "enum_names.hpp"
+#include "core/blocking.hpp"
+#include "core/enum_names.hpp"
 
 #include <cmath>
 #include <vector>

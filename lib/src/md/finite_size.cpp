@@ -1,6 +1,6 @@
 // The Yeh–Hummer finite-size correction of D (ktc/md/finite_size.hpp).
-#include <ktc/constants.hpp>
-#include <ktc/error.hpp>
+#include <ktc/core/constants.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/finite_size.hpp>
 
 #include <cmath>

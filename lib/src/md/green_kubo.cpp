@@ -6,9 +6,9 @@
 #include <ktc/md/gk_plateau.hpp>
 #include <ktc/md/simulation.hpp>
 #include <ktc/md/target_error.hpp>
-#include <ktc/parallel.hpp>
+#include <ktc/core/parallel.hpp>
 
-#include "blocking.hpp"
+#include "core/blocking.hpp"
 #include "md/green_kubo_detail.hpp"
 
 #include <algorithm>

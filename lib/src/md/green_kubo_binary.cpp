@@ -3,9 +3,9 @@
 
 #include <ktc/md/correlator.hpp>
 #include <ktc/md/simulation.hpp>
-#include <ktc/parallel.hpp>
+#include <ktc/core/parallel.hpp>
 
-#include "blocking.hpp"
+#include "core/blocking.hpp"
 #include "md/green_kubo_detail.hpp"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 
 #include <ktc/md/simulation.hpp>
 
-#include "blocking.hpp"
+#include "core/blocking.hpp"
 
 #include <algorithm>
 #include <cmath>

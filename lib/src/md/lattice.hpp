@@ -1,7 +1,7 @@
 #pragma once
 // MD starting positions (Simulation, md/simulation.cpp; the LAMMPS decks, md/lammps.cpp). Private
 // to the library.
-#include "random.hpp"
+#include "core/random.hpp"
 
 #include <cmath>
 #include <cstddef>

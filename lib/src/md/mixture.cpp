@@ -1,9 +1,9 @@
 // A mixture's composition and its checks: see ktc/md/mixture.hpp.
 #include <ktc/md/mixture.hpp>
 
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
-#include "random.hpp"
+#include "core/random.hpp"
 
 #include <algorithm>
 #include <cmath>

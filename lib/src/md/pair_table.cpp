@@ -1,7 +1,7 @@
 // The pair potentials of a mixture: see ktc/md/pair_table.hpp.
 #include <ktc/md/pair_table.hpp>
 
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 #include <algorithm>
 #include <cmath>

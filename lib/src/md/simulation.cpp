@@ -3,9 +3,9 @@
 
 #include "md/lattice.hpp"
 #include "md/masses.hpp"
-#include "random.hpp"
+#include "core/random.hpp"
 
-#include <ktc/interrupt.hpp>
+#include <ktc/core/interrupt.hpp>
 
 #include <cmath>
 #include <string>

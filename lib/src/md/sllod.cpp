@@ -3,7 +3,7 @@
 
 #include <ktc/md/simulation.hpp>
 
-#include "blocking.hpp"
+#include "core/blocking.hpp"
 
 #include <boost/math/special_functions/gamma.hpp>
 

@@ -1,11 +1,11 @@
 // The MD state, its run information and its validation: see ktc/md/state.hpp.
 #include <ktc/md/state.hpp>
 
-#include <ktc/constants.hpp>
-#include <ktc/error.hpp>
-#include <ktc/potential.hpp>
+#include <ktc/core/constants.hpp>
+#include <ktc/core/error.hpp>
+#include <ktc/potential/potential.hpp>
 
-#include "enum_names.hpp"
+#include "core/enum_names.hpp"
 
 #include <algorithm>
 

@@ -1,8 +1,8 @@
 // Precision on demand: the stopping rule of ktc/md/target_error.hpp.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/target_error.hpp>
 
-#include "../enum_names.hpp"
+#include "core/enum_names.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
 #pragma once
 /// \file detail/gauss_kronrod.hpp
-/// Implementation detail of ktc/quadrature.hpp (not an interface): the Gauss–Kronrod rules laid
+/// Implementation detail of ktc/core/quadrature.hpp (not an interface): the Gauss–Kronrod rules laid
 /// out flat, the QUADPACK error estimate of one rule application, and the state of the adaptive
 /// quadratures built on them (a scalar segment; `VectorQuadrature` for K components on shared
-/// subintervals). The error heuristic and the refinement are described in ktc/quadrature.hpp.
-#include <ktc/constants.hpp>
+/// subintervals). The error heuristic and the refinement are described in ktc/core/quadrature.hpp.
+#include <ktc/core/constants.hpp>
 
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file detail/gauss_legendre.hpp
-/// Implementation detail of ktc/potential.hpp (not an interface): fixed-point Gauss–Legendre rules
+/// Implementation detail of ktc/potential/potential.hpp (not an interface): fixed-point Gauss–Legendre rules
 /// with compile-time nodes, for the potentials' cancellation-free φ increments.
 #include <cstddef>
 

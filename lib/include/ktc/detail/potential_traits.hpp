@@ -1,6 +1,6 @@
 #pragma once
 /// \file detail/potential_traits.hpp
-/// Implementation detail of ktc/potential.hpp (not an interface): which optional members a kernel
+/// Implementation detail of ktc/potential/potential.hpp (not an interface): which optional members a kernel
 /// shape or a potential type provides (f'(q)/q, a divided difference, its own φ increment).
 #include <type_traits>
 #include <utility>

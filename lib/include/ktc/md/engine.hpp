@@ -24,7 +24,7 @@
 /// |u_a| + |u_b| + |Δδ| (r_c + skin)/L; the list is rebuilt when that bound for the two largest |u|
 /// may exceed the skin.
 #include <ktc/md/pair_table.hpp>
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <array>
 #include <cstdint>

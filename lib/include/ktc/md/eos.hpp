@@ -17,10 +17,10 @@
 ///     rescaling thermostat (plain kicks, then the reset), or without `rescale` the exact Gaussian
 ///     kick of ktc/md/state.hpp.
 /// Averages are block averages after the equilibration with standard errors by the blocking
-/// method (as in ktc/bird.hpp). Deterministic for a given seed.
-#include <ktc/error.hpp>
+/// method (as in ktc/bird/bird.hpp). Deterministic for a given seed.
+#include <ktc/core/error.hpp>
 #include <ktc/md/state.hpp>
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <string>
 

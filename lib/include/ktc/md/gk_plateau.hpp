@@ -46,7 +46,7 @@
 ///
 /// Cheap: about 1800 evaluations of the 2 × 2 fit over the window (`fit_evaluations`) for 16
 /// blocks and 100 lags — a few milliseconds.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 #include <string>
 #include <vector>

@@ -29,10 +29,10 @@
 /// is the physics, the value is a property of its cut-off and of N (larger boxes cut the tail off
 /// later), and the result is ok with t_cut and the tail slope beside the value — report all three.
 /// D (the VACF) keeps the first-noise rule for t_cut = 0.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/state.hpp>
 #include <ktc/md/target_error.hpp>
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <string>
 #include <vector>

@@ -21,7 +21,7 @@
 ///   κ = 1/(D V k T²) [L_QQ − L_QJ²/L_JJ],   L_AB = ∫ ⟨A(t)·B(0)⟩ dt,
 ///
 /// the heat conductivity at zero diffusion flux (the one a steady experiment measures, and
-/// Chapman–Enskog's κ of ktc/mixture_transport.hpp), with Q = Σ_i [e_i v_i + W_i·v_i] the energy
+/// Chapman–Enskog's κ of ktc/mixture/mixture_transport.hpp), with Q = Σ_i [e_i v_i + W_i·v_i] the energy
 /// current times V (e_i with each particle's mass). The combination is unchanged when Q gains any
 /// multiple of J — the partial enthalpies times the species' diffusion currents (in a binary with
 /// zero momentum both are multiples of J), or a shift of either species' energy zero — so it needs
@@ -39,7 +39,7 @@
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/mixture.hpp>
 #include <ktc/md/pair_table.hpp>
-#include <ktc/named_value.hpp>
+#include <ktc/core/named_value.hpp>
 
 #include <string>
 #include <vector>

@@ -17,10 +17,10 @@
 /// rest is cut into blocks, J and dT/dx are averaged per block and their standard errors (by
 /// blocking) combine into κ's. The linear region and the size of the temperature difference are
 /// reported, so that a reader can check that the response is linear (ΔT ≪ T).
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/state.hpp>
 #include <ktc/md/target_error.hpp>
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <string>
 #include <vector>

@@ -5,11 +5,11 @@
 /// table (ktc/md/pair_table.hpp). Simulation(table, state, mixture) puts the species on the
 /// lattice sites in an order drawn from the state's seed, with Maxwellian velocities of variance
 /// kT/m_a and no centre-of-mass motion. The mixture's masses replace MdState::mass. (The kinetic
-/// theory's mixture, ktc::Mixture of ktc/mixture.hpp, is a separate type: the MD needs counts
+/// theory's mixture, ktc::Mixture of ktc/mixture/mixture.hpp, is a separate type: the MD needs counts
 /// where the theory needs fractions.)
 #include <ktc/md/pair_table.hpp>
 #include <ktc/md/state.hpp>
-#include <ktc/mixture.hpp>
+#include <ktc/mixture/mixture.hpp>
 
 #include <cstdint>
 #include <vector>

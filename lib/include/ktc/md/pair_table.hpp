@@ -4,7 +4,7 @@
 /// a symmetric S × S table, φ_ab = φ_ba, each a finite-range potential without a hard core, all in
 /// one dimension. The engine's cells and list follow the largest range (range()); each pair is cut
 /// at its own. One species is the table of one potential (the single-species MD is that case).
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <vector>
 

@@ -17,7 +17,7 @@
 #include <ktc/md/engine.hpp>
 #include <ktc/md/mixture.hpp>
 #include <ktc/md/state.hpp>
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <cstdint>
 #include <limits>

@@ -17,10 +17,10 @@
 /// zero_rate_viscosity: weighted least squares η(γ̇) = η0 + a γ̇^e over the rates given (e = 1 by
 /// default; SLLOD's η is even in γ̇, and mode coupling predicts η0 − A γ̇^{1/2} in 3D and a
 /// logarithm in 2D, so the fit form is a choice the caller states), with η0's standard error.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 #include <ktc/md/state.hpp>
 #include <ktc/md/target_error.hpp>
-#include <ktc/potential.hpp>
+#include <ktc/potential/potential.hpp>
 
 #include <string>
 #include <vector>

@@ -5,7 +5,7 @@
 /// checks before a run. The box is periodic, square (cubic), L = (N/ρ)^{1/D}, or elongated along x.
 /// The range of the potential sets the unit of length (Lucy's h), ε its energy, m the mass; times
 /// are in units of h (m/ε)^{1/2}.
-#include <ktc/error.hpp>
+#include <ktc/core/error.hpp>
 
 #include <cstdint>
 #include <functional>
