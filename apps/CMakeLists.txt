@@ -6,7 +6,7 @@ if(KTC_SANITIZE)
 endif()
 # Shared app plumbing: list parsing, output formats, error handling (not installed).
 add_library(ktc_app_support STATIC support/app_support.cpp support/columns.cpp support/default_units.cpp support/parallel_rows.cpp support/progress.cpp
-            support/suggest_options.cpp support/temperatures.cpp support/threads.cpp)
+            support/method_options.cpp support/suggest_options.cpp support/temperatures.cpp support/threads.cpp)
 target_include_directories(ktc_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ktc_app_support PUBLIC ktc::ktc CLI11::CLI11 fmt::fmt)
 ktc_set_warnings(ktc_app_support)

@@ -10,6 +10,7 @@
 // as Python's element k.
 // green-kubo, shear and heat also run in LAMMPS (--engine lammps; ktc/md/lammps/lammps.hpp), same columns.
 #include "app_support.hpp"
+#include "method_options.hpp"
 #include "default_units.hpp"
 #include "temperatures.hpp"
 #include "threads.hpp"
@@ -17,6 +18,7 @@
 #include <ktc/dense/enskog.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
+#include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/eos.hpp>
@@ -212,9 +214,9 @@ void add_target_options(CLI::App& sub, ktc::TargetRequest& t, const std::string&
       ->needs(target);
 }
 
+/// green-kubo's options: the method's (ktc::green_kubo_method(), bound into `method`) and the app's.
 struct GkOptions {
-  int runs = ktc::GreenKuboOptions{}.runs, blocks = ktc::GreenKuboOptions{}.blocks, points = ktc::GreenKuboOptions{}.points;
-  double t_max = ktc::GreenKuboOptions{}.t_max, t_cut = ktc::GreenKuboOptions{}.t_cut;
+  ktc::GreenKuboOptions method;
   bool no_diffusion = false;
   std::string running;
   ktc::TargetRequest target;
@@ -242,10 +244,8 @@ void write_running(std::ofstream& out, const StatePoint& sp, const ktc::GreenKub
 /// The options of the Green–Kubo run at `sp` (its progress attached by the caller).
 /// State point k's options (its seeds: ktc::state_point_seed over the runs).
 ktc::GreenKuboOptions gk_options(const StateOptions& o, const GkOptions& g, const StatePoint& sp, std::size_t k, bool lammps) {
-  ktc::GreenKuboOptions opt;
-  opt.state = md_state(o, sp, k, static_cast<std::uint64_t>(g.runs));
-  opt.runs = g.runs;  // not the thread count: the result depends on the seed and the options only
-  opt.blocks = g.blocks, opt.t_max = g.t_max, opt.t_cut = g.t_cut, opt.points = g.points;
+  ktc::GreenKuboOptions opt = g.method;  // runs: not the thread count (the result depends on the seed and the options only)
+  opt.state = md_state(o, sp, k, static_cast<std::uint64_t>(g.method.runs));
   opt.target = g.target;
   opt.threads = o.co.threads, opt.diffusion = !g.no_diffusion && !lammps;
   return opt;
@@ -255,33 +255,30 @@ int green_kubo_main(StateOptions o, GkOptions g, const CLI::App& sub) {
   const ktc::Potential pot = ktc::app::resolve_common_options(sub, o.co);
   const auto fmt = ktc::app::parse_format(o.format);
   const ktc::app::DefaultUnits units = in_run_units(o, sub, pot);
-  if (!sub.count("--t-max")) g.t_max = ktc::app::in_units(g.t_max, units.time, "--t-max");
+  if (!sub.count("--t-max")) g.method.t_max = ktc::app::in_units(g.method.t_max, units.time, "--t-max");
   const std::vector<StatePoint> points = state_points(o, sub, units);
   ktc::LammpsOptions lo;
   const bool lammps = use_lammps(o, lo);
   if (!lammps) check_points(points, [&](const StatePoint& sp) { ktc::validate_green_kubo(gk_options(o, g, sp, 0, lammps), pot); });
   ktc::app::Table t;
   t.meta = meta(pot, o, "green-kubo");
-  t.meta.insert(t.meta.begin() + 4, {"t_max", ktc::format_value(g.t_max)});  // after dt
+  t.meta.insert(t.meta.begin() + 4, {"t_max", ktc::format_value(g.method.t_max)});  // after dt
   t.keys = {"rho", "T", "N"};
-  t.columns = {"rho", "T", "N", "eta", "eta_error", "kappa", "kappa_error", "D", "D_error", "D_msd", "D_msd_error", "t_cut_eta",
-               "t_cut_kappa", "T_measured", "PV_pot", "PV_pot_error", "energy_drift", "steps", "status", "D_inf", "D_inf_error",
-               "eta_tail_slope", "eta_tail_slope_error", "kappa_tail_slope", "kappa_tail_slope_error", "stop"};
+  t.columns = {"rho", "T"};
+  for (const std::string& c : ktc::green_kubo_method().column_names()) t.columns.push_back(c);
   ktc::app::Outcome outcome;
   std::optional<std::ofstream> running;
   if (!g.running.empty()) running = open_running(g.running);
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
-  StepCounter counter(progress, static_cast<double>(points.size()) * g.runs, md_state(o, points.front(), 0));
+  StepCounter counter(progress, static_cast<double>(points.size()) * g.method.runs, md_state(o, points.front(), 0));
   for (std::size_t k = 0; k < points.size(); ++k) {
     ktc::GreenKuboOptions opt = gk_options(o, g, points[k], k, lammps);
     attach_progress(g.target, progress, counter, opt.state, opt.target);
     const ktc::GreenKuboResult r = lammps ? ktc::lammps_green_kubo(pot, opt, lo) : ktc::green_kubo(pot, opt);
     outcome.add(r.run.status, r.run.reason);
-    t.rows.push_back({points[k].rho, points[k].T, r.particles, r.eta.value, r.eta.error, r.kappa.value, r.kappa.error,
-                      r.D.value, r.D.error, r.D_msd.value, r.D_msd.error, r.eta.t_cut, r.kappa.t_cut, r.run.temperature,
-                      r.PV_pot, r.PV_pot_error, r.run.energy_drift, r.run.steps, std::string(ktc::to_string(r.run.status)),
-                      r.D_infinite, r.D_infinite_error, r.eta.tail_slope, r.eta.tail_slope_error, r.kappa.tail_slope,
-                      r.kappa.tail_slope_error, std::string(ktc::stop_name(r.target))});
+    std::vector<Cell> row{points[k].rho, points[k].T};
+    for (Cell& c : ktc::app::method_cells(ktc::green_kubo_method(), r)) row.push_back(std::move(c));
+    t.rows.push_back(std::move(row));
     if (running) write_running(*running, points[k], r);
   }
   ktc::app::print(t, fmt);  // the table first: it is not lost when the side file fails
@@ -508,10 +505,7 @@ void add_binary_options(CLI::App& sub, StateOptions& o, BinaryCli& b) {
   ktc::app::add_threads_option(sub, o.co.threads);
   ktc::app::option(sub, "--format", o.format, "table | csv | json");
   sub.add_flag("--quiet", o.co.quiet, "no progress line");
-  ktc::app::option(sub, "--runs", b.gk.runs, "independent runs (default " + std::to_string(b.gk.runs) + ")");
-  ktc::app::option(sub, "--blocks", b.gk.blocks, "blocks per run (default " + std::to_string(b.gk.blocks) + ")");
-  ktc::app::option(sub, "--t-max", b.gk.t_max, "longest correlation lag (default " + ktc::format_value(b.gk.t_max) + ")");
-  ktc::app::option(sub, "--t-cut", b.gk.t_cut, "cut-off of the integrals (default: as green-kubo's automatic rule)");
+  ktc::app::add_method_options(sub, ktc::green_kubo_method(), b.gk.method);  // green_kubo_binary takes GreenKuboOptions
   sub.add_flag("--no-diffusion", b.gk.no_diffusion, "skip the species' self-diffusion (VACF)");
 }
 
@@ -538,12 +532,11 @@ int binary_main(const StateOptions& o, const BinaryCli& b, const CLI::App& sub) 
   t.columns.emplace_back("status");
   ktc::app::Outcome outcome;
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
-  StepCounter counter(progress, static_cast<double>(points.size()) * b.gk.runs, md_state(o, points.front(), 0));
+  StepCounter counter(progress, static_cast<double>(points.size()) * b.gk.method.runs, md_state(o, points.front(), 0));
   for (std::size_t k = 0; k < points.size(); ++k) {
     const StatePoint& sp = points[k];
-    ktc::GreenKuboOptions opt;
-    opt.state = md_state(o, sp, k, static_cast<std::uint64_t>(b.gk.runs));
-    opt.runs = b.gk.runs, opt.blocks = b.gk.blocks, opt.t_max = b.gk.t_max, opt.t_cut = b.gk.t_cut, opt.points = b.gk.points;
+    ktc::GreenKuboOptions opt = b.gk.method;
+    opt.state = md_state(o, sp, k, static_cast<std::uint64_t>(b.gk.method.runs));
     opt.threads = o.co.threads, opt.diffusion = !b.gk.no_diffusion;
     opt.state.progress = counter.hook();
     const ktc::BinaryGreenKuboResult r = ktc::green_kubo_binary(table, counts, opt);
@@ -567,11 +560,7 @@ int main(int argc, char** argv) {
   EnskogCli ec;
   CLI::App* gk = cli.add_subcommand("green-kubo", "equilibrium MD and the Green-Kubo integrals (eta, kappa, D)");
   add_state_options(*gk, gs);
-  ktc::app::option(*gk, "--runs", g.runs, "independent runs (default " + std::to_string(ktc::GreenKuboOptions{}.runs) + "; each on its own thread up to --threads)");
-  ktc::app::option(*gk, "--blocks", g.blocks, "blocks per run, each with its own correlators (default " + std::to_string(g.blocks) + ")");
-  ktc::app::option(*gk, "--t-max", g.t_max,
-                   "longest correlation lag (default " + ktc::format_value(g.t_max) + ktc::app::si_default_help("tau") + ")");
-  ktc::app::option(*gk, "--t-cut", g.t_cut, "cut-off of the integrals (default: eta, kappa at the plateau of the blocks' running integrals; without one the value where the correlation is lost in its noise, beside the tail slope: ok in 2D (ln t tails), inaccurate in 3D; D where the VACF is lost in its noise)");
+  ktc::app::add_method_options(*gk, ktc::green_kubo_method(), g.method);
   gk->add_flag("--no-diffusion", g.no_diffusion, "skip the VACF and MSD");
   add_target_options(*gk, g.target, "eta and kappa");
   ktc::app::option(*gk, "--running", g.running, "write the running integrals against the cut-off time to this csv file");

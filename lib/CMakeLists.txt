@@ -4,6 +4,7 @@ add_library(ktc)
 target_sources(ktc PRIVATE
   src/core/error.cpp
   src/core/json.cpp
+  src/core/method.cpp
   src/core/si_units.cpp
   src/core/suggest.cpp
 )
@@ -56,6 +57,7 @@ target_sources(ktc PRIVATE
   src/md/gk_plateau.cpp
   src/md/green_kubo.cpp
   src/md/green_kubo_binary.cpp
+  src/md/green_kubo_method.cpp
   src/md/heat_flow.cpp
   src/md/mixture.cpp
   src/md/pair_table.cpp

@@ -41,6 +41,7 @@ add_executable(ktc_tests
   test_target_md.cpp
   test_finite_size.cpp
   test_suggest.cpp
+  test_method.cpp
   test_unit_scales.cpp
 )
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2 GSL::gsl Eigen3::Eigen)

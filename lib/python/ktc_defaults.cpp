@@ -12,10 +12,13 @@
 #include <ktc/mixture/mixture_spec.hpp>
 #include <ktc/md/eos.hpp>
 #include <ktc/md/green_kubo.hpp>
+#include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/sllod.hpp>
 #include <ktc/dilute/virial.hpp>
+
+#include "method_binding.hpp"
 
 #include <pybind11/pybind11.h>
 
@@ -46,7 +49,7 @@ void add_md_defaults(py::dict& d) {
   d["md_eos"] = md_state_defaults(eos.state);
   const ktc::GreenKuboOptions gk;
   py::dict g = md_state_defaults(gk.state);
-  g["runs"] = gk.runs, g["blocks"] = gk.blocks, g["t_max"] = gk.t_max, g["t_cut"] = gk.t_cut;
+  ktcpy::add_method_defaults(ktc::green_kubo_method(), g);
   g["target_error"] = gk.target.error, g["max_steps"] = gk.target.max_steps;
   d["green_kubo"] = g;
   d["green_kubo_binary"] = g;  // the same options (green_kubo_binary takes GreenKuboOptions)
@@ -101,4 +104,9 @@ void bind_defaults(py::module_& m) {
     add_md_defaults(d);
     return d;
   }, "The library's defaults by Python function and keyword (ktc_defaults.cpp).");
+  m.def("methods", [] {
+    py::dict d;
+    d["green_kubo"] = ktcpy::method_description(ktc::green_kubo_method());
+    return d;
+  }, "The methods described once in the library (ktc/core/method.hpp): options (key, kind, default, help) and columns.");
 }

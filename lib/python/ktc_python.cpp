@@ -15,6 +15,7 @@
 #include <ktc/core/error.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
+#include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/core/interrupt.hpp>
 #include <ktc/md/lammps/lammps.hpp>
@@ -32,6 +33,7 @@
 #include <ktc/sph/viscosity_fit.hpp>
 
 #include "interruptible.hpp"
+#include "method_binding.hpp"
 
 #include <pybind11/numpy.h>
 #include <ktc/core/si_units.hpp>
@@ -328,26 +330,20 @@ py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const
                                   }));
 }
 
+/// Green–Kubo at each (ρ, T), one after the other (the runs of each on `threads`): the options and
+/// columns of ktc::green_kubo_method(), the state and engine from MdSettings.
 py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
   const std::vector<double> d = to_vector(rho), t = to_vector(T);
   const MdSettings o(opt);
-  const std::vector<std::string> names{"eta", "eta_error", "kappa", "kappa_error", "D", "D_error", "D_msd", "D_msd_error",
-                                       "t_cut_eta", "t_cut_kappa", "T_measured", "PV_pot", "energy_drift", "status",
-                                       "D_inf", "D_inf_error", "eta_tail_slope", "eta_tail_slope_error",
-                                       "kappa_tail_slope", "kappa_tail_slope_error", "stop", "steps"};
-  return to_dict(for_each_element(d.size(), 1, names, [&](std::size_t i, Columns& c) {
-    ktc::GreenKuboOptions g;
-    g.state = o.at(d[i], t[i], i, o.runs);
-    g.runs = o.runs, g.blocks = o.blocks, g.t_max = o.t_max, g.t_cut = o.t_cut, g.diffusion = o.diffusion, g.threads = threads;
-    g.target = o.target;
-    if (o.use_lammps()) g.diffusion = false;
+  const auto& method = ktc::green_kubo_method();
+  ktc::GreenKuboOptions base;
+  ktcpy::apply_method_options(method, opt, base);
+  return to_dict(for_each_element(d.size(), 1, method.column_names(), [&](std::size_t i, Columns& c) {
+    ktc::GreenKuboOptions g = base;
+    g.state = o.at(d[i], t[i], i, base.runs);
+    g.diffusion = o.diffusion && !o.use_lammps(), g.threads = threads, g.target = o.target;
     const ktc::GreenKuboResult r = o.use_lammps() ? ktc::lammps_green_kubo(p, g, o.lammps) : ktc::green_kubo(p, g);
-    const double v[] = {r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, r.D.value, r.D.error, r.D_msd.value,
-                        r.D_msd.error, r.eta.t_cut, r.kappa.t_cut, r.run.temperature, r.PV_pot, r.run.energy_drift,
-                        status_code(r.run.status), r.D_infinite, r.D_infinite_error, r.eta.tail_slope,
-                        r.eta.tail_slope_error, r.kappa.tail_slope, r.kappa.tail_slope_error, stop_code(r.target),
-                        static_cast<double>(r.run.steps)};
-    for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
+    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
   }));
 }
 
@@ -609,10 +605,7 @@ void bind_names(py::module_& m) {
   py::list names;
   for (int k = 0; k <= static_cast<int>(ktc::Status::last); ++k) names.append(ktc::to_string(static_cast<ktc::Status>(k)));
   m.attr("status_names") = names;
-  py::list stops;
-  stops.append(ktc::stop_name(ktc::TargetOutcome{}));
-  for (ktc::StopReason r : {ktc::StopReason::target_reached, ktc::StopReason::max_steps}) stops.append(ktc::to_string(r));
-  m.attr("stop_names") = stops;
+  m.attr("stop_names") = ktc::stop_names();
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <ktc/core/error.hpp>
 #include <ktc/core/interrupt.hpp>
 #include <ktc/core/json.hpp>
+#include <ktc/core/method.hpp>
 #include <ktc/core/named_value.hpp>
 #include <ktc/core/parallel.hpp>
 #include <ktc/core/quadrature.hpp>
@@ -60,6 +61,7 @@
 #include <ktc/md/gk_plateau.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
+#include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/mixture.hpp>

@@ -245,7 +245,7 @@ def _potential(v):
 _KINDS = {
     "pot": _potential,
     "E": _array, "b": _array, "T": _array, "rho": _array, "rate": _array, "eta": _array, "r": _array, "phi": _array,
-    "l": _int, "s": _int, "dim": _int, "runs": _int, "blocks": _int, "slabs": _int, "order": _order, "threads": _threads,
+    "l": _int, "s": _int, "dim": _int, "runs": _int, "blocks": _int, "points": _int, "slabs": _int, "order": _order, "threads": _threads,
     "N": _long, "steps": _long, "particles": _long, "collisions": _long, "swap_every": _long, "max_evaluations": _long,
     "equilibration": _optional(_long), "seed": _seed,
     "abs_tol": _real, "rtol": _real, "tol": _real, "m": _real, "k_B": _real, "h": _real, "dt": _real, "t_max": _real,
@@ -613,12 +613,13 @@ def md_eos(pot, rho, T, N=_E["N"], steps=_E["steps"], dt=_E["dt"], equilibration
 
 @_checked()
 def green_kubo(pot, rho, T, N=_G["N"], steps=_G["steps"], dt=_G["dt"], equilibration=None, runs=_G["runs"],
-               blocks=_G["blocks"], t_max=_G["t_max"], t_cut=_G["t_cut"], diffusion=True, seed=_G["seed"], m=_G["m"],
+               blocks=_G["blocks"], t_max=_G["t_max"], t_cut=_G["t_cut"], points=_G["points"], diffusion=True, seed=_G["seed"], m=_G["m"],
                k_B=_G["k_B"], skin=_G["skin"], target_error=_G["target_error"], max_steps=_G["max_steps"],
                target_coefficients=None, engine="native", lmp="lmp", lmp_timeout=None, threads=None):
-    """η, κ, D of the dense fluid by Green–Kubo (ktc-md-transport green-kubo): ``.eta, .eta_error,
+    """η, κ, D of the dense fluid by Green–Kubo (ktc-md-transport green-kubo): the columns of the
+    library's description (ktc/md/green_kubo_method.hpp, the app's after rho, T) — ``.N, .eta, .eta_error,
     .kappa, .kappa_error, .D, .D_error, .D_msd, .D_msd_error, .t_cut_eta, .t_cut_kappa, .T_measured,
-    .PV_pot, .energy_drift, .status, .D_inf, .D_inf_error`` (Yeh–Hummer, 3D cubic boxes), the tail slopes
+    .PV_pot, .PV_pot_error, .energy_drift, .steps, .status, .D_inf, .D_inf_error`` (Yeh–Hummer, 3D cubic boxes), the tail slopes
     ``.eta_tail_slope, .kappa_tail_slope`` (and ``_error``) and ``.stop``. ``target_error=E`` (relative):
     blocks are added until the errors of η and κ (or of ``target_coefficients``, e.g. ``["eta"]``) are
     ≤ E·|value|, within ``max_steps`` production steps over all runs; ``.stop`` says what ended the run
@@ -627,7 +628,7 @@ def green_kubo(pot, rho, T, N=_G["N"], steps=_G["steps"], dt=_G["dt"], equilibra
     computed: NaN; ``lmp_timeout`` seconds, None: the library's default, 0: no limit). See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
     shape, (d, t) = _broadcast("green_kubo", rho=rho, T=T)
     o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=runs, blocks=blocks, t_max=t_max,
-                    t_cut=t_cut, diffusion=diffusion, target_error=target_error, max_steps=max_steps,
+                    t_cut=t_cut, points=points, diffusion=diffusion, target_error=target_error, max_steps=max_steps,
                     target_coefficients=target_coefficients,
                     engine=engine, lmp=lmp, lmp_timeout=lmp_timeout)
     return Result(_ktc.green_kubo(pot, d, t, o, threads), shape, "green_kubo")

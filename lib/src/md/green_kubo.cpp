@@ -425,6 +425,10 @@ void validate_gk_options(const char* fn, const GreenKuboOptions& o) {
   const long per_block = covering_block_length(o.state.steps, o.blocks);
   const double block = o.state.dt * static_cast<double>(per_block);
   check_all({[&] {
+               if (o.points < 2 || o.points % 2)  // before anything sizes the correlators by it (0 looped)
+                 throw InvalidArgument(fn, "opt.points", format_value(o.points), "must be even and ≥ 2");
+             },
+             [&] {
                require_positive(fn, "opt.t_max", o.t_max);
                if (o.t_max > block)
                  throw InvalidArgument(fn, "opt.t_max", format_value(o.t_max), "is longer than a block (" + format_value(block) + ")");

@@ -56,6 +56,10 @@ TargetErrorResult TargetErrorController::after_block(const std::vector<TargetEst
 
 const char* stop_name(const TargetOutcome& t) noexcept { return t.requested ? to_string(t.reason) : "steps"; }
 
+std::vector<std::string> stop_names() {
+  return {stop_name(TargetOutcome{}), to_string(StopReason::target_reached), to_string(StopReason::max_steps)};
+}
+
 void validate(const char* fn, const std::string& name, const TargetRequest& t, int min_rounds, long round_steps,
               const std::vector<std::string>& measured) {
   if (!(t.error >= 0 && t.error < 1))

@@ -76,6 +76,8 @@ struct TargetOutcome {
 /// What ended the run, as the apps' `stop` column and Python's `.stop` spell it: "steps" (its
 /// stated length, no target), "target_reached" or "max_steps".
 const char* stop_name(const TargetOutcome& t) noexcept;
+/// Every stop_name, in the order of the codes Python returns ("steps", then each StopReason).
+std::vector<std::string> stop_names();
 
 /// One requested coefficient as it stands after a block.
 struct TargetEstimate {

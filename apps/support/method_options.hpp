@@ -1,0 +1,64 @@
+#pragma once
+// A method's description (ktc/core/method.hpp) as a subcommand's options and a table's columns:
+// the apps take every option a method describes as --key (its '_' written '-'), its help and
+// default from the description, and print its columns under their names.
+#include "app_support.hpp"
+#include "default_units.hpp"
+
+#include <ktc/core/method.hpp>
+
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace ktc::app {
+
+/// "--t-max" for the key "t_max".
+std::string option_name(const std::string& key);
+
+/// `value` as --help shows a default.
+template <class T>
+std::string default_text(const T& value) {
+  if constexpr (std::is_same_v<T, bool>) return value ? "on" : "off";
+  else if constexpr (std::is_floating_point_v<T>) return help_value(value);
+  else return std::to_string(value);
+}
+
+/// Every option of `m` on `sub`, bound to the fields of `opts` (whose values are the defaults shown).
+template <class O, class R>
+void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
+  for (const ktc::MethodOption<O>& o : m.options) {
+    std::visit(
+        [&](const auto& ref) {
+          auto& target = ref(opts);
+          const std::string help = o.help + " (default " + default_text(target) + (o.time ? si_default_help("tau") : "") + ")";
+          if constexpr (std::is_same_v<std::decay_t<decltype(target)>, bool>) sub.add_flag(option_name(o.key), target, help);
+          else option(sub, option_name(o.key), target, help);
+        },
+        o.ref);
+  }
+}
+
+/// The names of `m`'s columns.
+template <class O, class R>
+std::vector<std::string> method_column_names(const ktc::Method<O, R>& m) {
+  return m.column_names();
+}
+
+/// The cells of `r` in `m`'s columns: numbers and counts as they are, statuses and words as text.
+template <class O, class R>
+std::vector<Cell> method_cells(const ktc::Method<O, R>& m, const R& r) {
+  std::vector<Cell> row;
+  for (const ktc::MethodColumn<R>& c : m.columns)
+    std::visit(
+        [&](auto get) {
+          const auto v = get(r);
+          if constexpr (std::is_same_v<decltype(v), const ktc::Status>) row.emplace_back(std::string(ktc::to_string(v)));
+          else if constexpr (std::is_same_v<decltype(v), const char* const>) row.emplace_back(std::string(v));
+          else row.emplace_back(v);
+        },
+        c.get);
+  return row;
+}
+
+}  // namespace ktc::app

@@ -1,0 +1,111 @@
+#pragma once
+/// \file method.hpp
+/// A method described once, as data: its name, its options (key, help, kind, a reference into the
+/// options struct, whose default-constructed value is the default) and its result's columns (name,
+/// help, a getter). The apps' options and columns, Python's keywords, defaults and result keys, and
+/// the docs' option tables follow from the description (docs/design.md, "Methods described once";
+/// docs/extending.md, "A new MD method"). Typed: a reference is a function of the options struct,
+/// a getter a function of the result, both checked by the compiler; no macro layer.
+///
+/// Naming: an option's key is its Python keyword and, with '_' written '-', the apps' --key; a
+/// column's name is the apps' header word and the Python result's key.
+#include <ktc/core/error.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace ktc {
+
+/// What an option's value is: how the apps parse it, Python converts it and the fault suite
+/// generates its bad values.
+enum class OptionKind {
+  real,      ///< any finite number
+  positive,  ///< a number > 0
+  nonnegative,
+  count,  ///< a whole number ≥ 1
+  whole,  ///< a whole number ≥ 0
+  seed,   ///< an unsigned 64-bit integer
+  flag,   ///< on or off
+};
+const char* to_string(OptionKind k) noexcept;
+
+/// A reference to one field of an options struct O (a function so that nested fields, such as
+/// GreenKuboOptions::state.dt, are as easy as direct ones).
+template <class O>
+using OptionRef = std::variant<std::function<double&(O&)>, std::function<int&(O&)>, std::function<long&(O&)>,
+                               std::function<std::uint64_t&(O&)>, std::function<bool&(O&)>>;
+
+/// One option of a method over the options struct O.
+template <class O>
+struct MethodOption {
+  MethodOption(std::string key_, std::string help_, OptionKind kind_, OptionRef<O> ref_, bool time_ = false)
+      : key(std::move(key_)), help(std::move(help_)), kind(kind_), ref(std::move(ref_)), time(time_) {}
+  std::string key;  ///< Python keyword; the apps' --key with '_' as '-'
+  std::string help;
+  OptionKind kind;
+  OptionRef<O> ref;
+  bool time;  ///< a time (in the potential's time scale τ; its SI default is scaled by τ)
+};
+
+/// The field `member` of O (or `member` of the struct O::*outer).
+template <class O, class T>
+OptionRef<O> field(T O::*member) {
+  return std::function<T&(O&)>([member](O& o) -> T& { return o.*member; });
+}
+template <class O, class S, class T>
+OptionRef<O> field(S O::*outer, T S::*member) {
+  return std::function<T&(O&)>([outer, member](O& o) -> T& { return (o.*outer).*member; });
+}
+
+/// What a column's getter returns: a number, a count, a status, or a word (one of the column's
+/// `words`, e.g. the `stop` column's). Each front end spells these its own way: the apps print
+/// statuses and words as text, Python returns them as codes (a status's enum value, a word's index
+/// in `words`) that its package turns back into strings.
+template <class R>
+using ColumnGetter = std::variant<double (*)(const R&), long (*)(const R&), Status (*)(const R&), const char* (*)(const R&)>;
+
+/// One column of a method's result R.
+template <class R>
+struct MethodColumn {
+  MethodColumn(std::string name_, std::string help_, ColumnGetter<R> get_, std::vector<std::string> words_ = {})
+      : name(std::move(name_)), help(std::move(help_)), get(get_), words(std::move(words_)) {}
+  std::string name;
+  std::string help;
+  ColumnGetter<R> get;
+  std::vector<std::string> words;  ///< a word column's values, in the order of their codes
+};
+
+/// A method: name, one-line summary, options over O and the columns of its result R.
+template <class O, class R>
+struct Method {
+  std::string name;
+  std::string summary;
+  std::vector<MethodOption<O>> options;
+  std::vector<MethodColumn<R>> columns;
+
+  /// The option called `key`, or nullptr.
+  const MethodOption<O>* option(const std::string& key) const {
+    for (const MethodOption<O>& o : options)
+      if (o.key == key) return &o;
+    return nullptr;
+  }
+  /// The column names, in order.
+  std::vector<std::string> column_names() const {
+    std::vector<std::string> out;
+    for (const MethodColumn<R>& c : columns) out.push_back(c.name);
+    return out;
+  }
+};
+
+/// The value of option `o` in `opts` as a double (a flag is 0 or 1): the default, read from O{}.
+template <class O>
+double option_value(const MethodOption<O>& o, const O& opts) {
+  O copy = opts;
+  return std::visit([&](const auto& ref) { return static_cast<double>(ref(copy)); }, o.ref);
+}
+
+}  // namespace ktc
