@@ -17,6 +17,7 @@ target_sources(ktc PRIVATE
 )
 # dilute/: scattering, cross sections, collision integrals, Sonine transport, virial coefficients
 target_sources(ktc PRIVATE
+  src/dilute/b_line.cpp
   src/dilute/chapman_enskog.cpp
   src/dilute/collision.cpp
   src/dilute/cross_section.cpp
@@ -32,11 +33,14 @@ target_sources(ktc PRIVATE
 target_sources(ktc PRIVATE
   src/mixture/mixture.cpp
   src/mixture/mixture_spec.cpp
+  src/mixture/mixture_sonine_solves.cpp
   src/mixture/mixture_transport.cpp
+  src/mixture/mixture_values.cpp
 )
 # bird/: Bird's chain and shear
 target_sources(ktc PRIVATE
   src/bird/bird.cpp
+  src/bird/bird_shear.cpp
   src/bird/chi_table.cpp
 )
 # dense/: Enskog's dense-gas theory
@@ -55,6 +59,7 @@ target_sources(ktc PRIVATE
   src/md/finite_size.cpp
   src/md/gk_plateau.cpp
   src/md/green_kubo.cpp
+  src/md/green_kubo_analysis.cpp
   src/md/green_kubo_binary.cpp
   src/md/heat_flow.cpp
   src/md/mixture.cpp
@@ -66,8 +71,15 @@ target_sources(ktc PRIVATE
 )
 # md/lammps/: LAMMPS as the engine
 target_sources(ktc PRIVATE
+  src/md/lammps/decks.cpp
   src/md/lammps/lammps.cpp
+  src/md/lammps/lammps_green_kubo.cpp
+  src/md/lammps/lammps_heat_flow.cpp
+  src/md/lammps/lammps_shear.cpp
+  src/md/lammps/output_reader.cpp
+  src/md/lammps/run_lammps.cpp
   src/md/lammps/subprocess.cpp
+  src/md/lammps/work_dir.cpp
 )
 # export/: exports and their fits
 target_sources(ktc PRIVATE

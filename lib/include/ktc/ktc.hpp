@@ -19,11 +19,18 @@
 #include <ktc/core/suggest.hpp>
 
 // potential/
+#include <ktc/potential/chebyshev_potential.hpp>
+#include <ktc/potential/closed_forms.hpp>
+#include <ktc/potential/kernel_shapes.hpp>
+#include <ktc/potential/kernels.hpp>
 #include <ktc/potential/potential.hpp>
+#include <ktc/potential/potential_common.hpp>
 #include <ktc/potential/potential_registry.hpp>
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/potential/tabulated_potential.hpp>
+#include <ktc/potential/truncation.hpp>
 #include <ktc/potential/unit_scales.hpp>
+#include <ktc/potential/user_potential.hpp>
 
 // dilute/
 #include <ktc/dilute/chapman_enskog.hpp>

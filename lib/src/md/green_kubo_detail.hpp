@@ -22,6 +22,11 @@ std::vector<double> trimmed(std::vector<double> v, std::size_t n);
 std::vector<double> scaled(std::vector<double> v, double c);
 /// Mean and standard error of independent values.
 TransportEstimate mean_error(const std::vector<double>& d);
+/// D from the VACF (at t_cut, or where it is lost in its noise), D from the MSD (one normalised
+/// correlation per block each), and in a cubic 3D box Yeh–Hummer's D∞ with res's η.
+void add_diffusion(int dim, const GreenKuboOptions& opt, const std::vector<double>& t,
+                   const std::vector<std::vector<double>>& vacf, const std::vector<std::vector<double>>& msd,
+                   GreenKuboResult& res);
 /// The options' checks (runs, blocks, t_max, t_cut, the target) beside the state's, each an InvalidArgument.
 void validate_gk_options(const char* function, const GreenKuboOptions& o);
 
