@@ -97,6 +97,9 @@ GreenKuboResult lammps_green_kubo(const Potential& p, const GreenKuboOptions& op
   validate(fn, lo);
   validate_gk(fn, opt);
   refuse_target(fn, opt.target);
+  if (opt.points != GreenKuboOptions{}.points)  // LAMMPS correlates every lag up to t_max itself
+    throw InvalidArgument(fn, "opt.points", format_value(opt.points),
+                          "sets the native engine's multiple-tau correlator (LAMMPS correlates every lag up to t_max)");
   GreenKuboOptions o = opt;
   o.diffusion = false;
   const long block = detail::covering_block_length(o.state.steps, o.blocks), nrep = static_cast<long>(std::ceil(o.t_max / o.state.dt)) + 1;
