@@ -39,12 +39,6 @@ void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
   }
 }
 
-/// The names of `m`'s columns.
-template <class O, class R>
-std::vector<std::string> method_column_names(const ktc::Method<O, R>& m) {
-  return m.column_names();
-}
-
 /// The cells of `r` in `m`'s columns: numbers and counts as they are, statuses and words as text.
 template <class O, class R>
 std::vector<Cell> method_cells(const ktc::Method<O, R>& m, const R& r) {
