@@ -265,7 +265,7 @@ int green_kubo_main(StateOptions o, GkOptions g, const CLI::App& sub) {
   t.meta.insert(t.meta.begin() + 4, {"t_max", ktc::format_value(g.method.t_max)});  // after dt
   t.keys = {"rho", "T", "N"};
   t.columns = {"rho", "T"};
-  for (const std::string& c : ktc::green_kubo_method().column_names()) t.columns.push_back(c);
+  for (const std::string& c : ktc::green_kubo_method().description.column_names()) t.columns.push_back(c);
   ktc::app::Outcome outcome;
   std::optional<std::ofstream> running;
   if (!g.running.empty()) running = open_running(g.running);
@@ -277,7 +277,7 @@ int green_kubo_main(StateOptions o, GkOptions g, const CLI::App& sub) {
     const ktc::GreenKuboResult r = lammps ? ktc::lammps_green_kubo(pot, opt, lo) : ktc::green_kubo(pot, opt);
     outcome.add(r.run.status, r.run.reason);
     std::vector<Cell> row{points[k].rho, points[k].T};
-    for (Cell& c : ktc::app::method_cells(ktc::green_kubo_method(), r)) row.push_back(std::move(c));
+    for (Cell& c : ktc::app::method_cells(ktc::green_kubo_method().description, r)) row.push_back(std::move(c));
     t.rows.push_back(std::move(row));
     if (running) write_running(*running, points[k], r);
   }
@@ -505,7 +505,7 @@ void add_binary_options(CLI::App& sub, StateOptions& o, BinaryCli& b) {
   ktc::app::add_threads_option(sub, o.co.threads);
   ktc::app::option(sub, "--format", o.format, "table | csv | json");
   sub.add_flag("--quiet", o.co.quiet, "no progress line");
-  ktc::app::add_method_options(sub, ktc::green_kubo_method(), b.gk.method);  // green_kubo_binary takes GreenKuboOptions
+  ktc::app::add_method_options(sub, ktc::green_kubo_method().description, b.gk.method);  // green_kubo_binary takes GreenKuboOptions
   sub.add_flag("--no-diffusion", b.gk.no_diffusion, "skip the species' self-diffusion (VACF)");
 }
 
@@ -560,7 +560,7 @@ int main(int argc, char** argv) {
   EnskogCli ec;
   CLI::App* gk = cli.add_subcommand("green-kubo", "equilibrium MD and the Green-Kubo integrals (eta, kappa, D)");
   add_state_options(*gk, gs);
-  ktc::app::add_method_options(*gk, ktc::green_kubo_method(), g.method);
+  ktc::app::add_method_options(*gk, ktc::green_kubo_method().description, g.method);
   gk->add_flag("--no-diffusion", g.no_diffusion, "skip the VACF and MSD");
   add_target_options(*gk, g.target, "eta and kappa");
   ktc::app::option(*gk, "--running", g.running, "write the running integrals against the cut-off time to this csv file");

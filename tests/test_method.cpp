@@ -11,7 +11,7 @@
 using namespace ktc;
 
 TEST_CASE("method description: Green-Kubo's options reach their fields and default to the struct's", "[method]") {
-  const auto& m = green_kubo_method();
+  const auto& m = green_kubo_method().description;
   GreenKuboOptions o;
   const GreenKuboOptions defaults;
   CHECK(option_value(*m.option("runs"), o) == defaults.runs);
@@ -33,7 +33,7 @@ TEST_CASE("method description: Green-Kubo's options reach their fields and defau
 TEST_CASE("method description: Green-Kubo's columns read the result's fields", "[method]") {
   GreenKuboResult r;
   r.particles = 7, r.eta.value = 1.5, r.run.status = Status::inaccurate;
-  const auto& m = green_kubo_method();
+  const auto& m = green_kubo_method().description;
   for (const auto& c : m.columns) {
     if (c.name == "N") CHECK(std::get<long (*)(const GreenKuboResult&)>(c.get)(r) == 7);
     if (c.name == "eta") CHECK(std::get<double (*)(const GreenKuboResult&)>(c.get)(r) == 1.5);

@@ -49,7 +49,7 @@ void add_md_defaults(py::dict& d) {
   d["md_eos"] = md_state_defaults(eos.state);
   const ktc::GreenKuboOptions gk;
   py::dict g = md_state_defaults(gk.state);
-  ktcpy::add_method_defaults(ktc::green_kubo_method(), g);
+  ktcpy::add_method_defaults(ktc::green_kubo_method().description, g);
   g["target_error"] = gk.target.error, g["max_steps"] = gk.target.max_steps;
   d["green_kubo"] = g;
   d["green_kubo_binary"] = g;  // the same options (green_kubo_binary takes GreenKuboOptions)
@@ -106,7 +106,7 @@ void bind_defaults(py::module_& m) {
   }, "The library's defaults by Python function and keyword (ktc_defaults.cpp).");
   m.def("methods", [] {
     py::dict d;
-    d["green_kubo"] = ktcpy::method_description(ktc::green_kubo_method());
+    d["green_kubo"] = ktcpy::method_description(ktc::green_kubo_method().description);
     return d;
   }, "The methods described once in the library (ktc/core/method.hpp): options (key, kind, default, help) and columns.");
 }

@@ -335,7 +335,7 @@ py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const
 py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
   const std::vector<double> d = to_vector(rho), t = to_vector(T);
   const MdSettings o(opt);
-  const auto& method = ktc::green_kubo_method();
+  const auto& method = ktc::green_kubo_method().description;
   ktc::GreenKuboOptions base;
   ktcpy::apply_method_options(method, opt, base);
   return to_dict(for_each_element(d.size(), 1, method.column_names(), [&](std::size_t i, Columns& c) {

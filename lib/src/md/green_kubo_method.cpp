@@ -1,5 +1,6 @@
 // Green–Kubo's description (ktc/md/green_kubo_method.hpp): its options and columns as data.
 #include <ktc/md/green_kubo_method.hpp>
+#include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/target_error.hpp>
 
 namespace ktc {
@@ -52,9 +53,18 @@ std::vector<MethodColumn<R>> green_kubo_columns() {
 
 }  // namespace
 
-const Method<GreenKuboOptions, GreenKuboResult>& green_kubo_method() {
-  static const Method<O, R> m{"green_kubo", "equilibrium MD and the Green-Kubo integrals (eta, kappa, D)",
-                              green_kubo_options(), green_kubo_columns()};
+const StatePointMethod<GreenKuboOptions, GreenKuboResult>& green_kubo_method() {
+  static const Method<O, R> description{"green_kubo", "equilibrium MD and the Green-Kubo integrals (eta, kappa, D)",
+                                        green_kubo_options(), green_kubo_columns()};
+  static const StatePointMethod<O, R> m{description,
+                                        &green_kubo,
+                                        &validate_green_kubo,
+                                        &O::state,
+                                        &O::threads,
+                                        &O::target,
+                                        "eta and kappa",
+                                        &lammps_green_kubo,
+                                        +[](const O& o) { return static_cast<std::uint64_t>(o.runs); }};
   return m;
 }
 

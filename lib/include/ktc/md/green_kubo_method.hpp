@@ -1,13 +1,13 @@
 #pragma once
 /// \file md/green_kubo_method.hpp
-/// Green–Kubo described once (ktc/core/method.hpp): the options ktc-md-transport green-kubo and
-/// ktc.green_kubo take beyond the state point, and the columns of its result, in the order the app
-/// prints them and under the names Python returns them.
-#include <ktc/core/method.hpp>
+/// Green–Kubo described once (ktc/md/state_point_method.hpp): the options ktc-md-transport
+/// green-kubo and ktc.green_kubo take beyond the state point, the columns of its result (in the
+/// order the app prints them, under the names Python returns them), the call and its engines.
 #include <ktc/md/green_kubo.hpp>
+#include <ktc/md/state_point_method.hpp>
 
 namespace ktc {
 
-const Method<GreenKuboOptions, GreenKuboResult>& green_kubo_method();
+const StatePointMethod<GreenKuboOptions, GreenKuboResult>& green_kubo_method();
 
 }  // namespace ktc

@@ -1,0 +1,16 @@
+#pragma once
+/// \file md/md_methods.hpp
+/// The registry of state-point MD methods (ktc/md/state_point_method.hpp): ktc-md-transport has a
+/// subcommand, Python a function (ktc.<name>) and the docs an option table for each entry, all
+/// generated from it. A new method is one more line here (docs/extending.md, "A new MD method").
+#include <ktc/md/green_kubo_method.hpp>
+
+namespace ktc {
+
+/// Calls f(entry) for every state-point MD method, in the order the front ends list them.
+template <class F>
+void for_each_state_point_method(F&& f) {
+  f(green_kubo_method());
+}
+
+}  // namespace ktc
