@@ -37,7 +37,9 @@ target_link_libraries(ktc-eos PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-eos)
 install(TARGETS ktc-eos RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(ktc-md-transport ktc_md_transport.cpp)
+add_executable(ktc-md-transport ktc_md_transport.cpp md_transport/md_options.cpp md_transport/side_outputs.cpp
+               md_transport/shear.cpp md_transport/enskog.cpp md_transport/binary.cpp)
+target_include_directories(ktc-md-transport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/md_transport)
 target_link_libraries(ktc-md-transport PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-md-transport)
 install(TARGETS ktc-md-transport RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -64,6 +64,7 @@ target_sources(ktc PRIVATE
   src/md/green_kubo_binary.cpp
   src/md/green_kubo_method.cpp
   src/md/heat_flow.cpp
+  src/md/heat_flow_method.cpp
   src/md/mixture.cpp
   src/md/pair_table.cpp
   src/md/simulation.cpp

@@ -24,6 +24,10 @@ std::string default_text(const T& value) {
   else return std::to_string(value);
 }
 
+/// A flag option: --key turns `target` on when it is off by default; --no-key turns it off when it
+/// is on by default (the help says what it skips).
+void add_flag_option(CLI::App& sub, const std::string& key, const std::string& help, bool& target);
+
 /// Every option of `m` on `sub`, bound to the fields of `opts` (whose values are the defaults shown).
 template <class O, class R>
 void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
@@ -32,7 +36,7 @@ void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
         [&](const auto& ref) {
           auto& target = ref(opts);
           const std::string help = o.help + " (default " + default_text(target) + (o.time ? si_default_help("tau") : "") + ")";
-          if constexpr (std::is_same_v<std::decay_t<decltype(target)>, bool>) sub.add_flag(option_name(o.key), target, help);
+          if constexpr (std::is_same_v<std::decay_t<decltype(target)>, bool>) add_flag_option(sub, o.key, o.help, target);
           else option(sub, option_name(o.key), target, help);
         },
         o.ref);

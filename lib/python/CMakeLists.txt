@@ -9,7 +9,7 @@
 include(CheckIPOSupported)
 check_ipo_supported(RESULT KTC_PYTHON_IPO LANGUAGES CXX)
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-pybind11_add_module(_ktc ktc_python.cpp ktc_defaults.cpp ktc_mixture.cpp ktc_export.cpp)
+pybind11_add_module(_ktc ktc_python.cpp ktc_md.cpp ktc_defaults.cpp ktc_mixture.cpp ktc_export.cpp)
 if(KTC_PYTHON_IPO)
   set_target_properties(_ktc PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON INTERPROCEDURAL_OPTIMIZATION_MINSIZEREL ON)
 endif()

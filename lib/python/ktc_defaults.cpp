@@ -13,6 +13,7 @@
 #include <ktc/md/eos.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_method.hpp>
+#include <ktc/md/md_methods.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/sllod.hpp>
@@ -43,25 +44,38 @@ py::dict md_state_defaults(const ktc::MdState& s) {
                   "k_B"_a = s.boltzmann, "skin"_a = s.skin);
 }
 
+/// A registry method's keywords: the state's, the elongation, the method's options, the target's.
+template <class O, class R>
+py::dict state_point_defaults(const ktc::StatePointMethod<O, R>& m) {
+  const O o;
+  const ktc::MdState& s = o.*m.state;
+  py::dict d = md_state_defaults(s);
+  d["elongation"] = s.elongation;
+  ktcpy::add_method_defaults(m.description, d);
+  if (m.target) d["target_error"] = (o.*m.target).error, d["max_steps"] = (o.*m.target).max_steps;
+  return d;
+}
+
+/// A registry method as data (ktcpy::method_description) with what its entry says beyond it.
+template <class O, class R>
+py::dict state_point_description(const ktc::StatePointMethod<O, R>& m) {
+  py::dict d = ktcpy::method_description(m.description);
+  d["state_point"] = true, d["target"] = m.target != nullptr, d["target_what"] = m.target_what;
+  d["lammps"] = m.lammps != nullptr, d["threads"] = m.threads != nullptr, d["subcommand"] = ktc::subcommand_name(m);
+  return d;
+}
+
 /// Adds the MD entries to `d`.
 void add_md_defaults(py::dict& d) {
   const ktc::EosOptions eos;
   d["md_eos"] = md_state_defaults(eos.state);
-  const ktc::GreenKuboOptions gk;
-  py::dict g = md_state_defaults(gk.state);
-  ktcpy::add_method_defaults(ktc::green_kubo_method().description, g);
-  g["target_error"] = gk.target.error, g["max_steps"] = gk.target.max_steps;
-  d["green_kubo"] = g;
+  ktc::for_each_state_point_method([&d](const auto& m) { d[m.description.name.c_str()] = state_point_defaults(m); });
+  py::dict g = state_point_defaults(ktc::green_kubo_method());
   d["green_kubo_binary"] = g;  // the same options (green_kubo_binary takes GreenKuboOptions)
   const ktc::SllodOptions sl;
   py::dict s = md_state_defaults(sl.state);
   s["blocks"] = sl.blocks, s["target_error"] = sl.target.error, s["max_steps"] = sl.target.max_steps;
   d["sllod_shear"] = s;
-  const ktc::HeatFlowOptions hf;
-  py::dict h = md_state_defaults(hf.state);
-  h["elongation"] = hf.state.elongation, h["slabs"] = hf.slabs, h["swap_every"] = hf.swap_every, h["blocks"] = hf.blocks;
-  h["target_error"] = hf.target.error, h["max_steps"] = hf.target.max_steps;
-  d["heat_flow"] = h;
 }
 
 /// Adds the dilute-gas entries to `d`.
@@ -106,7 +120,7 @@ void bind_defaults(py::module_& m) {
   }, "The library's defaults by Python function and keyword (ktc_defaults.cpp).");
   m.def("methods", [] {
     py::dict d;
-    d["green_kubo"] = ktcpy::method_description(ktc::green_kubo_method().description);
+    ktc::for_each_state_point_method([&d](const auto& m) { d[m.description.name.c_str()] = state_point_description(m); });
     return d;
   }, "The methods described once in the library (ktc/core/method.hpp): options (key, kind, default, help) and columns.");
 }

@@ -32,6 +32,7 @@
 #include <ktc/dilute/virial.hpp>
 #include <ktc/sph/viscosity_fit.hpp>
 
+#include "binding_support.hpp"
 #include "interruptible.hpp"
 #include "method_binding.hpp"
 
@@ -57,51 +58,8 @@ namespace py = pybind11;
 
 namespace {
 
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-using Columns = std::map<std::string, std::vector<double>>;
+using namespace ktcpy;
 
-std::vector<double> to_vector(const Array& a) { return std::vector<double>(a.data(), a.data() + a.size()); }
-
-/// Columns as a dict of numpy arrays.
-py::dict to_dict(const Columns& c) {
-  py::dict d;
-  for (const auto& [k, v] : c) d[k.c_str()] = py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
-  return d;
-}
-
-using ktcpy::interruptible;
-
-/// The columns `names`, each n zeros.
-Columns columns(std::size_t n, const std::vector<std::string>& names) {
-  Columns c;
-  for (const auto& k : names) c[k].assign(n, 0.0);
-  return c;
-}
-
-/// body(i, row) for every element, interruptible, on `threads` workers; every column sized n.
-/// Bodies write through c.at(name)[i]: map::at is safe to call concurrently, map::operator[] is not.
-Columns for_each_element(std::size_t n, int threads, const std::vector<std::string>& names,
-                         const std::function<void(std::size_t, Columns&)>& body) {
-  Columns c = columns(n, names);
-  interruptible([&] { ktc::parallel_for(n, threads, [&](std::size_t i) { body(i, c); }); });
-  return c;
-}
-
-/// for_each_element whose body also takes the loop's stop flag (set once an element failed): the
-/// LAMMPS runs of a set pass it on (LammpsOptions::cancel), so one failure stops the others.
-Columns for_each_run(std::size_t n, int threads, const std::vector<std::string>& names,
-                     const std::function<void(std::size_t, Columns&, const std::atomic<bool>&)>& body) {
-  Columns c = columns(n, names);
-  interruptible([&] {
-    ktc::parallel_for(n, threads, [&](std::size_t i, const std::atomic<bool>& stop) { body(i, c, stop); });
-  });
-  return c;
-}
-
-double status_code(ktc::Status s) { return static_cast<double>(static_cast<int>(s)); }
-
-/// What ended an MD run as an index into `stop_names`: 0 its stated length, 1 + the StopReason.
-double stop_code(const ktc::TargetOutcome& t) { return t.requested ? 1.0 + static_cast<int>(t.reason) : 0.0; }
 
 py::dict deflection(const ktc::Potential& p, const Array& E, const Array& b, double abs_tol, int threads) {
   const std::vector<double> e = to_vector(E), bb = to_vector(b);
@@ -196,74 +154,6 @@ py::dict virial(const ktc::Potential& p, const Array& T, double rtol, double bol
                                   }));
 }
 
-// ---- the stochastic methods: one independent run per element (ktc::state_point_seed) -----------
-
-/// The settings of the Python layer's options dict, read while the GIL is held (nothing inside
-/// for_each_element may touch a Python object).
-struct MdSettings {
-  ktc::MdState base;
-  int runs = 2, blocks = 8, slabs = 32;
-  long swap_every = 20;
-  double t_max = 4, t_cut = 0;
-  bool diffusion = true;
-  ktc::Thermostat thermostat = ktc::Thermostat::gaussian;
-  ktc::Integrator integrator = ktc::Integrator::rk4;
-  std::string engine = "native";
-  ktc::LammpsOptions lammps;
-  ktc::TargetRequest target;
-
-  /// The keys the function has (the Python layer converted their types); equilibration None:
-  /// steps/10, the apps' default.
-  explicit MdSettings(const py::dict& o) {
-    auto get = [&](const char* k) { return o.contains(k) ? py::object(o[k]) : py::none(); };
-    base.particles = o["N"].cast<long>(), base.dt = o["dt"].cast<double>(), base.steps = o["steps"].cast<long>();
-    base.equilibration = get("equilibration").is_none() ? ktc::default_equilibration(base.steps) : o["equilibration"].cast<long>();
-    base.seed = o["seed"].cast<std::uint64_t>(), base.mass = o["m"].cast<double>(), base.skin = o["skin"].cast<double>();
-    base.boltzmann = o["k_B"].cast<double>();
-    base.elongation = o["elongation"].cast<double>();
-    if (!get("runs").is_none()) runs = get("runs").cast<int>();
-    if (!get("blocks").is_none()) blocks = get("blocks").cast<int>();
-    if (!get("slabs").is_none()) slabs = get("slabs").cast<int>();
-    if (!get("swap_every").is_none()) swap_every = get("swap_every").cast<long>();
-    if (!get("t_max").is_none()) t_max = get("t_max").cast<double>();
-    if (!get("t_cut").is_none()) t_cut = get("t_cut").cast<double>();
-    if (!get("diffusion").is_none()) diffusion = get("diffusion").cast<bool>();
-    if (!get("thermostat").is_none())
-      thermostat = ktc::thermostat_from_string(get("thermostat").cast<std::string>());
-    if (!get("integrator").is_none())
-      integrator = ktc::integrator_from_string(get("integrator").cast<std::string>());
-    if (!get("target_error").is_none()) target.error = get("target_error").cast<double>();
-    if (!get("max_steps").is_none()) target.max_steps = get("max_steps").cast<long>();
-    if (!get("target_coefficients").is_none()) target.coefficients = get("target_coefficients").cast<std::vector<std::string>>();
-    if (!get("engine").is_none()) engine = engine_name(get("engine").cast<std::string>());
-    if (!get("lmp").is_none()) lammps.executable = get("lmp").cast<std::string>();
-    if (!get("lmp_timeout").is_none()) lammps.timeout = get("lmp_timeout").cast<double>();  // judged by ktc::validate
-    check_engine();
-  }
-  /// native or lammps, in any case (ktc::match_word); else InvalidArgument with the closest.
-  static std::string engine_name(const std::string& text) {
-    const std::vector<std::string> engines{"native", "lammps"};
-    if (const auto i = ktc::match_word(text, engines)) return engines[*i];
-    throw ktc::InvalidArgument("ktc", "engine", ktc::quote_input(text), ktc::unknown_word_reason(text, engines));
-  }
-  /// engine="lammps": LAMMPS' lj units (k_B = 1) and an lmp that runs, else ValueError.
-  void check_engine() const {
-    ktc::validate("ktc", lammps);  // with either engine: a bad lmp_timeout is never ignored
-    if (!use_lammps()) return;
-    if (base.boltzmann != 1)
-      throw ktc::InvalidArgument("ktc", "engine", "lammps", "runs in LAMMPS' lj units: k_B must be 1");
-    if (!ktc::lammps_available(lammps))
-      throw ktc::InvalidArgument("ktc", "lmp", lammps.executable, "not found (apt-get install lammps)");
-  }
-  bool use_lammps() const { return engine == "lammps"; }
-  /// The state of element i: its density and temperature, its seed ktc::state_point_seed(seed, i,
-  /// streams) (ktc/core/seeds.hpp; `streams` = Green–Kubo's runs), as the apps' row i.
-  ktc::MdState at(double rho, double T, std::size_t i, int streams = 1) const {
-    ktc::MdState s = base;
-    s.density = rho, s.temperature = T, s.seed = ktc::state_point_seed(base.seed, i, static_cast<std::uint64_t>(streams));
-    return s;
-  }
-};
 
 /// The χ table of ktc-bird for these temperatures: energies 1e-4 min T … 40 max T.
 std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::vector<double>& t, double boltzmann, double tol,
@@ -312,130 +202,6 @@ py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, 
                                     c.at("collisions")[i] = static_cast<double>(r.collisions);
                                     c.at("steps")[i] = static_cast<double>(r.steps);
                                   }));
-}
-
-py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
-  const std::vector<double> d = to_vector(rho), t = to_vector(T);
-  const MdSettings o(opt);
-  return to_dict(for_each_element(d.size(), threads, {"E_pot", "E_pot_error", "E_kin", "PV_pot", "PV_pot_error", "PV_kin", "T", "energy_drift", "status"},
-                                  [&](std::size_t i, Columns& c) {
-                                    ktc::EosOptions m;
-                                    m.state = o.at(d[i], t[i], i);
-                                    m.integrator = o.integrator;
-                                    const ktc::EosResult r = ktc::molecular_dynamics(p, m);
-                                    c.at("E_pot")[i] = r.E_pot, c.at("E_pot_error")[i] = r.E_pot_error, c.at("E_kin")[i] = r.E_kin;
-                                    c.at("PV_pot")[i] = r.PV_pot, c.at("PV_pot_error")[i] = r.PV_pot_error, c.at("PV_kin")[i] = r.PV_kin;
-                                    c.at("T")[i] = r.run.temperature, c.at("energy_drift")[i] = r.run.energy_drift;
-                                    c.at("status")[i] = status_code(r.run.status);
-                                  }));
-}
-
-/// Green–Kubo at each (ρ, T), one after the other (the runs of each on `threads`): the options and
-/// columns of ktc::green_kubo_method(), the state and engine from MdSettings.
-py::dict green_kubo(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
-  const std::vector<double> d = to_vector(rho), t = to_vector(T);
-  const MdSettings o(opt);
-  const auto& method = ktc::green_kubo_method().description;
-  ktc::GreenKuboOptions base;
-  ktcpy::apply_method_options(method, opt, base);
-  return to_dict(for_each_element(d.size(), 1, method.column_names(), [&](std::size_t i, Columns& c) {
-    ktc::GreenKuboOptions g = base;
-    g.state = o.at(d[i], t[i], i, base.runs);
-    g.diffusion = o.diffusion && !o.use_lammps(), g.threads = threads, g.target = o.target;
-    const ktc::GreenKuboResult r = o.use_lammps() ? ktc::lammps_green_kubo(p, g, o.lammps) : ktc::green_kubo(p, g);
-    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
-  }));
-}
-
-/// A binary mixture by Green–Kubo at each (ρ, T), one after the other (the runs of each on
-/// `threads`): the columns of ktc::binary_columns and the status.
-py::dict green_kubo_binary(const ktc::Mixture& mix, const Array& rho, const Array& T, const std::vector<double>& x,
-                           const py::dict& opt, int threads) {
-  const std::vector<double> d = to_vector(rho), t = to_vector(T);
-  const MdSettings o(opt);
-  if (mix.size() != 2)
-    throw ktc::InvalidArgument("ktc.green_kubo_binary", "mix", std::to_string(mix.size()) + " species", "a binary mixture has 2");
-  const ktc::PairTable table = ktc::pair_table(mix);
-  const ktc::MdMixture counts = ktc::md_mixture(mix, x, o.base.particles);
-  const std::string A = mix.species(0).name, B = mix.species(1).name;
-  std::vector<std::string> names{"status"};
-  for (const ktc::NamedValue& n : ktc::binary_columns(ktc::BinaryGreenKuboResult{}, A, B)) names.push_back(n.name);
-  return to_dict(for_each_element(d.size(), 1, names, [&](std::size_t i, Columns& c) {
-    ktc::GreenKuboOptions g;
-    g.state = o.at(d[i], t[i], i, o.runs);
-    g.runs = o.runs, g.blocks = o.blocks, g.t_max = o.t_max, g.t_cut = o.t_cut, g.diffusion = o.diffusion, g.threads = threads;
-    const ktc::BinaryGreenKuboResult r = ktc::green_kubo_binary(table, counts, g);
-    for (const ktc::NamedValue& n : ktc::binary_columns(r, A, B)) c.at(n.name)[i] = n.value;
-    c.at("status")[i] = status_code(r.run.status);
-  }));
-}
-
-py::dict sllod_shear(const ktc::Potential& p, const Array& rho, const Array& T, const Array& rate, const py::dict& opt, int threads) {
-  const std::vector<double> d = to_vector(rho), t = to_vector(T), g = to_vector(rate);
-  const MdSettings o(opt);
-  if (o.use_lammps() && o.thermostat != ktc::Thermostat::gaussian)
-    throw ktc::InvalidArgument("ktc", "thermostat", ktc::to_string(o.thermostat),
-                               "applies to the native engine (LAMMPS thermostats by Nose-Hoover)");
-  const std::vector<std::string> names{"eta", "eta_error", "P_xy", "P_xy_error", "N1", "N1_error", "N2", "N2_error", "T_measured", "PV_pot", "status", "stop",
-                                       "steps"};
-  return to_dict(for_each_run(d.size(), threads, names, [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
-    ktc::SllodOptions so;
-    so.state = o.at(d[i], t[i], i);
-    so.rate = g[i], so.blocks = o.blocks;
-    so.thermostat = o.thermostat, so.target = o.target;
-    ktc::LammpsOptions lo = o.lammps;
-    lo.cancel = &stop;
-    const ktc::SllodResult r = o.use_lammps() ? ktc::lammps_shear(p, so, lo) : ktc::sllod_shear(p, so);
-    const double v[] = {r.eta, r.eta_error, r.P_xy, r.P_xy_error, r.N1, r.N1_error, r.N2, r.N2_error, r.run.temperature, r.PV_pot,
-                        status_code(r.run.status), stop_code(r.target), static_cast<double>(r.run.steps)};
-    for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
-  }));
-}
-
-py::dict heat_flow(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
-  const std::vector<double> d = to_vector(rho), t = to_vector(T);
-  const MdSettings o(opt);
-  const std::vector<std::string> names{"kappa", "kappa_error", "flux", "flux_error", "gradient", "gradient_error", "T_hot", "T_cold", "T_measured", "status", "stop",
-                                       "steps"};
-  return to_dict(for_each_run(d.size(), threads, names, [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
-    ktc::HeatFlowOptions h;
-    h.state = o.at(d[i], t[i], i);
-    h.slabs = o.slabs, h.swap_every = o.swap_every, h.blocks = o.blocks, h.target = o.target;
-    ktc::LammpsOptions lo = o.lammps;
-    lo.cancel = &stop;
-    const ktc::HeatFlowResult r = o.use_lammps() ? ktc::lammps_heat_flow(p, h, lo) : ktc::heat_flow(p, h);
-    const double v[] = {r.kappa, r.kappa_error, r.flux, r.flux_error, r.gradient, r.gradient_error, r.T_hot, r.T_cold, r.run.temperature,
-                        status_code(r.run.status), stop_code(r.target), static_cast<double>(r.run.steps)};
-    for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
-  }));
-}
-
-/// One coefficient's Sonine sequence as `name`, `name_error`, `name_condition` (arrays over the
-/// orders 1 … N), `name_converged_order` and `name_status` (its own).
-void put_sequence(py::dict& d, const std::string& name, const ktc::SonineSequenceResult& s) {
-  d[py::str(name)] = py::array_t<double>(static_cast<py::ssize_t>(s.value.size()), s.value.data());
-  d[py::str(name + "_error")] = py::array_t<double>(static_cast<py::ssize_t>(s.error.size()), s.error.data());
-  d[py::str(name + "_condition")] = py::array_t<double>(static_cast<py::ssize_t>(s.condition.size()), s.condition.data());
-  d[py::str(name + "_converged_order")] = s.converged_order;
-  d[py::str(name + "_status")] = std::string(ktc::to_string(s.status));
-}
-
-/// Enskog's hard-body mixture (ktc/dense/enskog_mixture.hpp): the sequences of η and κ, the
-/// Maxwellian parts, K per species, χ and the diffusion ratios S × S, the status.
-py::dict enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
-                                  const std::vector<double>& n, double T, int order, const std::vector<double>& chi,
-                                  double boltzmann, double tol) {
-  const ktc::HardMixtureTransport r = ktc::enskog_mixture_transport(dim, sigma, mass, n, T, order, boltzmann, chi, tol);
-  const auto S = static_cast<py::ssize_t>(sigma.size());
-  py::dict d;
-  put_sequence(d, "eta", r.eta);
-  put_sequence(d, "kappa", r.kappa);
-  d["eta_maxwellian"] = r.eta_maxwellian, d["kappa_maxwellian"] = r.kappa_maxwellian;
-  d["K_eta"] = py::array_t<double>(S, r.K_eta.data()), d["K_kappa"] = py::array_t<double>(S, r.K_kappa.data());
-  d["chi"] = py::array_t<double>({S, S}, r.chi.data());
-  d["diffusion_ratio"] = py::array_t<double>({S, S}, r.diffusion_ratio.data());
-  d["status"] = std::string(ktc::to_string(r.status));
-  return d;
 }
 
 py::list catalogue() {
@@ -500,6 +266,7 @@ void bind_potential(py::module_& m) {
 
 }  // namespace
 
+void bind_dense(py::module_& m);     // ktc_md.cpp: the MD functions, Enskog
 void bind_defaults(py::module_& m);  // ktc_defaults.cpp: ktc._ktc.defaults()
 void bind_mixture(py::module_& m);   // ktc_mixture.cpp: ktc._ktc.mixture(), mixture_transport()
 void bind_export(py::module_& m);    // ktc_export.cpp: ktc._ktc.export(), export_formats()
@@ -574,31 +341,6 @@ void bind_dilute(py::module_& m) {
   });
 }
 
-/// The dense fluid: the MD methods and Enskog's theory.
-void bind_dense(py::module_& m) {
-  m.def("md_eos", &md_eos, py::arg("pot"), py::arg("rho"), py::arg("T"), py::arg("options"), py::arg("threads"));
-  m.def("green_kubo", &green_kubo, py::arg("pot"), py::arg("rho"), py::arg("T"), py::arg("options"), py::arg("threads"));
-  m.def("green_kubo_binary", &green_kubo_binary, py::arg("mix"), py::arg("rho"), py::arg("T"), py::arg("x"), py::arg("options"),
-        py::arg("threads"));
-  m.def("sllod_shear", &sllod_shear, py::arg("pot"), py::arg("rho"), py::arg("T"), py::arg("rate"), py::arg("options"),
-        py::arg("threads"));
-  m.def("heat_flow", &heat_flow, py::arg("pot"), py::arg("rho"), py::arg("T"), py::arg("options"), py::arg("threads"));
-  m.def("enskog_ratios", [](int dim, double b_rho, double chi) {
-    const ktc::EnskogResult r = ktc::enskog_ratios(dim, b_rho, chi);
-    py::dict d;
-    d["eta"] = r.eta, d["kappa"] = r.kappa, d["D"] = r.D;
-    return d;
-  }, py::arg("dim"), py::arg("b_rho"), py::arg("chi"));
-  m.def("enskog_mixture_transport", &enskog_mixture_transport, py::arg("dim"), py::arg("sigma"), py::arg("mass"), py::arg("n"),
-        py::arg("T"), py::arg("order"), py::arg("chi"), py::arg("boltzmann"), py::arg("tol"));
-  m.def("equivalent_hard_body", [](int dim, double rho, double ratio) {
-    const ktc::EquivalentHardBody h = ktc::equivalent_hard_body(dim, rho, ratio);
-    py::dict d;
-    d["sigma"] = h.sigma, d["packing"] = h.packing, d["chi"] = h.chi, d["b_rho"] = h.b_rho, d["eta_ratio"] = h.ratios.eta;
-    d["kappa_ratio"] = h.ratios.kappa, d["D_ratio"] = h.ratios.D, d["status"] = std::string(ktc::to_string(h.status));
-    return d;
-  }, py::arg("dim"), py::arg("rho"), py::arg("thermal_pressure_ratio"));
-}
 
 /// The library's spellings the results' codes index: status_names, stop_names (stop_code's order).
 void bind_names(py::module_& m) {

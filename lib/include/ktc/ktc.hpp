@@ -72,6 +72,7 @@
 #include <ktc/md/md_methods.hpp>
 #include <ktc/md/state_point_method.hpp>
 #include <ktc/md/heat_flow.hpp>
+#include <ktc/md/heat_flow_method.hpp>
 #include <ktc/md/lammps/lammps.hpp>
 #include <ktc/md/mixture.hpp>
 #include <ktc/md/pair_table.hpp>

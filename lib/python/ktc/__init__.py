@@ -50,6 +50,11 @@ def _warn_status(what, status):
                        f"{', '.join(sorted(set(bad)))}); the values are returned", ConvergenceWarning, stacklevel=5)  # the caller of the ktc function
 
 
+def _counts(what):
+    """The count columns of the registry's method `what` (its description's column kinds)."""
+    return {c["name"] for c in _ktc.methods().get(what, {}).get("columns", []) if c["kind"] == "count"}
+
+
 class Result:
     """Named float64 arrays of one shape, plus ``status`` (strings) and ``ok`` (booleans)."""
 
@@ -66,7 +71,7 @@ class Result:
             elif name == "stop":
                 codes = arr.astype(int)
                 arr = _np.array(_ktc.stop_names, dtype=object)[codes] if codes.size else _np.empty(shape, dtype=object)
-            elif name.endswith("_order") or name in ("evaluations", "steps", "collisions"):
+            elif name.endswith("_order") or name in ("evaluations", "steps", "collisions") or name in _counts(what):
                 arr = arr.astype(_np.int64)
             setattr(self, name, arr)
             self._names.append(name)
@@ -612,29 +617,6 @@ def md_eos(pot, rho, T, N=_E["N"], steps=_E["steps"], dt=_E["dt"], equilibration
 
 
 @_checked()
-def green_kubo(pot, rho, T, N=_G["N"], steps=_G["steps"], dt=_G["dt"], equilibration=None, runs=_G["runs"],
-               blocks=_G["blocks"], t_max=_G["t_max"], t_cut=_G["t_cut"], points=_G["points"], diffusion=True, seed=_G["seed"], m=_G["m"],
-               k_B=_G["k_B"], skin=_G["skin"], target_error=_G["target_error"], max_steps=_G["max_steps"],
-               target_coefficients=None, engine="native", lmp="lmp", lmp_timeout=None, threads=None):
-    """η, κ, D of the dense fluid by Green–Kubo (ktc-md-transport green-kubo): the columns of the
-    library's description (ktc/md/green_kubo_method.hpp, the app's after rho, T) — ``.N, .eta, .eta_error,
-    .kappa, .kappa_error, .D, .D_error, .D_msd, .D_msd_error, .t_cut_eta, .t_cut_kappa, .T_measured,
-    .PV_pot, .PV_pot_error, .energy_drift, .steps, .status, .D_inf, .D_inf_error`` (Yeh–Hummer, 3D cubic boxes), the tail slopes
-    ``.eta_tail_slope, .kappa_tail_slope`` (and ``_error``) and ``.stop``. ``target_error=E`` (relative):
-    blocks are added until the errors of η and κ (or of ``target_coefficients``, e.g. ``["eta"]``) are
-    ≤ E·|value|, within ``max_steps`` production steps over all runs; ``.stop`` says what ended the run
-    ("steps": no target; "target_reached"; "max_steps", status inaccurate). State points one after the other, the runs of each on
-    ``threads``; element i's run r uses the seed ``seed + i·runs + r``. ``engine="lammps"`` runs each run in LAMMPS (``lmp``; reduced units, D not
-    computed: NaN; ``lmp_timeout`` seconds, None: the library's default, 0: no limit). See docs/md_transport.md (the automatic cut-off, the 2D tails)."""
-    shape, (d, t) = _broadcast("green_kubo", rho=rho, T=T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, 1.0, runs=runs, blocks=blocks, t_max=t_max,
-                    t_cut=t_cut, points=points, diffusion=diffusion, target_error=target_error, max_steps=max_steps,
-                    target_coefficients=target_coefficients,
-                    engine=engine, lmp=lmp, lmp_timeout=lmp_timeout)
-    return Result(_ktc.green_kubo(pot, d, t, o, threads), shape, "green_kubo")
-
-
-@_checked()
 def green_kubo_binary(mix, rho, T, x, N=_GB["N"], steps=_GB["steps"], dt=_GB["dt"], equilibration=None, runs=_GB["runs"],
                       blocks=_GB["blocks"], t_max=_GB["t_max"], t_cut=_GB["t_cut"], diffusion=True, seed=_GB["seed"],
                       k_B=_GB["k_B"], skin=_GB["skin"], threads=None):
@@ -667,20 +649,73 @@ def sllod_shear(pot, rho, T, rate, N=_S["N"], steps=_S["steps"], dt=_S["dt"], eq
     return Result(_ktc.sllod_shear(pot, d, t, g, o, threads), shape, "sllod_shear")
 
 
-@_checked()
-def heat_flow(pot, rho, T, N=_H["N"], steps=_H["steps"], dt=_H["dt"], equilibration=None, elongation=_H["elongation"],
-              slabs=_H["slabs"], swap_every=_H["swap_every"], blocks=_H["blocks"], seed=_H["seed"], m=_H["m"],
-              k_B=_H["k_B"], skin=_H["skin"], target_error=_H["target_error"], max_steps=_H["max_steps"], engine="native",
-              lmp="lmp", lmp_timeout=None, threads=None):
-    """κ by Müller-Plathe's heat flow (ktc-md-transport heat): ``.kappa, .kappa_error, .flux,
-    .flux_error, .gradient, .gradient_error, .T_hot, .T_cold, .T_measured, .status, .stop``.
-    ``target_error=E``: blocks are added until κ's error ≤ E·|κ| within ``max_steps`` (as for green_kubo).
-    ``engine="lammps"``: LAMMPS' fix thermal/conductivity."""
-    shape, (d, t) = _broadcast("heat_flow", rho=rho, T=T)
-    o = _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, slabs=slabs, swap_every=swap_every,
-                    blocks=blocks, target_error=target_error, max_steps=max_steps, engine=engine, lmp=lmp,
-                    lmp_timeout=lmp_timeout)
-    return Result(_ktc.heat_flow(pot, d, t, o, threads), shape, "heat_flow")
+# ---- the registry's state-point MD methods (ktc/md/md_methods.hpp), generated -----------------
+
+_OPTION_KINDS = {"int": _int, "long": _long, "double": _real, "bool": _flag, "uint64": _seed}
+_METHODS = _ktc.methods()
+
+
+def _method_parameters(name):
+    """The signature of ktc.<name>: pot, rho, T, the state's keywords, the method's options (the
+    library's description, its defaults), the target's and the engine's when it has them, threads."""
+    desc, dflt = _METHODS[name], _D[name]
+    P = _inspect.Parameter
+
+    def kw(key, default):
+        return P(key, P.POSITIONAL_OR_KEYWORD, default=default)
+    params = [P("pot", P.POSITIONAL_OR_KEYWORD), P("rho", P.POSITIONAL_OR_KEYWORD), P("T", P.POSITIONAL_OR_KEYWORD)]
+    params += [kw("N", dflt["N"]), kw("steps", dflt["steps"]), kw("dt", dflt["dt"]), kw("equilibration", None),
+               kw("elongation", dflt["elongation"])]
+    params += [kw(o["key"], o["default"]) for o in desc["options"]]
+    params += [kw(k, dflt[k]) for k in ("seed", "m", "k_B", "skin")]
+    if desc["target"]:
+        params += [kw("target_error", dflt["target_error"]), kw("max_steps", dflt["max_steps"]), kw("target_coefficients", None)]
+    if desc["lammps"]:
+        params += [kw("engine", "native"), kw("lmp", "lmp"), kw("lmp_timeout", None)]
+    return _inspect.Signature(params + [kw("threads", None)])
+
+
+def _method_doc(name, notes):
+    """ktc.<name>'s docstring from the description: summary, options, columns, then `notes`."""
+    desc = _METHODS[name]
+    options = "; ".join(f"``{o['key']}`` {o['help']}" for o in desc["options"])
+    columns = ", ".join(f"``.{c['name']}`` ({c['help']})" for c in desc["columns"])
+    text = (f"{desc['summary'][0].upper()}{desc['summary'][1:]} (ktc-md-transport {desc['subcommand']}) at every (rho, T). "
+            f"Options: {options}. Columns: {columns}. ")
+    if desc["target"]:
+        text += (f"``target_error=E`` (relative): blocks are added until the errors of {desc['target_what']} (or of "
+                 "``target_coefficients``) are <= E·|value|, within ``max_steps`` production steps; ``.stop`` says what "
+                 "ended the run. ")
+    if desc["lammps"]:
+        text += "``engine=\"lammps\"`` runs it in LAMMPS (``lmp``; reduced units; ``lmp_timeout`` seconds, None: the library's default). "
+    return text + notes
+
+
+def _state_point_function(name, notes=""):
+    """ktc.<name> for the registry's method `name`: keywords, defaults, kinds and docstring from the
+    library's description; the state points broadcast (rho, T), element i's seeds the app's row i's."""
+    sig = _method_parameters(name)
+
+    def body(*args, **kwargs):
+        a = sig.bind(*args, **kwargs).arguments
+        shape, (d, t) = _broadcast(name, rho=a["rho"], T=a["T"])
+        options = {k: v for k, v in a.items() if k not in ("pot", "rho", "T", "threads")}
+        return Result(getattr(_ktc, name)(a["pot"], d, t, options, a["threads"]), shape, name)
+    body.__name__ = body.__qualname__ = name
+    body.__signature__ = sig
+    body.__doc__ = _method_doc(name, notes)
+    return _checked(**{o["key"]: _OPTION_KINDS[o["type"]] for o in _METHODS[name]["options"]})(body)
+
+
+green_kubo = _state_point_function("green_kubo", notes=(
+    "``.D_inf`` is Yeh–Hummer's infinite-box D (3D cubic boxes). State points one after the other, the runs of each "
+    "on ``threads``; element i's run r uses the seed ``seed + i·runs + r``. With the LAMMPS engine D is not computed "
+    "(NaN). See docs/md_transport.md (the automatic cut-off, the 2D tails)."))
+heat_flow = _state_point_function("heat_flow", notes="With the LAMMPS engine: fix thermal/conductivity.")
+for _name in _METHODS:  # every other method of the registry, by its own name
+    if _name not in globals():
+        globals()[_name] = _state_point_function(_name)
+        __all__.append(_name)
 
 
 @_checked()

@@ -19,6 +19,7 @@ std::vector<MethodOption<O>> green_kubo_options() {
                 "inaccurate in 3D), D where the VACF is lost in its noise",
        OptionKind::nonnegative, field(&O::t_cut), true},
       {"points", "correlator points per level", OptionKind::count, field(&O::points)},
+      {"diffusion", "the VACF and MSD (D, D_msd)", OptionKind::flag, field(&O::diffusion)},
   };
 }
 

@@ -4,6 +4,7 @@
 /// subcommand, Python a function (ktc.<name>) and the docs an option table for each entry, all
 /// generated from it. A new method is one more line here (docs/extending.md, "A new MD method").
 #include <ktc/md/green_kubo_method.hpp>
+#include <ktc/md/heat_flow_method.hpp>
 
 namespace ktc {
 
@@ -11,6 +12,7 @@ namespace ktc {
 template <class F>
 void for_each_state_point_method(F&& f) {
   f(green_kubo_method());
+  f(heat_flow_method());
 }
 
 }  // namespace ktc

@@ -38,6 +38,18 @@ struct StatePointMethod {
   R (*lammps)(const Potential&, const O&, const LammpsOptions&) = nullptr;
   /// The seeds one state point takes (ktc::state_point_seed's `streams`): its independent runs.
   std::uint64_t (*streams)(const O&) = nullptr;
+  /// The apps' subcommand when it is not the name with '_' written '-' (heat_flow: "heat").
+  const char* subcommand = nullptr;
 };
+
+/// The apps' subcommand of `m`: its `subcommand`, else its name with '_' written '-'.
+template <class O, class R>
+std::string subcommand_name(const StatePointMethod<O, R>& m) {
+  if (m.subcommand) return m.subcommand;
+  std::string s = m.description.name;
+  for (char& c : s)
+    if (c == '_') c = '-';
+  return s;
+}
 
 }  // namespace ktc
