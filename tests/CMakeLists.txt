@@ -242,7 +242,7 @@ if(KTC_BUILD_APPS)
   foreach(app ktc-scatter ktc-viscosity ktc-virial ktc-bird ktc-eos ktc-md-transport ktc-mixture ktc-export)
     list(APPEND KTC_FAULT_APPS --app ${app}=$<TARGET_FILE:${app}>)
   endforeach()
-  set(KTC_FAULT_CASES scatter viscosity virial bird eos md_transport mixture export tables lammps io signals)
+  set(KTC_FAULT_CASES scatter viscosity virial bird eos md_transport methods mixture export tables lammps io signals)
   foreach(c IN LISTS KTC_FAULT_CASES)
     add_test(NAME faults_${c}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/faults/run_faults.py ${KTC_FAULT_APPS}
@@ -313,6 +313,10 @@ if(KTC_PYTHON AND KTC_BUILD_APPS)
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/golden_outputs.py --check
                      --apps $<TARGET_FILE_DIR:ktc-viscosity> --python ${CMAKE_BINARY_DIR}/python)
     set_tests_properties(golden_outputs PROPERTIES COST 100 TIMEOUT 600)
+    # The text that follows from the methods' descriptions: docs/method_reference.md and the fault
+    # suite's option kinds (tests/faults/methods.json), rewritten by scripts/method_docs.py.
+    add_test(NAME method_docs
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/method_docs.py --check --python ${CMAKE_BINARY_DIR}/python)
   endif()
   # PySPH as the client (docs/sph.md): its accelerations are the pair forces of phi = 2Km^2 W from
   # ktc's kernel, its shear-wave eta ktc's Green-Kubo eta. Skipped, with a warning, without PySPH.

@@ -42,6 +42,7 @@ BAD = {
     "nonneg_count": ["", "abc", "-5", "1.5", "nan", "99999999999999999999"],
     "positive": ["", "abc", "0", "-1", "nan", "inf", "-inf", "1e400", "1,2"],
     "nonneg": ["", "abc", "-1", "nan", "inf", "1e400"],
+    "real": ["", "abc", "nan", "inf", "1e400"],
     "unit_interval": ["", "abc", "0", "1", "-0.5", "2", "nan", "inf"],
     "positive_list": ["", ",", "1,,2", "nan", "-1", "0", "inf", "1e400", "1:2:0", "log:0:1:3", "1:2:1.5",
                       "1:2:1e9", "abc", "1;2"],
@@ -230,6 +231,27 @@ def generated(spec):
     return cases
 
 
+# The state-point methods' generated file (scripts/method_docs.py): {subcommand: {option: kind}},
+# from the library's descriptions. Each method is a spec of its own over a short run.
+METHODS = "methods.json"
+METHOD_BASE = ["--N", "64", "--steps", "400", "--threads", "1", "--quiet"]
+
+
+def specs(files):
+    """[(path, spec)]: each case file's spec; methods.json as one spec per method."""
+    out = []
+    for path in files:
+        with open(path) as f:
+            spec = json.load(f)
+        if os.path.basename(path) != METHODS:
+            out.append((path, spec))
+            continue
+        for sub, options in spec.items():
+            out.append((f"{path}[{sub}]", {"app": "ktc-md-transport", "subcommand": [sub], "base": METHOD_BASE,
+                                           "options": options}))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--app", action="append", default=[], help="NAME=PATH of an app")
@@ -239,9 +261,7 @@ def main():
     a = ap.parse_args()
     apps = {k: os.path.abspath(v) for k, v in (x.split("=", 1) for x in a.app)}
     failures, counts, slow = [], {}, []
-    for path in a.files:
-        with open(path) as f:
-            spec = json.load(f)
+    for path, spec in specs(a.files):
         if spec["app"] not in apps:
             print(f"skip {path}: {spec['app']} not given", file=sys.stderr)
             continue
