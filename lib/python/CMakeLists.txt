@@ -15,9 +15,13 @@ if(KTC_PYTHON_IPO)
 endif()
 target_link_libraries(_ktc PRIVATE ktc::ktc)
 set_target_properties(_ktc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/ktc)
-configure_file(ktc/__init__.py ${CMAKE_BINARY_DIR}/python/ktc/__init__.py COPYONLY)
+# The package's Python files: __init__.py (the public names) and its private modules.
+set(KTC_PYTHON_FILES ktc/__init__.py ktc/_arguments.py ktc/_results.py ktc/_dilute.py ktc/_mixtures.py ktc/_md.py ktc/_export.py)
+foreach(f IN LISTS KTC_PYTHON_FILES)
+  configure_file(${f} ${CMAKE_BINARY_DIR}/python/${f} COPYONLY)
+endforeach()
 
 set(KTC_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING
     "where cmake --install puts the Python package ktc (relative to the prefix)")
 install(TARGETS _ktc LIBRARY DESTINATION ${KTC_PYTHON_INSTALL_DIR}/ktc)
-install(FILES ktc/__init__.py DESTINATION ${KTC_PYTHON_INSTALL_DIR}/ktc)
+install(FILES ${KTC_PYTHON_FILES} DESTINATION ${KTC_PYTHON_INSTALL_DIR}/ktc)

@@ -46,7 +46,7 @@ def test_every_app_has_the_one_threads_default():
     assert len(set(helps.values())) == 1, helps  # ktc-mixture said "(default 1)", the others "all cores"
     assert "default: all cores" in next(iter(helps.values()))
     assert 1 <= ktc._ktc.default_threads() <= 1024
-    assert ktc._DEFAULT_THREADS == ktc._ktc.default_threads()
+    assert ktc._arguments._DEFAULT_THREADS == ktc._ktc.default_threads()
 
 
 @pytest.mark.parametrize("app", [a for a in RUNS if a[0] != "ktc-export"])

@@ -52,7 +52,7 @@ BASE = {
     "refit": dict(T=[0.1, 1.0, 10.0], eta=[0.1, 1.2, 300.0], h=1.0),
     "md_eos": dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=20, dt=0.02, equilibration=None, integrator="rk4", seed=1, m=1.0,
                    k_B=1.0, threads=1),
-    "green_kubo": dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=200, dt=0.01, equilibration=None, runs=2, blocks=4,
+    "green_kubo": dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=200, dt=0.01, equilibration=None, elongation=1.0, runs=2, blocks=4,
                        t_max=0.2, t_cut=0.0, points=16, diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, target_error=0.0, max_steps=2_000_000,
                        target_coefficients=None, engine="native", lmp="lmp", lmp_timeout=None, threads=1),
     "green_kubo_binary": dict(mix=LUCYMIX, rho=0.5, T=1.0, x=[0.5, 0.5], N=64, steps=200, dt=0.01, equilibration=None, runs=2,
@@ -62,7 +62,7 @@ BASE = {
                         engine="native", lmp="lmp", lmp_timeout=None, threads=1),
     "heat_flow": dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=200, dt=0.01, equilibration=None, elongation=4.0, slabs=12,
                       swap_every=5, blocks=2, seed=1, m=1.0, k_B=1.0, skin=0.3, target_error=0.0, max_steps=2_000_000,
-                      engine="native", lmp="lmp", lmp_timeout=None, threads=1),
+                      target_coefficients=None, engine="native", lmp="lmp", lmp_timeout=None, threads=1),
     "enskog_ratios": dict(dim=2, b_rho=0.5, chi=1.5),
     "equivalent_hard_body": dict(dim=2, rho=2.5, thermal_pressure_ratio=1.5),
     "enskog_mixture_transport": dict(dim=2, sigma=[1.0, 1.5], mass=[1.0, 2.0], n=[0.1, 0.1], T=1.0, order=2, chi=None,
@@ -187,7 +187,7 @@ BAD = {
               "eta": ARRAY_TYPES + [bad([1.0, 2.0], V), bad([1.0, math.nan, 3.0], V), bad([0.0, 1.0, 2.0], V)],
               "h": positive_real()},
     "md_eos": {**MD_COMMON, "integrator": enum(bad("rk5", V), bad("gaussian", V))},
-    "green_kubo": {**MD_TRANSPORT, "runs": positive_int() + [bad(2**31 - 1, V)],
+    "green_kubo": {**MD_TRANSPORT, "elongation": positive_real(), "runs": positive_int() + [bad(2**31 - 1, V)],
                    "t_max": positive_real() + [bad(100.0, V)], "t_cut": nonnegative_real() + [bad(10.0, V)],
                    "points": positive_int() + [bad(1, V), bad(3, V), bad(2**31 - 1, V)], "diffusion": [bad(1, T_), bad("yes", T_), bad(None, T_), bad(1.0, T_)],
                    "target_error": nonnegative_real() + [bad(1.0, V), bad(1.5, V)], "max_steps": positive_int(),
@@ -205,7 +205,8 @@ BAD = {
                     "target_error": nonnegative_real() + [bad(1.0, V)], "max_steps": positive_int()},
     "heat_flow": {**MD_TRANSPORT, "elongation": positive_real(), "slabs": positive_int() + [bad(13, V), bad(2, V)],
                   "swap_every": positive_int(), "blocks": positive_int() + [bad(1, V)],
-                  "target_error": nonnegative_real() + [bad(1.0, V)], "max_steps": positive_int()},
+                  "target_error": nonnegative_real() + [bad(1.0, V)], "max_steps": positive_int(),
+                  "target_coefficients": [bad(["eta"], V), bad(["kappa", "nope"], V), bad([1], T_), bad(3, T_)]},
     "enskog_ratios": {"dim": INT_TYPES + [bad(1, V), bad(4, V), bad(2.5, V)], "b_rho": nonnegative_real(),
                       "chi": positive_real()},
     "equivalent_hard_body": {"dim": INT_TYPES + [bad(1, V), bad(4, V)], "rho": positive_real(),
@@ -224,6 +225,30 @@ BAD = {
     "set_cache_capacity": {"bytes": [bad(-1, V), bad(1.5, V), bad("1", T_), bad(None, T_), bad(True, T_), bad(math.nan, V),
                                      bad(2**70, V)]}
 }
+
+
+# The registry's other state-point methods (ktc/md/md_methods.hpp): a base call and bad values from
+# their descriptions (a short run; each option's bad values by its kind), so that a new method is
+# covered without an entry here.
+_KIND_BAD = {"count": positive_int, "whole": lambda: INT_TYPES + [bad(-1, V)], "positive": positive_real,
+             "nonnegative": nonnegative_real, "real": lambda: REAL_TYPES + NONFINITE, "seed": lambda: SEED,
+             "flag": lambda: [bad(1, T_), bad("yes", T_), bad(None, T_)]}
+for _name, _m in ktc._ktc.methods().items():
+    if _name in BASE:
+        continue
+    BASE[_name] = dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=400, dt=0.01, equilibration=None,
+                       elongation=ktc._ktc.defaults()[_name]["elongation"], seed=1, m=1.0, k_B=1.0, skin=0.3, threads=1)
+    BASE[_name].update({o["key"]: o["default"] for o in _m["options"]})
+    BAD[_name] = {**{k: v for k, v in MD_TRANSPORT.items() if k not in ("engine", "lmp", "lmp_timeout", "blocks")},
+                  "elongation": positive_real(), "seed": SEED, "m": positive_real(), "k_B": positive_real(),
+                  "threads": threads()}
+    BAD[_name].update({o["key"]: _KIND_BAD[o["kind"]]() for o in _m["options"]})
+    if _m["target"]:
+        BASE[_name].update(target_error=0.0, max_steps=2_000_000, target_coefficients=None)
+        BAD[_name].update(target_error=nonnegative_real() + [bad(1.0, V)], max_steps=positive_int(), target_coefficients=[bad(3, T_)])
+    if _m["lammps"]:
+        BASE[_name].update(engine="native", lmp="lmp", lmp_timeout=None)
+        BAD[_name].update({k: MD_TRANSPORT[k] for k in ("engine", "lmp", "lmp_timeout")})
 
 
 def public_functions():
