@@ -5,7 +5,7 @@ if(KTC_SANITIZE)
   add_compile_options(-O0)
 endif()
 # Shared app plumbing: list parsing, output formats, error handling (not installed).
-add_library(ktc_app_support STATIC support/app_support.cpp support/columns.cpp support/default_units.cpp support/parallel_rows.cpp support/progress.cpp
+add_library(ktc_app_support STATIC support/app_support.cpp support/app_run.cpp support/common_options.cpp support/table_output.cpp support/columns.cpp support/default_units.cpp support/parallel_rows.cpp support/progress.cpp
             support/method_options.cpp support/suggest_options.cpp support/temperatures.cpp support/threads.cpp)
 target_include_directories(ktc_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ktc_app_support PUBLIC ktc::ktc CLI11::CLI11 fmt::fmt)
@@ -38,7 +38,7 @@ ktc_set_warnings(ktc-eos)
 install(TARGETS ktc-eos RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(ktc-md-transport ktc_md_transport.cpp md_transport/md_options.cpp md_transport/side_outputs.cpp
-               md_transport/shear.cpp md_transport/enskog.cpp md_transport/binary.cpp)
+               md_transport/shear.cpp md_transport/binary.cpp)
 target_include_directories(ktc-md-transport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/md_transport)
 target_link_libraries(ktc-md-transport PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-md-transport)

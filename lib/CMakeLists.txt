@@ -47,6 +47,7 @@ target_sources(ktc PRIVATE
 # dense/: Enskog's dense-gas theory
 target_sources(ktc PRIVATE
   src/dense/enskog.cpp
+  src/dense/enskog_md.cpp
   src/dense/enskog_mixture.cpp
   src/dense/enskog_mixture_columns.cpp
   src/dense/enskog_mixture_transport.cpp

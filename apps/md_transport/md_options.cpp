@@ -48,8 +48,7 @@ void add_run_options(CLI::App& sub, StateOptions& o) {
 }
 
 void add_state_options(CLI::App& sub, StateOptions& o) {
-  ktc::app::add_common_options(sub, o.co, "tolerance of the dilute Chapman–Enskog values (enskog; default 1e-8)",
-                               "particle mass (default 1; k = 1)");
+  ktc::app::add_common_options(sub, o.co, "", "particle mass (default 1; k = 1)");  // no --rtol: a method with a tolerance describes it
   add_run_options(sub, o);
   ktc::app::option(sub, "--elongation", o.elongation, "box Lx/Ly (Ly = Lz; default " + ktc::format_value(o.elongation) + ")");
   ktc::app::option(sub, "--format", o.format, "table | csv | json");

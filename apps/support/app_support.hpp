@@ -90,8 +90,12 @@ struct CommonOptions {
 /// unpadded (1e-8, 2e6, 0.02), so the help states the library's value without repeating it.
 std::string help_value(double x);
 
+/// `s` cut at every `sep` (a trailing `sep` gives a last empty item: "1,2," is three items).
+std::vector<std::string> split_text(const std::string& s, char sep);
+
 /// Registers them on `cli` (--threads by add_threads_option); `rtol_help` and `mass_help` describe
-/// what the tolerance and the mass mean for this app.
+/// what the tolerance and the mass mean for this app (an empty `rtol_help`: no --rtol, for an app
+/// whose computation takes no tolerance).
 void add_common_options(CLI::App& cli, CommonOptions& o, const std::string& rtol_help, const std::string& mass_help);
 /// Registers --units reduced|si: with si, k_B = 1.380649e-23 J/K, T in kelvin, and the potential
 /// (σ in m, ε in J) and --m (kg) must be given in SI; the table's header and JSON say which.

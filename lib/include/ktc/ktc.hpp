@@ -57,6 +57,7 @@
 
 // dense/
 #include <ktc/dense/enskog.hpp>
+#include <ktc/dense/enskog_md.hpp>
 #include <ktc/dense/enskog_mixture.hpp>
 #include <ktc/dense/enskog_mixture_columns.hpp>
 

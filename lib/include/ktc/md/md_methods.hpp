@@ -3,6 +3,8 @@
 /// The registry of state-point MD methods (ktc/md/state_point_method.hpp): ktc-md-transport has a
 /// subcommand, Python a function (ktc.<name>) and the docs an option table for each entry, all
 /// generated from it. A new method is one more line here (docs/extending.md, "A new MD method").
+/// The top of the stack: it includes dense/ (Enskog with the MD thermal pressure) as well as md/.
+#include <ktc/dense/enskog_md.hpp>
 #include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow_method.hpp>
 
@@ -13,6 +15,7 @@ template <class F>
 void for_each_state_point_method(F&& f) {
   f(green_kubo_method());
   f(heat_flow_method());
+  f(enskog_md_method());
 }
 
 }  // namespace ktc
