@@ -7,14 +7,17 @@
 // Rows run in parallel; row k uses the seed ktc::state_point_seed(--seed, k) = --seed + k.
 #include "app_support.hpp"
 #include "default_units.hpp"
+#include "method_options.hpp"
 #include "parallel_rows.hpp"
 #include "temperatures.hpp"
 
 #include <ktc/md/eos.hpp>
+#include <ktc/md/eos_method.hpp>
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/core/seeds.hpp>
 #include <ktc/dilute/virial.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -52,7 +55,7 @@ struct EosCli {
   std::optional<long> equilibration;
   double dt = kDefaults.state.dt;
   std::optional<int> table;  ///< --table 2 | 3 (none: the default, Table 3)
-  int blocks = kDefaults.blocks;
+  ktc::EosOptions method;  ///< the description's options (ktc::eos_method(): --blocks)
   std::uint64_t seed = kDefaults.state.seed;
   bool virial = false;
 };
@@ -82,8 +85,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, EosCli& o) {
   ktc::app::option(cli, "--dt", o.dt,
                    "time step (default " + ktc::app::help_value(o.dt) + ktc::app::si_default_help("tau = L (m/E)^1/2") + ")");
   ktc::app::option(cli, "--integrator", o.integrator, integrator_help());
-  ktc::app::option(cli, "--blocks", o.blocks,
-                   "coarsest blocking level of the standard errors (default " + std::to_string(o.blocks) + ")");
+  ktc::app::add_method_options(cli, ktc::eos_method(), o.method);
   ktc::app::option(cli, "--seed", o.seed, "random seed (row k uses seed + k; default " + std::to_string(o.seed) + ")");
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
   cli.add_flag("--virial", o.virial, "add the two- and three-term virial series of PV_pot/N (the paper's Fig. 1)");
@@ -109,7 +111,7 @@ ktc::Integrator check_options(const CLI::App& cli, const EosCli& o) {
     throw ktc::app::BadInput(std::string("--integrator: ") + e.what());
   }
   if (o.particles < 2) throw ktc::app::BadInput("--N must be >= 2");
-  if (o.steps < o.blocks || o.blocks < 2) throw ktc::app::BadInput("--steps must be >= --blocks >= 2");
+  if (o.steps < o.method.blocks || o.method.blocks < 2) throw ktc::app::BadInput("--steps must be >= --blocks >= 2");
   if (!(o.dt > 0)) throw ktc::app::BadInput("--dt must be > 0");
   return integrator;
 }
@@ -157,7 +159,7 @@ ktc::EosOptions row_options(const EosCli& o, const ktc::app::CommonOptions& co, 
   r.state.dt = o.dt;
   r.state.steps = o.steps;
   r.state.equilibration = o.equilibration.value_or(ktc::default_equilibration(o.steps));
-  r.blocks = o.blocks;
+  r.blocks = o.method.blocks;
   r.state.seed = ktc::state_point_seed(o.seed, k);
   r.state.mass = co.mass;
   r.state.boltzmann = co.boltzmann();
@@ -177,10 +179,11 @@ ktc::app::ComputedRow eos_row(const ktc::Potential& pot, const EosCli& o, const 
                            sp.rho, co.boltzmann());
   }
   const ktc::Status status = ktc::worst(r.run.status, vs.status);
-  std::vector<ktc::app::Cell> row{sp.rho, r.particles, std::string(ktc::to_string(r.ensemble)), r.E_pot,
-                                  r.E_pot_error, r.E_kin, r.PV_pot, r.PV_pot_error, r.PV_kin, r.run.temperature,
-                                  r.E_pot + r.E_kin, r.E_kin_error, r.run.energy_drift, r.run.steps,
-                                  std::string(ktc::to_string(status))};
+  std::vector<ktc::app::Cell> row{sp.rho};
+  for (ktc::app::Cell& c : ktc::app::method_cells(ktc::eos_method(), r)) row.push_back(std::move(c));
+  const std::vector<std::string> names = ktc::eos_method().column_names();
+  row[1 + static_cast<std::size_t>(std::find(names.begin(), names.end(), "status") - names.begin())] =
+      std::string(ktc::to_string(status));  // the row's: the worst of its values'
   if (with_paper) row.insert(row.end(), {sp.paper_pot, sp.paper_kin, sp.paper_pv});
   if (o.virial)
     row.insert(row.end(), {vs.PV_pot_2, vs.PV_pot_3, vs.PV_pot_3_error, std::string(ktc::to_string(vs.status))});
@@ -195,8 +198,8 @@ ktc::app::Table eos_table(const ktc::Potential& pot, const EosCli& o, const ktc:
             {"integrator", o.integrator},       {"dt", ktc::format_value(o.dt)},
             {"steps", std::to_string(o.steps)}, {"seed", std::to_string(o.seed)}};
   t.keys = {"rho", "T"};
-  t.columns = {"rho",    "N", "ensemble", "E_pot",       "E_pot_error",  "E_kin", "PV_pot", "PV_pot_error",
-               "PV_kin", "T", "E_total",  "E_kin_error", "energy_drift", "steps", "status"};
+  t.columns = {"rho"};
+  for (const std::string& c : ktc::eos_method().column_names()) t.columns.push_back(c);
   if (with_paper) t.columns.insert(t.columns.end(), {"paper_E_pot", "paper_E_kin", "paper_PV_pot"});
   if (o.virial) t.columns.insert(t.columns.end(), {"PV_pot_2", "PV_pot_3", "PV_pot_3_error", "virial_status"});
   return t;

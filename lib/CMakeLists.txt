@@ -58,6 +58,7 @@ target_sources(ktc PRIVATE
   src/md/engine.cpp
   src/md/engine_species.cpp
   src/md/eos.cpp
+  src/md/eos_method.cpp
   src/md/finite_size.cpp
   src/md/gk_plateau.cpp
   src/md/green_kubo.cpp
@@ -70,6 +71,7 @@ target_sources(ktc PRIVATE
   src/md/pair_table.cpp
   src/md/simulation.cpp
   src/md/sllod.cpp
+  src/md/sllod_method.cpp
   src/md/state.cpp
   src/md/target_error.cpp
 )

@@ -39,11 +39,15 @@ def default_text(o):
 
 
 def method_section(name, m):
-    lines = [f"## {name}", "", f"{m['summary'][0].upper()}{m['summary'][1:]}.", "",
-             f"- app: `ktc-md-transport {m['subcommand']}`; Python: `ktc.{name}(pot, rho, T, ...)`",
-             f"- precision on demand (`--target-error`, `target_error`): {m['target_what'] if m['target'] else 'no'}",
-             f"- LAMMPS engine (`--engine lammps`, `engine=\"lammps\"`): {'yes' if m['lammps'] else 'no'}",
-             "", "| Python keyword | app option | kind | default | what |", "|---|---|---|---|---|"]
+    lines = [f"## {name}", "", f"{m['summary'][0].upper()}{m['summary'][1:]}.", ""]
+    if m["state_point"]:
+        lines += [f"- app: `ktc-md-transport {m['subcommand']}`; Python: `ktc.{name}(pot, rho, T, ...)` (generated from the registry)",
+                  f"- precision on demand (`--target-error`, `target_error`): {m['target_what'] if m['target'] else 'no'}",
+                  f"- LAMMPS engine (`--engine lammps`, `engine=\"lammps\"`): {'yes' if m['lammps'] else 'no'}"]
+    else:
+        lines += [f"- Python: `ktc.{name}`; its app: docs/apps.md and docs/md_transport.md (a subcommand written by hand, "
+                  "its options below and its columns read from the description)"]
+    lines += ["", "| Python keyword | app option | kind | default | what |", "|---|---|---|---|---|"]
     for o in m["options"]:
         time = " (a time: with --units si, times τ)" if o["time"] else ""
         lines.append(f"| `{o['key']}` | {app_option(o)} | {o['kind']} | {default_text(o)} | {o['help']}{time} |")
@@ -66,7 +70,7 @@ def page(methods):
 
 def fault_kinds(methods):
     return {m["subcommand"]: {option_name(o["key"]): FAULT_KIND[o["kind"]] for o in m["options"] if o["kind"] in FAULT_KIND}
-            for m in methods.values()}
+            for m in methods.values() if m["state_point"]}
 
 
 def main():

@@ -1,9 +1,11 @@
 // ktc-md-transport shear: SLLOD at every --rate, and the zero-rate fit (docs/md_transport.md).
 #include "md_options.hpp"
+#include "method_options.hpp"
 
 #include <ktc/core/parallel.hpp>
 #include <ktc/core/suggest.hpp>
 #include <ktc/md/sllod.hpp>
+#include <ktc/md/sllod_method.hpp>
 
 #include <limits>
 #include <memory>
@@ -13,7 +15,7 @@ namespace {
 
 struct ShearCli {
   std::string rates = "0.1,0.2,0.4", thermostat = ktc::to_string(ktc::SllodOptions{}.thermostat);
-  int blocks = ktc::SllodOptions{}.blocks;
+  ktc::SllodOptions method;  ///< the description's options (ktc::sllod_method())
   double exponent = 1;
   ktc::TargetRequest target;
 };
@@ -26,10 +28,31 @@ ktc::Thermostat parse_thermostat(const std::string& s) {
   throw BadInput("--thermostat: " + ktc::quote_input(s) + " " + ktc::unknown_word_reason(s, words));
 }
 
+/// A run's row: rho, T, the description's columns (ktc::sllod_method()), kind, chi2_dof.
 std::vector<Cell> shear_row(const StatePoint& sp, const ktc::SllodResult& r, bool lammps) {
-  return {sp.rho, sp.T, r.particles, r.eta, r.eta_error, r.rate, std::string(lammps ? "lammps-deform" : "sllod"), std::numeric_limits<double>::quiet_NaN(),
-          r.N1, r.N1_error, r.N2, r.N2_error, r.run.temperature, r.PV_pot, r.run.momentum, r.run.steps,
-          std::string(ktc::to_string(r.run.status)), std::string(ktc::stop_name(r.target))};
+  std::vector<Cell> row{sp.rho, sp.T};
+  for (Cell& c : ktc::app::method_cells(ktc::sllod_method(), r)) row.push_back(std::move(c));
+  row.emplace_back(std::string(lammps ? "lammps-deform" : "sllod"));
+  row.emplace_back(std::numeric_limits<double>::quiet_NaN());
+  return row;
+}
+
+/// The zero-rate fit's row in the same columns: eta0 at rate 0, the fit's status, NaN elsewhere.
+std::vector<Cell> fit_row(const StatePoint& sp, long particles, const ktc::ZeroRateFitResult& f) {
+  std::vector<Cell> row{sp.rho, sp.T};
+  for (const std::string& name : ktc::sllod_method().column_names()) {
+    if (name == "N") row.emplace_back(particles);
+    else if (name == "eta") row.emplace_back(f.eta0);
+    else if (name == "eta_error") row.emplace_back(f.eta0_error);
+    else if (name == "rate") row.emplace_back(0.0);
+    else if (name == "steps") row.emplace_back(0L);
+    else if (name == "status") row.emplace_back(std::string(ktc::to_string(f.status)));
+    else if (name == "stop") row.emplace_back(std::string("fit"));
+    else row.emplace_back(std::numeric_limits<double>::quiet_NaN());
+  }
+  row.emplace_back(std::string("zero-rate-fit"));
+  row.emplace_back(f.chi2_per_dof);
+  return row;
 }
 
 /// --rate, or its default in the run's units `u`; each > 0.
@@ -57,8 +80,9 @@ int shear_main(StateOptions& o, const ShearCli& c, const CLI::App& sub) {
   t.meta = meta(pot, o, "shear");
   t.meta.push_back({"thermostat", c.thermostat});
   t.keys = {"rho", "T", "N", "rate", "kind"};
-  t.columns = {"rho", "T", "N", "eta", "eta_error", "rate", "kind", "chi2_dof", "N1", "N1_error", "N2", "N2_error", "T_measured",
-               "PV_pot", "momentum", "steps", "status", "stop"};
+  t.columns = {"rho", "T"};
+  for (const std::string& name : ktc::sllod_method().column_names()) t.columns.push_back(name);
+  t.columns.insert(t.columns.end(), {"kind", "chi2_dof"});
   ktc::app::Outcome outcome;
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size() * rates.size()), ktc::app::progress_wanted(o.co.quiet));
   const ktc::MdState first = md_state(o, points.front(), 0);
@@ -68,9 +92,9 @@ int shear_main(StateOptions& o, const ShearCli& c, const CLI::App& sub) {
     std::vector<ktc::SllodResult> res(rates.size());
     // A failed LAMMPS run stops its siblings (the loop's stop flag); the first failure is reported.
     ktc::parallel_for(rates.size(), o.co.threads, [&](std::size_t k, const std::atomic<bool>& stop) {
-      ktc::SllodOptions so;
+      ktc::SllodOptions so = c.method;
       so.state = md_state(o, sp, p * rates.size() + k);  // the run's index over (state point, rate)
-      so.rate = rates[k], so.thermostat = th, so.blocks = c.blocks;
+      so.rate = rates[k], so.thermostat = th;
       attach_progress(c.target, progress, counter, so.state, so.target);
       ktc::LammpsOptions lk = lo;
       lk.cancel = &stop;
@@ -85,9 +109,7 @@ int shear_main(StateOptions& o, const ShearCli& c, const CLI::App& sub) {
     }
     if (rates.size() < 2 || !all) continue;  // no zero-rate fit through a failed run
     const ktc::ZeroRateFitResult f = ktc::zero_rate_viscosity(res, c.exponent);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    t.rows.push_back({sp.rho, sp.T, o.particles, f.eta0, f.eta0_error, 0.0, std::string("zero-rate-fit"), f.chi2_per_dof, nan,
-                      nan, nan, nan, nan, nan, nan, 0L, std::string(ktc::to_string(f.status)), std::string("fit")});
+    t.rows.push_back(fit_row(sp, o.particles, f));
     outcome.add(f.status, "zero-rate fit: chi2/dof " + ktc::format_value(f.chi2_per_dof));
   }
   return ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
@@ -107,7 +129,7 @@ Subcommand add_shear(CLI::App& cli) {
   add_state_options(*sh, c->state);
   ktc::app::option(*sh, "--rate", sc.rates, "shear rates (list; default " + sc.rates + ktc::app::si_default_help("1/tau") + ")");
   ktc::app::option(*sh, "--thermostat", sc.thermostat, "gaussian (default) | rescale");
-  ktc::app::option(*sh, "--blocks", sc.blocks, "coarsest blocking level of the errors (default " + std::to_string(sc.blocks) + ")");
+  ktc::app::add_method_options(*sh, ktc::sllod_method(), sc.method);
   add_target_options(*sh, sc.target, "eta");
   ktc::app::option(*sh, "--fit-exponent", sc.exponent, "zero-rate fit eta0 + a rate^e (default e = 1)");
   add_engine_options(*sh, c->state);

@@ -68,13 +68,16 @@ py::dict state_point_description(const ktc::StatePointMethod<O, R>& m) {
 /// Adds the MD entries to `d`.
 void add_md_defaults(py::dict& d) {
   const ktc::EosOptions eos;
-  d["md_eos"] = md_state_defaults(eos.state);
+  py::dict e = md_state_defaults(eos.state);
+  ktcpy::add_method_defaults(ktc::eos_method(), e);
+  d["md_eos"] = e;
   ktc::for_each_state_point_method([&d](const auto& m) { d[m.description.name.c_str()] = state_point_defaults(m); });
   py::dict g = state_point_defaults(ktc::green_kubo_method());
   d["green_kubo_binary"] = g;  // the same options (green_kubo_binary takes GreenKuboOptions)
   const ktc::SllodOptions sl;
   py::dict s = md_state_defaults(sl.state);
-  s["blocks"] = sl.blocks, s["target_error"] = sl.target.error, s["max_steps"] = sl.target.max_steps;
+  ktcpy::add_method_defaults(ktc::sllod_method(), s);
+  s["target_error"] = sl.target.error, s["max_steps"] = sl.target.max_steps;
   d["sllod_shear"] = s;
 }
 
@@ -121,6 +124,11 @@ void bind_defaults(py::module_& m) {
   m.def("methods", [] {
     py::dict d;
     ktc::for_each_state_point_method([&d](const auto& m) { d[m.description.name.c_str()] = state_point_description(m); });
+    ktc::for_each_described_method([&d](const auto& m) {
+      py::dict e = ktcpy::method_description(m);
+      e["state_point"] = false;
+      d[m.name.c_str()] = e;
+    });
     return d;
   }, "The methods described once in the library (ktc/core/method.hpp): options (key, kind, default, help) and columns.");
 }

@@ -8,9 +8,12 @@
 #include <ktc/dense/enskog.hpp>
 #include <ktc/dense/enskog_mixture.hpp>
 #include <ktc/md/eos.hpp>
+#include <ktc/md/eos_method.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
+#include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/md_methods.hpp>
 #include <ktc/md/sllod.hpp>
+#include <ktc/md/sllod_method.hpp>
 #include <ktc/mixture/mixture_spec.hpp>
 
 #include <pybind11/stl.h>
@@ -20,20 +23,20 @@ using namespace ktcpy;
 
 namespace {
 
+/// The EOS at each (ρ, T): the columns of ktc::eos_method(), its options from the keywords.
 py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const py::dict& opt, int threads) {
   const std::vector<double> d = to_vector(rho), t = to_vector(T);
   const MdSettings o(opt);
-  return to_dict(for_each_element(d.size(), threads, {"E_pot", "E_pot_error", "E_kin", "PV_pot", "PV_pot_error", "PV_kin", "T", "energy_drift", "status"},
-                                  [&](std::size_t i, Columns& c) {
-                                    ktc::EosOptions m;
-                                    m.state = o.at(d[i], t[i], i);
-                                    m.integrator = o.integrator;
-                                    const ktc::EosResult r = ktc::molecular_dynamics(p, m);
-                                    c.at("E_pot")[i] = r.E_pot, c.at("E_pot_error")[i] = r.E_pot_error, c.at("E_kin")[i] = r.E_kin;
-                                    c.at("PV_pot")[i] = r.PV_pot, c.at("PV_pot_error")[i] = r.PV_pot_error, c.at("PV_kin")[i] = r.PV_kin;
-                                    c.at("T")[i] = r.run.temperature, c.at("energy_drift")[i] = r.run.energy_drift;
-                                    c.at("status")[i] = status_code(r.run.status);
-                                  }));
+  const auto& method = ktc::eos_method();
+  ktc::EosOptions base;
+  ktcpy::apply_method_options(method, opt, base);
+  base.integrator = o.integrator;
+  return to_dict(for_each_element(d.size(), threads, method.column_names(), [&](std::size_t i, Columns& c) {
+    ktc::EosOptions m = base;
+    m.state = o.at(d[i], t[i], i);
+    const ktc::EosResult r = ktc::molecular_dynamics(p, m);
+    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
+  }));
 }
 
 
@@ -73,15 +76,17 @@ py::dict green_kubo_binary(const ktc::Mixture& mix, const Array& rho, const Arra
   const MdSettings o(opt);
   if (mix.size() != 2)
     throw ktc::InvalidArgument("ktc.green_kubo_binary", "mix", std::to_string(mix.size()) + " species", "a binary mixture has 2");
+  ktc::GreenKuboOptions base;  // green_kubo_binary takes Green-Kubo's options
+  ktcpy::apply_method_options(ktc::green_kubo_method().description, opt, base);
   const ktc::PairTable table = ktc::pair_table(mix);
   const ktc::MdMixture counts = ktc::md_mixture(mix, x, o.base.particles);
   const std::string A = mix.species(0).name, B = mix.species(1).name;
   std::vector<std::string> names{"status"};
   for (const ktc::NamedValue& n : ktc::binary_columns(ktc::BinaryGreenKuboResult{}, A, B)) names.push_back(n.name);
   return to_dict(for_each_element(d.size(), 1, names, [&](std::size_t i, Columns& c) {
-    ktc::GreenKuboOptions g;
-    g.state = o.at(d[i], t[i], i, o.runs);
-    g.runs = o.runs, g.blocks = o.blocks, g.t_max = o.t_max, g.t_cut = o.t_cut, g.diffusion = o.diffusion, g.threads = threads;
+    ktc::GreenKuboOptions g = base;
+    g.state = o.at(d[i], t[i], i, base.runs);
+    g.threads = threads;
     const ktc::BinaryGreenKuboResult r = ktc::green_kubo_binary(table, counts, g);
     for (const ktc::NamedValue& n : ktc::binary_columns(r, A, B)) c.at(n.name)[i] = n.value;
     c.at("status")[i] = status_code(r.run.status);
@@ -94,19 +99,18 @@ py::dict sllod_shear(const ktc::Potential& p, const Array& rho, const Array& T, 
   if (o.use_lammps() && o.thermostat != ktc::Thermostat::gaussian)
     throw ktc::InvalidArgument("ktc", "thermostat", ktc::to_string(o.thermostat),
                                "applies to the native engine (LAMMPS thermostats by Nose-Hoover)");
-  const std::vector<std::string> names{"eta", "eta_error", "P_xy", "P_xy_error", "N1", "N1_error", "N2", "N2_error", "T_measured", "PV_pot", "status", "stop",
-                                       "steps"};
-  return to_dict(for_each_run(d.size(), threads, names, [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
-    ktc::SllodOptions so;
+  const auto& method = ktc::sllod_method();
+  ktc::SllodOptions base;
+  ktcpy::apply_method_options(method, opt, base);
+  return to_dict(for_each_run(d.size(), threads, method.column_names(), [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
+    ktc::SllodOptions so = base;
     so.state = o.at(d[i], t[i], i);
-    so.rate = g[i], so.blocks = o.blocks;
+    so.rate = g[i];
     so.thermostat = o.thermostat, so.target = o.target;
     ktc::LammpsOptions lo = o.lammps;
     lo.cancel = &stop;
     const ktc::SllodResult r = o.use_lammps() ? ktc::lammps_shear(p, so, lo) : ktc::sllod_shear(p, so);
-    const double v[] = {r.eta, r.eta_error, r.P_xy, r.P_xy_error, r.N1, r.N1_error, r.N2, r.N2_error, r.run.temperature, r.PV_pot,
-                        status_code(r.run.status), stop_code(r.target), static_cast<double>(r.run.steps)};
-    for (std::size_t k = 0; k < names.size(); ++k) c.at(names[k])[i] = v[k];
+    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
   }));
 }
 

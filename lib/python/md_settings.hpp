@@ -19,14 +19,11 @@ namespace ktcpy {
 
 namespace py = pybind11;
 
-/// The settings of the Python layer's options dict, read while the GIL is held (nothing inside
+/// The settings of the Python layer's options dict that every MD function shares (a method's own
+/// options are read from its description: ktcpy::apply_method_options), read while the GIL is held (nothing inside
 /// for_each_element may touch a Python object).
 struct MdSettings {
   ktc::MdState base;
-  int runs = 2, blocks = 8, slabs = 32;
-  long swap_every = 20;
-  double t_max = 4, t_cut = 0;
-  bool diffusion = true;
   ktc::Thermostat thermostat = ktc::Thermostat::gaussian;
   ktc::Integrator integrator = ktc::Integrator::rk4;
   std::string engine = "native";
@@ -42,13 +39,6 @@ struct MdSettings {
     base.seed = o["seed"].cast<std::uint64_t>(), base.mass = o["m"].cast<double>(), base.skin = o["skin"].cast<double>();
     base.boltzmann = o["k_B"].cast<double>();
     base.elongation = o["elongation"].cast<double>();
-    if (!get("runs").is_none()) runs = get("runs").cast<int>();
-    if (!get("blocks").is_none()) blocks = get("blocks").cast<int>();
-    if (!get("slabs").is_none()) slabs = get("slabs").cast<int>();
-    if (!get("swap_every").is_none()) swap_every = get("swap_every").cast<long>();
-    if (!get("t_max").is_none()) t_max = get("t_max").cast<double>();
-    if (!get("t_cut").is_none()) t_cut = get("t_cut").cast<double>();
-    if (!get("diffusion").is_none()) diffusion = get("diffusion").cast<bool>();
     if (!get("thermostat").is_none())
       thermostat = ktc::thermostat_from_string(get("thermostat").cast<std::string>());
     if (!get("integrator").is_none())

@@ -65,6 +65,7 @@
 #include <ktc/md/correlator.hpp>
 #include <ktc/md/engine.hpp>
 #include <ktc/md/eos.hpp>
+#include <ktc/md/eos_method.hpp>
 #include <ktc/md/finite_size.hpp>
 #include <ktc/md/gk_plateau.hpp>
 #include <ktc/md/green_kubo.hpp>
@@ -79,6 +80,7 @@
 #include <ktc/md/pair_table.hpp>
 #include <ktc/md/simulation.hpp>
 #include <ktc/md/sllod.hpp>
+#include <ktc/md/sllod_method.hpp>
 #include <ktc/md/state.hpp>
 #include <ktc/md/target_error.hpp>
 

@@ -22,6 +22,9 @@ def _warn_status(what, status):
 
 
 _METHOD_COUNTS = {name: {c["name"] for c in m["columns"] if c["kind"] == "count"} for name, m in _ktc.methods().items()}
+# The word columns of the described methods other than stop (e.g. md_eos's ensemble): their words by code.
+_METHOD_WORDS = {name: {c["name"]: c["words"] for c in m["columns"] if c["kind"] == "word" and c["name"] != "stop"}
+                 for name, m in _ktc.methods().items()}
 
 
 def _counts(what):
@@ -42,6 +45,9 @@ class Result:
                 arr = _np.array(_ktc.status_names, dtype=object)[codes] if codes.size else _np.empty(shape, dtype=object)
                 if name == "status":
                     setattr(self, "ok", _np.asarray(codes == 0).reshape(shape))
+            elif name in _METHOD_WORDS.get(what, {}):
+                codes = arr.astype(int)
+                arr = _np.array(_METHOD_WORDS[what][name], dtype=object)[codes] if codes.size else _np.empty(shape, dtype=object)
             elif name == "stop":
                 codes = arr.astype(int)
                 arr = _np.array(_ktc.stop_names, dtype=object)[codes] if codes.size else _np.empty(shape, dtype=object)
