@@ -7,10 +7,12 @@
 // relaxation_collisions,block_relaxation_times,exact_chi,status,steps). Rows run in parallel; row k
 // uses the seed ktc::state_point_seed(--seed, k), so the output does not depend on --threads.
 #include "app_support.hpp"
+#include "method_options.hpp"
 #include "parallel_rows.hpp"
 #include "temperatures.hpp"
 
 #include <ktc/bird/bird.hpp>
+#include <ktc/bird/bird_method.hpp>
 #include <ktc/bird/chi_table.hpp>
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/core/seeds.hpp>
@@ -74,7 +76,7 @@ CLI::App* add_options(CLI::App& cli, ktc::app::CommonOptions& co, BirdCli& o) {
       *sh, "--step", o.step,
       "Gamma1 dt between thermostat rescalings and stress samples (default " + ktc::app::help_value(o.step) + ")");
   cli.footer(ktc::potential_help() +
-             "\nColumns: equilibrium T,eta,eta_error,collisions,kappa,kappa_error,exact_chi,status;\n"
+             "\nColumns: equilibrium T,eta,eta_error,collisions,kappa,kappa_error,exact_chi,status,collision_rate;\n"
              "shear T,rate,eta,eta_error,collisions,pxy_over_p,normal_stress,relaxation_collisions,"
              "block_relaxation_times,exact_chi,status,steps. collisions: those counted (equilibrium: at least\n"
              "--collisions; shear: random, its production steps long enough to expect at least --collisions);\n"
@@ -170,14 +172,12 @@ constexpr const char* kUnreliable = "some rows are unreliable (see the status co
 int equilibrium_mode(const ktc::ChiTable& table, const std::vector<std::pair<double, double>>& rows,
                      const ktc::BirdOptions& options, const ktc::app::CommonOptions& co, ktc::app::Table& t,
                      ktc::app::Format fmt) {
-  t.columns = {"T", "eta", "eta_error", "collisions", "kappa", "kappa_error", "exact_chi", "status"};
+  t.columns = ktc::bird_equilibrium_method().column_names();
   const bool ok =
       ktc::app::parallel_rows(t, "ktc-bird", rows.size(), co.threads, co.quiet, [&](std::size_t k) {
         const double T = rows[k].first;
         const ktc::BirdEquilibriumResult r = ktc::bird_equilibrium(table, T, row_options(options, k));
-        return ktc::app::ComputedRow{{T, r.eta, r.eta_error, r.collisions, r.kappa, r.kappa_error, r.exact_chi,
-                                      std::string(ktc::to_string(r.status))},
-                                     r.status};
+        return ktc::app::ComputedRow{ktc::app::method_cells(ktc::bird_equilibrium_method(), r), r.status};
       });
   return ktc::app::finish("ktc-bird", t, fmt, ok, kUnreliable);
 }
@@ -187,8 +187,7 @@ int shear_mode(const ktc::ChiTable& table, const std::vector<std::pair<double, d
                const ktc::BirdOptions& options, const BirdCli& o, const ktc::app::CommonOptions& co, ktc::app::Table& t,
                ktc::app::Format fmt) {
   t.keys = {"T", "rate"};
-  t.columns = {"T", "rate", "eta", "eta_error", "collisions", "pxy_over_p", "normal_stress",
-               "relaxation_collisions", "block_relaxation_times", "exact_chi", "status", "steps"};
+  t.columns = ktc::bird_shear_method().column_names();
   const bool ok =
       ktc::app::parallel_rows(t, "ktc-bird", rows.size(), co.threads, co.quiet, [&](std::size_t k) {
         const auto [T, rate] = rows[k];
@@ -196,10 +195,7 @@ int shear_mode(const ktc::ChiTable& table, const std::vector<std::pair<double, d
         so.bird = row_options(options, k);
         so.step = o.step;
         const ktc::BirdShearResult r = ktc::bird_shear(table, T, rate, so);
-        return ktc::app::ComputedRow{
-            {T, rate, r.eta, r.eta_error, r.collisions, r.pxy_over_p, r.normal_stress, r.relaxation_collisions,
-             r.block_relaxation_times, r.exact_chi, std::string(ktc::to_string(r.status)), r.steps},
-            r.status};
+        return ktc::app::ComputedRow{ktc::app::method_cells(ktc::bird_shear_method(), r), r.status};
       });
   return ktc::app::finish("ktc-bird", t, fmt, ok, kUnreliable);
 }

@@ -41,6 +41,7 @@ target_sources(ktc PRIVATE
 # bird/: Bird's chain and shear
 target_sources(ktc PRIVATE
   src/bird/bird.cpp
+  src/bird/bird_method.cpp
   src/bird/bird_shear.cpp
   src/bird/chi_table.cpp
 )

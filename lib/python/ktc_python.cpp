@@ -4,6 +4,7 @@
 // dtypes, the type and integer rules, names and warnings are the pure-Python layer's
 // (ktc/__init__.py); every range check is the library's.
 #include <ktc/bird/bird.hpp>
+#include <ktc/bird/bird_method.hpp>
 #include <ktc/dilute/chapman_enskog.hpp>
 #include <ktc/bird/chi_table.hpp>
 #include <ktc/dilute/collision.hpp>
@@ -164,44 +165,36 @@ std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::ve
   return interruptible([&] { return std::make_unique<ktc::ChiTable>(ktc::bird_chi_table(p, *lo, *hi, boltzmann, to)); });
 }
 
+/// Bird's chain at each T: the columns of ktc::bird_equilibrium_method().
 py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particles, long collisions, std::uint64_t seed,
                           double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T);
-  const std::vector<std::string> names{"eta", "eta_error", "kappa", "kappa_error", "collision_rate", "status", "collisions"};
-  if (t.empty()) return to_dict(columns(0, names));
+  const auto& method = ktc::bird_equilibrium_method();
+  if (t.empty()) return to_dict(columns(0, method.column_names()));
   const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
-  return to_dict(for_each_element(t.size(), threads, names,
-                                  [&](std::size_t i, Columns& c) {
-                                    ktc::BirdOptions b;
-                                    b.particles = particles, b.collisions = collisions, b.seed = ktc::state_point_seed(seed, i), b.mass = mass;
-                                    b.boltzmann = boltzmann;
-                                    const ktc::BirdEquilibriumResult r = ktc::bird_equilibrium(*table, t[i], b);
-                                    c.at("eta")[i] = r.eta, c.at("eta_error")[i] = r.eta_error, c.at("kappa")[i] = r.kappa;
-                                    c.at("kappa_error")[i] = r.kappa_error, c.at("collision_rate")[i] = r.collision_rate;
-                                    c.at("status")[i] = status_code(r.status);
-                                    c.at("collisions")[i] = static_cast<double>(r.collisions);
-                                  }));
+  return to_dict(for_each_element(t.size(), threads, method.column_names(), [&](std::size_t i, Columns& c) {
+    ktc::BirdOptions b;
+    b.particles = particles, b.collisions = collisions, b.seed = ktc::state_point_seed(seed, i), b.mass = mass;
+    b.boltzmann = boltzmann;
+    const ktc::BirdEquilibriumResult r = ktc::bird_equilibrium(*table, t[i], b);
+    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
+  }));
 }
 
+/// Bird's homogeneous shear at each (T, rate): the columns of ktc::bird_shear_method().
 py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, long particles, long collisions,
                     double step, std::uint64_t seed, double mass, double boltzmann, double rtol, int threads) {
   const std::vector<double> t = to_vector(T), g = to_vector(rate);
-  const std::vector<std::string> names{"eta", "eta_error", "pxy_over_p", "normal_stress", "relaxation_collisions", "status",
-                                       "collisions", "steps"};
-  if (t.empty()) return to_dict(columns(0, names));
+  const auto& method = ktc::bird_shear_method();
+  if (t.empty()) return to_dict(columns(0, method.column_names()));
   const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
-  return to_dict(for_each_element(t.size(), threads, names,
-                                  [&](std::size_t i, Columns& c) {
-                                    ktc::BirdShearOptions so;  // Bird's (ktc/bird/bird.hpp)
-                                    so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = ktc::state_point_seed(seed, i);
-                                    so.bird.mass = mass, so.bird.boltzmann = boltzmann, so.step = step;
-                                    const ktc::BirdShearResult r = ktc::bird_shear(*table, t[i], g[i], so);
-                                    c.at("eta")[i] = r.eta, c.at("eta_error")[i] = r.eta_error, c.at("pxy_over_p")[i] = r.pxy_over_p;
-                                    c.at("normal_stress")[i] = r.normal_stress, c.at("relaxation_collisions")[i] = r.relaxation_collisions;
-                                    c.at("status")[i] = status_code(r.status);
-                                    c.at("collisions")[i] = static_cast<double>(r.collisions);
-                                    c.at("steps")[i] = static_cast<double>(r.steps);
-                                  }));
+  return to_dict(for_each_element(t.size(), threads, method.column_names(), [&](std::size_t i, Columns& c) {
+    ktc::BirdShearOptions so;  // Bird's (ktc/bird/bird.hpp)
+    so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = ktc::state_point_seed(seed, i);
+    so.bird.mass = mass, so.bird.boltzmann = boltzmann, so.step = step;
+    const ktc::BirdShearResult r = ktc::bird_shear(*table, t[i], g[i], so);
+    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
+  }));
 }
 
 py::list catalogue() {

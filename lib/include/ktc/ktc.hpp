@@ -53,6 +53,7 @@
 
 // bird/
 #include <ktc/bird/bird.hpp>
+#include <ktc/bird/bird_method.hpp>
 #include <ktc/bird/chi_table.hpp>
 
 // dense/
@@ -91,3 +92,6 @@
 // sph/
 #include <ktc/sph/scaling.hpp>
 #include <ktc/sph/viscosity_fit.hpp>
+
+// every method described once
+#include <ktc/methods.hpp>

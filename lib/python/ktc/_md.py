@@ -134,7 +134,7 @@ green_kubo = _state_point_function("green_kubo", notes=(
     "(NaN). See docs/md_transport.md (the automatic cut-off, the 2D tails)."))
 heat_flow = _state_point_function("heat_flow", notes="With the LAMMPS engine: fix thermal/conductivity.")
 for _name in _METHODS:  # every other method of the registry, by its own name
-    if _name not in globals():
+    if _METHODS[_name]["state_point"] and _name not in globals():
         globals()[_name] = _state_point_function(_name)
         __all__.append(_name)
 

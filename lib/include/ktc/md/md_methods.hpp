@@ -5,10 +5,8 @@
 /// generated from it. A new method is one more line here (docs/extending.md, "A new MD method").
 /// The top of the stack: it includes dense/ (Enskog with the MD thermal pressure) as well as md/.
 #include <ktc/dense/enskog_md.hpp>
-#include <ktc/md/eos_method.hpp>
 #include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow_method.hpp>
-#include <ktc/md/sllod_method.hpp>
 
 namespace ktc {
 
@@ -18,15 +16,6 @@ void for_each_state_point_method(F&& f) {
   f(green_kubo_method());
   f(heat_flow_method());
   f(enskog_md_method());
-}
-
-/// Calls f(description) for every other described MD method (ktc/core/method.hpp): not one run per
-/// state point, so their subcommands and Python functions are written by hand, but their options
-/// and columns are read from here (ktc._ktc.methods(), docs/method_reference.md).
-template <class F>
-void for_each_described_method(F&& f) {
-  f(sllod_method());
-  f(eos_method());
 }
 
 }  // namespace ktc
