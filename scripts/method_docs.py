@@ -1,25 +1,17 @@
 #!/usr/bin/env python3
-"""The methods described once in the library (ktc._ktc.methods(); ktc/md/md_methods.hpp), as the
-text that follows from them: docs/method_reference.md (each method's app subcommand, Python
-function, options and columns) and tests/faults/methods.json (each option's kind, which the fault
-suite turns into bad values for every method, tests/faults/run_faults.py).
+"""The methods described once in the library (ktc._ktc.methods(); ktc/methods.hpp) as the page that
+follows from them: docs/method_reference.md (each method's app subcommand, Python function, options
+and columns). (The fault suite reads the option kinds itself: tests/faults/run_faults.py --methods.)
 
-    scripts/method_docs.py [--python build/python]          # rewrite both
+    scripts/method_docs.py [--python build/python]          # rewrite it
     scripts/method_docs.py --check [--python build/python]  # ctest method_docs: exit 1 when stale
 """
 import argparse
-import json
 import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PAGE = os.path.join(ROOT, "docs", "method_reference.md")
-KINDS = os.path.join(ROOT, "tests", "faults", "methods.json")
-
-# The fault suite's kind (tests/faults/run_faults.py BAD) of each OptionKind; flags take no value.
-FAULT_KIND = {"real": "real", "positive": "positive", "nonnegative": "nonneg", "count": "count",
-              "whole": "nonneg_count", "seed": "seed"}
-
 
 def option_name(key):
     return "--" + key.replace("_", "-")
@@ -68,11 +60,6 @@ def page(methods):
     return head + "\n".join(method_section(n, m) for n, m in methods.items())
 
 
-def fault_kinds(methods):
-    return {m["subcommand"]: {option_name(o["key"]): FAULT_KIND[o["kind"]] for o in m["options"] if o["kind"] in FAULT_KIND}
-            for m in methods.values() if m["state_point"]}
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--python", default=os.path.join(ROOT, "build", "python"))
@@ -81,7 +68,7 @@ def main():
     sys.path.insert(0, a.python)
     import ktc
     methods = ktc._ktc.methods()
-    texts = {PAGE: page(methods), KINDS: json.dumps(fault_kinds(methods), indent=1, sort_keys=True) + "\n"}
+    texts = {PAGE: page(methods)}
     stale = []
     for path, text in texts.items():
         old = open(path, encoding="utf-8").read() if os.path.exists(path) else None

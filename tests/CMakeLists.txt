@@ -1,49 +1,8 @@
 include(Catch)
 
-add_executable(ktc_tests
-  test_budget.cpp
-  test_gsl_crosscheck.cpp
-  main.cpp
-  test_error.cpp
-  test_json.cpp
-  test_quadrature.cpp
-  test_potential.cpp
-  test_potential_spec.cpp
-  test_potential_catalogue.cpp
-  test_scattering.cpp
-  test_cross_section.cpp
-  test_collision.cpp
-  test_chapman_enskog.cpp
-  test_viscosity_fit.cpp
-  test_transport_fit.cpp
-  test_export.cpp
-  test_cross_section_table.cpp
-  test_cross_section_cache.cpp
-  test_virial.cpp
-  test_scaling.cpp
-  test_sonine.cpp
-  test_mixture_brackets.cpp
-  test_mixture_transport.cpp
-  test_bird.cpp
-  test_md.cpp
-  test_md_engine.cpp
-  test_md_integrator.cpp
-  test_md_mixture.cpp
-  test_md_binary.cpp
-  test_enskog_mixture.cpp
-  test_transport_md.cpp
-  test_tabulated_potential.cpp
-  test_chebyshev.cpp
-  test_interrupt.cpp
-  test_lammps_faults.cpp
-  test_gk_plateau.cpp
-  test_target_error.cpp
-  test_target_md.cpp
-  test_finite_size.cpp
-  test_suggest.cpp
-  test_method.cpp
-  test_unit_scales.cpp
-)
+# Every tests/test_*.cpp is a part of ktc_tests (a new test file needs no line here).
+file(GLOB KTC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(ktc_tests main.cpp ${KTC_TEST_SOURCES})
 target_link_libraries(ktc_tests PRIVATE ktc::ktc Catch2::Catch2 GSL::gsl Eigen3::Eigen)
 # White-box tests of private headers (lib/src/dilute/table_truncation.hpp).
 target_include_directories(ktc_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
@@ -242,7 +201,14 @@ if(KTC_BUILD_APPS)
   foreach(app ktc-scatter ktc-viscosity ktc-virial ktc-bird ktc-eos ktc-md-transport ktc-mixture ktc-export)
     list(APPEND KTC_FAULT_APPS --app ${app}=$<TARGET_FILE:${app}>)
   endforeach()
-  set(KTC_FAULT_CASES scatter viscosity virial bird eos md_transport methods mixture export tables lammps io signals)
+  set(KTC_FAULT_CASES scatter viscosity virial bird eos md_transport mixture export tables lammps io signals)
+  if(TARGET _ktc)  # the registry's state-point methods, their option kinds from ktc._ktc.methods()
+    add_test(NAME faults_methods
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/faults/run_faults.py ${KTC_FAULT_APPS}
+                     --report ${CMAKE_BINARY_DIR}/faults_report.jsonl --methods ${CMAKE_BINARY_DIR}/python)
+    set_tests_properties(faults_methods PROPERTIES COST 100 TIMEOUT 900
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
+  endif()
   foreach(c IN LISTS KTC_FAULT_CASES)
     add_test(NAME faults_${c}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/faults/run_faults.py ${KTC_FAULT_APPS}
@@ -313,8 +279,8 @@ if(KTC_PYTHON AND KTC_BUILD_APPS)
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/golden_outputs.py --check
                      --apps $<TARGET_FILE_DIR:ktc-viscosity> --python ${CMAKE_BINARY_DIR}/python)
     set_tests_properties(golden_outputs PROPERTIES COST 100 TIMEOUT 600)
-    # The text that follows from the methods' descriptions: docs/method_reference.md and the fault
-    # suite's option kinds (tests/faults/methods.json), rewritten by scripts/method_docs.py.
+    # The page that follows from the methods' descriptions: docs/method_reference.md, rewritten by
+    # scripts/method_docs.py.
     add_test(NAME method_docs
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/method_docs.py --check --python ${CMAKE_BINARY_DIR}/python)
   endif()

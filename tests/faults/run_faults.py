@@ -231,25 +231,35 @@ def generated(spec):
     return cases
 
 
-# The state-point methods' generated file (scripts/method_docs.py): {subcommand: {option: kind}},
-# from the library's descriptions. Each method is a spec of its own over a short run.
-METHODS = "methods.json"
+# The state-point methods of the library's registry (ktc._ktc.methods(), from --methods PYTHONPATH):
+# each is a spec of its own over a short run, its option kinds the description's (a flag takes no
+# value). A new method is covered without a case file.
 METHOD_BASE = ["--N", "64", "--steps", "400", "--threads", "1", "--quiet"]
+FAULT_KIND = {"real": "real", "positive": "positive", "nonnegative": "nonneg", "count": "count",
+              "whole": "nonneg_count", "seed": "seed"}
 
 
-def specs(files):
-    """[(path, spec)]: each case file's spec; methods.json as one spec per method."""
+def method_specs(python_path):
+    """[(label, spec)]: one spec per state-point method of the registry."""
+    sys.path.insert(0, python_path)
+    import ktc
+    out = []
+    for name, m in ktc._ktc.methods().items():
+        if not m["state_point"]:
+            continue
+        options = {"--" + o["key"].replace("_", "-"): FAULT_KIND[o["kind"]] for o in m["options"] if o["kind"] in FAULT_KIND}
+        out.append((f"methods[{m['subcommand']}]", {"app": "ktc-md-transport", "subcommand": [m["subcommand"]],
+                                                    "base": METHOD_BASE, "options": options}))
+    return out
+
+
+def specs(files, python_path):
+    """[(path, spec)]: each case file's spec, then the registry's methods (with --methods)."""
     out = []
     for path in files:
         with open(path) as f:
-            spec = json.load(f)
-        if os.path.basename(path) != METHODS:
-            out.append((path, spec))
-            continue
-        for sub, options in spec.items():
-            out.append((f"{path}[{sub}]", {"app": "ktc-md-transport", "subcommand": [sub], "base": METHOD_BASE,
-                                           "options": options}))
-    return out
+            out.append((path, json.load(f)))
+    return out + (method_specs(python_path) if python_path else [])
 
 
 def main():
@@ -257,11 +267,12 @@ def main():
     ap.add_argument("--app", action="append", default=[], help="NAME=PATH of an app")
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--report", help="append the counts by category (JSON lines) to this file")
-    ap.add_argument("files", nargs="+")
+    ap.add_argument("--methods", help="the Python package's directory: also run the registry's methods")
+    ap.add_argument("files", nargs="*")
     a = ap.parse_args()
     apps = {k: os.path.abspath(v) for k, v in (x.split("=", 1) for x in a.app)}
     failures, counts, slow = [], {}, []
-    for path, spec in specs(a.files):
+    for path, spec in specs(a.files, a.methods):
         if spec["app"] not in apps:
             print(f"skip {path}: {spec['app']} not given", file=sys.stderr)
             continue
