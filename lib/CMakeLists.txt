@@ -75,6 +75,7 @@ target_sources(ktc PRIVATE
   src/md/sllod_method.cpp
   src/md/state.cpp
   src/md/target_error.cpp
+  src/md/transverse_current.cpp
 )
 # md/lammps/: LAMMPS as the engine
 target_sources(ktc PRIVATE

@@ -7,6 +7,7 @@
 #include <ktc/dense/enskog_md.hpp>
 #include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow_method.hpp>
+#include <ktc/md/transverse_current.hpp>
 
 namespace ktc {
 
@@ -16,6 +17,7 @@ void for_each_state_point_method(F&& f) {
   f(green_kubo_method());
   f(heat_flow_method());
   f(enskog_md_method());
+  f(transverse_current_method());
 }
 
 }  // namespace ktc
