@@ -238,7 +238,8 @@ for _name, _m in ktc._ktc.methods().items():
         continue
     BASE[_name] = dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=400, dt=0.01, equilibration=None,
                        elongation=ktc._ktc.defaults()[_name]["elongation"], seed=1, m=1.0, k_B=1.0, skin=0.3, threads=1)
-    BASE[_name].update({o["key"]: o["default"] for o in _m["options"]})
+    # the defaults, but a time (a lag, a cut-off) short enough for the short run's blocks
+    BASE[_name].update({o["key"]: 0.2 if o["time"] else o["default"] for o in _m["options"]})
     BAD[_name] = {**{k: v for k, v in MD_TRANSPORT.items() if k not in ("engine", "lmp", "lmp_timeout", "blocks")},
                   "elongation": positive_real(), "seed": SEED, "m": positive_real(), "k_B": positive_real(),
                   "threads": threads()}
