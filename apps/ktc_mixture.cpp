@@ -116,7 +116,8 @@ std::vector<std::string> columns(const std::vector<ktc::NamedValue>& named, int 
   return c;
 }
 
-std::vector<ktc::app::Cell> row(const std::vector<ktc::NamedValue>& named, const ktc::MixtureValues& v, int S, int order) {
+std::vector<ktc::app::Cell> row(const std::vector<ktc::NamedValue>& named, const ktc::MixtureCoefficientsResult& v,
+                                int S, int order) {
   std::vector<ktc::app::Cell> r;
   r.reserve(named.size() + 3);  // (and GCC 12's -Wmaybe-uninitialized on a reallocation of variants stays quiet)
   r.emplace_back(std::in_place_type<double>, v.T);
@@ -139,7 +140,7 @@ ktc::MixtureColumnOptions column_options(const MixtureAppOptions& o, double bolt
 /// The columns before anything is computed (for --columns): the library's names of a row of zeros.
 std::vector<std::string> column_names(const ktc::Mixture& mix, const ktc::MixtureColumnOptions& c, bool sequence) {
   const auto S = static_cast<std::size_t>(mix.size());
-  ktc::MixtureValues zero;
+  ktc::MixtureCoefficientsResult zero;
   zero.T = 1, zero.x.assign(S, 1.0 / static_cast<double>(S));
   zero.binary_diffusion.resize(S * S), zero.fick_diffusion.resize(S * S);
   zero.thermal_diffusion.resize(S), zero.thermal_diffusion_ratio.resize(S);
@@ -164,7 +165,7 @@ int table(const ktc::Mixture& mix, const std::vector<double>& Ts, const std::vec
     for (const auto& x : xs) {
       const ktc::MixtureTransportResult r = ktc::mixture_transport(w, x, top, o.sonine.tol, opt.boltzmann);
       for (int N = o.sequence ? 1 : top; N <= top; ++N) {
-        const ktc::MixtureValues v = ktc::mixture_values(r, o.sequence ? N : o.sonine.order, opt.rel_tol);
+        const ktc::MixtureCoefficientsResult v = ktc::mixture_values(r, o.sequence ? N : o.sonine.order, opt.rel_tol);
         ok = ok && v.status == ktc::Status::ok;
         const std::vector<ktc::NamedValue> named = ktc::mixture_columns(mix, v, column_options(o, opt.boltzmann));
         if (t.columns.empty()) t.columns = columns(named, mix.size(), o.sequence);

@@ -50,8 +50,8 @@ std::vector<Cell> row(double T, double n, const std::vector<double>& x, int orde
 }
 
 /// One state: the diameters, masses and densities n x_k of the species.
-HardMixtureTransport transport(const EnskogMixtureRequest& r, const std::vector<double>& sigma, double T, double density,
-                               const std::vector<double>& x, int top) {
+HardMixtureTransportResult transport(const EnskogMixtureRequest& r, const std::vector<double>& sigma, double T,
+                                     double density, const std::vector<double>& x, int top) {
   std::vector<double> mass, n;
   for (std::size_t k = 0; k < r.species.size(); ++k) mass.push_back(r.species[k].mass), n.push_back(density * x[k]);
   return enskog_mixture_transport(r.dim, sigma, mass, n, T, top, r.boltzmann, {}, r.tol);
@@ -61,7 +61,7 @@ HardMixtureTransport transport(const EnskogMixtureRequest& r, const std::vector<
 
 std::vector<std::string> enskog_mixture_column_names(const EnskogMixtureRequest& r) {
   const std::size_t S = r.species.size();
-  HardMixtureTransport zero;
+  HardMixtureTransportResult zero;
   zero.eta.value = zero.kappa.value = {1}, zero.eta.error = zero.kappa.error = {0};
   zero.eta.converged_order = zero.kappa.converged_order = 1;
   zero.K_eta.assign(S, 1), zero.K_kappa = zero.K_eta, zero.chi.assign(S * S, 1), zero.diffusion_ratio = zero.chi;
@@ -78,7 +78,7 @@ bool enskog_mixture_rows(const EnskogMixtureRequest& r, Table& t) {
   for (double T : r.T)
     for (double density : r.density)
       for (const std::vector<double>& x : r.compositions) {
-        const HardMixtureTransport h = transport(r, sigma, T, density, x, top);
+        const HardMixtureTransportResult h = transport(r, sigma, T, density, x, top);
         for (int N = r.sequence ? 1 : top; N <= top; ++N) {
           const EnskogMixtureColumns v = enskog_mixture_columns(h, names, r.sequence ? N : r.order);
           ok = ok && v.status == Status::ok;

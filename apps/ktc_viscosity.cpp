@@ -145,7 +145,7 @@ int refit_mode(const ktc::Potential& pot, const std::vector<double>& Ts, const s
   bool all_ok = true;
   std::vector<double> eta;
   for (const auto& r : res) all_ok = all_ok && r.status == ktc::Status::ok, eta.push_back(r.eta.value);
-  const ktc::ViscosityRefit f = ktc::refit_eta_interpolation(Ts, eta, pot.range());
+  const ktc::ViscosityRefitResult f = ktc::refit_eta_interpolation(Ts, eta, pot.range());
   t.columns = {"a", "c", "T_min", "T_max", "points", "rms_log_residual", "max_rel_residual", "paper_a", "paper_c"};
   t.rows.push_back({f.a, f.c, f.T_min, f.T_max, static_cast<long>(f.points), f.rms_log_residual, f.max_rel_residual,
                     ktc::paper_fit_a, ktc::paper_fit_c});

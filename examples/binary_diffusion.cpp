@@ -16,8 +16,8 @@
 namespace {
 
 /// The dilute Chapman–Enskog values at kT = 1 and the run's composition, converged in the Sonine order.
-ktc::MixtureValues chapman_enskog(const ktc::Potential& aa, const ktc::Potential& ab, const ktc::Potential& bb, double m2,
-                                  double x1) {
+ktc::MixtureCoefficientsResult chapman_enskog(const ktc::Potential& aa, const ktc::Potential& ab,
+                                              const ktc::Potential& bb, double m2, double x1) {
   const ktc::Mixture mix({{"A", 1.0, aa}, {"B", m2, bb}}, ktc::MixingRule::none, {{{0, 1}, ab}});
   ktc::SonineOrderOptions order;
   order.order = 0;
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const ktc::BinaryGreenKuboResult r = ktc::green_kubo_binary(table, mixture, o);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const ktc::MixtureValues ce = chapman_enskog(aa, ab, bb, m2, r.x1);
+  const ktc::MixtureCoefficientsResult ce = chapman_enskog(aa, ab, bb, m2, r.x1);
   const double n = o.state.density, N = static_cast<double>(o.state.particles);
   const double D12_ce = ce.binary_diffusion.at(1).value / n, kappa_ce = ce.kappa.value;
   const double D = r.x1 * r.D1.value + r.x2 * r.D2.value;

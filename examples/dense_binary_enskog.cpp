@@ -114,7 +114,7 @@ std::pair<double, double> dilute_D12() {
   const ktc::Mixture m = ktc::parse_mixture({"A=lucy:h=1", "B=lucy:h=1.5;m=2"}, {}, "mean-range");
   ktc::SonineOrderOptions order;
   order.order = 0;
-  const ktc::MixtureValues v = ktc::mixture_transport(m, {kT}, {{0.5, 0.5}}, order).at(0);
+  const ktc::MixtureCoefficientsResult v = ktc::mixture_transport(m, {kT}, {{0.5, 0.5}}, order).at(0);
   const ktc::SonineValue& nD = v.binary_diffusion.at(1);
   std::printf("CE n D12 = %.6g +- %.2g (order %d, converged %d)\n", nD.value, nD.error, nD.order, nD.converged ? 1 : 0);
   return {nD.value / density, nD.error / density};

@@ -19,7 +19,7 @@ using namespace ktc;
 namespace {
 
 /// The reference's binary: m = (1, 2), σ = (1, 1.5), n = (0.1, 0.1), kT = 1.
-HardMixtureTransport reference_binary(int dim, int order, const std::vector<double>& chi = {1.3, 1.2, 1.2, 1.1}) {
+HardMixtureTransportResult reference_binary(int dim, int order, const std::vector<double>& chi = {1.3, 1.2, 1.2, 1.1}) {
   return enskog_mixture_transport(dim, {1, 1.5}, {1, 2}, {0.1, 0.1}, 1.0, order, 1.0, chi);
 }
 
@@ -27,7 +27,7 @@ HardMixtureTransport reference_binary(int dim, int order, const std::vector<doub
 
 TEST_CASE("enskog mixture: eta and kappa equal the independent reference, 2D and 3D, orders 1 and 2", "[enskog][mixture]") {
   // tools/enskog_mixture_reference.py, §7.2–7.3 of docs/enskog_mixture_derivation.md (30-digit mpmath)
-  const HardMixtureTransport d3 = reference_binary(3, 2), d2 = reference_binary(2, 2);
+  const HardMixtureTransportResult d3 = reference_binary(3, 2), d2 = reference_binary(2, 2);
   CHECK(d3.eta.at(1) == Approx(0.2995214230177).epsilon(1e-12));
   CHECK(d3.kappa.at(1) == Approx(0.810640562559805).epsilon(1e-13));
   CHECK(d3.eta.at(2) == Approx(0.302875420506024).epsilon(1e-13));
@@ -57,10 +57,10 @@ TEST_CASE("enskog mixture: identical species are the one-species Enskog fluid (f
     const double sigma = 1, n = 0.3, chi = 1.7, D = dim;
     const double b = (dim == 2 ? pi / 2 : 2 * pi / 3) * std::pow(sigma, dim), bn = b * n;
     const double c_eta = (4 + 16 * D / pi) / ((D + 2) * (D + 2)), c_kappa = (9 + 16 * (D - 1) / pi) / ((D + 2) * (D + 2));
-    const HardMixtureTransport dense = enskog_mixture_transport(dim, {sigma, sigma}, {1, 1}, {0.3 * n, 0.7 * n}, 1.0, 3, 1.0,
-                                                                {chi, chi, chi, chi});
-    const HardMixtureTransport dilute = enskog_mixture_transport(dim, {sigma, sigma}, {1, 1}, {0.3e-20, 0.7e-20}, 1.0, 3, 1.0,
-                                                                 {1, 1, 1, 1});
+    const HardMixtureTransportResult dense =
+        enskog_mixture_transport(dim, {sigma, sigma}, {1, 1}, {0.3 * n, 0.7 * n}, 1.0, 3, 1.0, {chi, chi, chi, chi});
+    const HardMixtureTransportResult dilute =
+        enskog_mixture_transport(dim, {sigma, sigma}, {1, 1}, {0.3e-20, 0.7e-20}, 1.0, 3, 1.0, {1, 1, 1, 1});
     CHECK(dense.eta.at(1) / dilute.eta.at(1) == Approx(1 / chi + 4 / (D + 2) * bn + c_eta * bn * bn * chi).epsilon(1e-13));
     CHECK(dense.kappa.at(1) / dilute.kappa.at(1) == Approx(1 / chi + 6 / (D + 2) * bn + c_kappa * bn * bn * chi).epsilon(1e-13));
     // at higher orders the kinetic part is the one-species sequence times K²/χ: η_N − η_c = (η0_N/χ) K²
@@ -85,7 +85,7 @@ TEST_CASE("enskog mixture: identical species are the one-species Enskog fluid of
     const auto run = [&](double density) {
       return enskog_mixture_transport(dim, {1, 1}, {1, 1}, {0.4 * density, 0.6 * density}, 1.0, max_mixture_order);
     };
-    const HardMixtureTransport dense = run(n), dilute = run(1e-20 * n);
+    const HardMixtureTransportResult dense = run(n), dilute = run(1e-20 * n);
     const EnskogMixtureColumns c = enskog_mixture_columns(dense, {"A", "B"}, 0), c0 = enskog_mixture_columns(dilute, {"A", "B"}, 0);
     REQUIRE(c.status == Status::ok);
     REQUIRE(c0.status == Status::ok);
@@ -112,7 +112,7 @@ TEST_CASE("enskog mixture columns: hard bodies only, distinct names, one per spe
                     Catch::Matchers::Contains("species B") && Catch::Matchers::Contains("hard body"));
   CHECK_THROWS_AS(hard_body_diameters({parse_species("A=hard-disk"), parse_species("A=hard-disk:sigma=2")}), InvalidArgument);
   CHECK_THROWS_AS(hard_body_diameters({parse_species("A=hard-disk"), parse_species("B=hard-sphere")}), InvalidArgument);
-  const HardMixtureTransport r = enskog_mixture_transport(2, {1, 1.5}, {1, 2}, {0.1, 0.1}, 1.0, 2);
+  const HardMixtureTransportResult r = enskog_mixture_transport(2, {1, 1.5}, {1, 2}, {0.1, 0.1}, 1.0, 2);
   CHECK_THROWS_AS(enskog_mixture_columns(r, {"A"}, 1), InvalidArgument);
   CHECK_THROWS_AS(enskog_mixture_columns(r, {"A", "B"}, 3), InvalidArgument);
   const EnskogMixtureColumns c = enskog_mixture_columns(r, {"A", "B"}, 2);
@@ -129,10 +129,10 @@ TEST_CASE("enskog mixture: the dilute limit is ktc's multicomponent Chapman-Ensk
     SonineOrderOptions order;
     const std::vector<double> T{1.0};
     const std::vector<std::vector<double>> x{{0.25, 0.75}};
-    const HardMixtureTransport e = enskog_mixture_transport(dim, {1, 1.5}, {1, 2}, {0.25e-20, 0.75e-20}, 1.0, 4);
+    const HardMixtureTransportResult e = enskog_mixture_transport(dim, {1, 1.5}, {1, 2}, {0.25e-20, 0.75e-20}, 1.0, 4);
     for (int N = 1; N <= 4; ++N) {
       order.order = N;
-      const MixtureValues ce = mixture_transport(mix, T, x, order).at(0);
+      const MixtureCoefficientsResult ce = mixture_transport(mix, T, x, order).at(0);
       CHECK(e.eta.at(N) == Approx(ce.eta.value).epsilon(1e-13));
       CHECK(e.kappa.at(N) == Approx(ce.kappa.value).epsilon(1e-13));
     }

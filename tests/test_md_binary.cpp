@@ -42,11 +42,11 @@ PairTable lucy_binary_table(int dim) {
 
 /// The dilute Chapman–Enskog values at kT = 1 and x = (1/2, 1/2) converged in the Sonine order,
 /// with n𝒟_12's first order.
-MixtureValues converged_values(int dim, double& first_order_nD12) {
+MixtureCoefficientsResult converged_values(int dim, double& first_order_nD12) {
   SonineOrderOptions order;
   order.order = 0;
   const Mixture mix = lucy_binary_theory(dim);
-  const std::vector<MixtureValues> v = mixture_transport(mix, {1.0}, {{0.5, 0.5}}, order);
+  const std::vector<MixtureCoefficientsResult> v = mixture_transport(mix, {1.0}, {{0.5, 0.5}}, order);
   REQUIRE(v.at(0).status == Status::ok);
   order.order = 1;
   first_order_nD12 = mixture_transport(mix, {1.0}, {{0.5, 0.5}}, order).at(0).binary_diffusion.at(1).value;
@@ -67,7 +67,7 @@ GreenKuboOptions dilute_options(double t_max) {
 /// the numbers in the message.
 void check_against_chapman_enskog(const BinaryGreenKuboResult& r, int dim, double allowance, bool kappa = false) {
   double first = 0;
-  const MixtureValues ce = converged_values(dim, first);
+  const MixtureCoefficientsResult ce = converged_values(dim, first);
   const SonineValue nD12 = ce.binary_diffusion.at(1);
   REQUIRE(nD12.converged);
   const double n = r.density;

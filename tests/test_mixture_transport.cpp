@@ -210,7 +210,8 @@ TEST_CASE("Enskog mixtures: contact values, pressure and the equivalent hard-bod
       const double n = phi / (dim == 2 ? M_PI / 4 : M_PI / 6);
       const std::vector<double> chi = mixture_contact_values(dim, {1, 1}, {0.3 * n, 0.7 * n});
       for (double c : chi) CHECK(c == Approx(contact_value(dim, phi)).epsilon(1e-14));
-      const EquivalentHardBody one = equivalent_hard_body(dim, 2.0, 1 + (dim == 2 ? 2 : 4) * phi * contact_value(dim, phi));
+      const EquivalentHardBodyResult one =
+          equivalent_hard_body(dim, 2.0, 1 + (dim == 2 ? 2 : 4) * phi * contact_value(dim, phi));
       const EquivalentHardMixture two = equivalent_hard_mixture(dim, 2.0, {0.4, 0.6}, {1.5, 1.5}, 1 + (dim == 2 ? 2 : 4) * phi * contact_value(dim, phi));
       CHECK(two.sigma[0] == Approx(one.sigma).epsilon(1e-12));
       CHECK(two.diffusion_ratio[1] == Approx(1 / one.chi).epsilon(1e-12));
@@ -239,7 +240,7 @@ TEST_CASE("mixture rules: the mean of two equal kernels is the kernel, mean-rang
   const std::vector<SonineOrderResult> pure = transport_at_order(lucy, T, so, opt, 2);
   for (MixingRule rule : {MixingRule::mean_kernel, MixingRule::mean_range}) {
     const Mixture mix({{"A", 1, lucy}, {"B", 1, lucy}}, rule);
-    const std::vector<MixtureValues> m = mixture_transport(mix, T, {{0.3, 0.7}}, so, opt, 2);
+    const std::vector<MixtureCoefficientsResult> m = mixture_transport(mix, T, {{0.3, 0.7}}, so, opt, 2);
     for (std::size_t i = 0; i < T.size(); ++i) {
       INFO(mixing_rule_name(rule) << " T " << T[i]);
       CHECK(m[i].status == Status::ok);
@@ -261,7 +262,7 @@ TEST_CASE("mixture columns: every value names its species, D_A_B at a pressure b
   const Mixture mix = parse_mixture({"He=hard-sphere;m=4", "Ar=hard-sphere:sigma=1.4;m=40"}, {}, "lorentz-berthelot");
   SonineOrderOptions so;
   so.order = 2;
-  const MixtureValues v = mixture_transport(mix, {2.0}, {{0.3, 0.7}}, so).at(0);
+  const MixtureCoefficientsResult v = mixture_transport(mix, {2.0}, {{0.3, 0.7}}, so).at(0);
   std::vector<std::string> names;
   for (const NamedValue& n : mixture_columns(mix, v)) names.push_back(n.name);
   CHECK(std::count(names.begin(), names.end(), "alphaT_He_Ar") == 1);

@@ -42,7 +42,8 @@ TEST_CASE("every form recovers data it can represent exactly", "[transport_fit]"
   for (const Case& c : cases) {
     INFO(to_string(c.form));
     const auto y = values(T, [&](double t) { return evaluate_fit(c.form, c.a, t); });
-    const TransportFit f = fit_transport(c.form, T, y, fixed_coefficient_count(c.form) ? 0 : static_cast<int>(c.a.size()));
+    const TransportFitResult f =
+        fit_transport(c.form, T, y, fixed_coefficient_count(c.form) ? 0 : static_cast<int>(c.a.size()));
     REQUIRE(f.coefficients.size() == c.a.size());
     CHECK(f.max_rel_error < 1e-12);
     for (std::size_t k = 0; k < c.a.size(); ++k) CHECK(std::abs(f.coefficients[k] / c.a[k] - 1) < 1e-7);
@@ -57,8 +58,8 @@ TEST_CASE("the error is the consumer's: the rule evaluated with the written coef
   // largest |fit/y − 1| over the points, reached where the fit says.
   const auto T = log_grid(200, 2000, 60);
   const auto y = values(T, [](double t) { return 1e-6 * std::sqrt(t); });
-  const TransportFit f3 = fit_transport(FitForm::power_series, T, y, 4);
-  const TransportFit f8 = fit_transport(FitForm::power_series, T, y, 8);
+  const TransportFitResult f3 = fit_transport(FitForm::power_series, T, y, 4);
+  const TransportFitResult f8 = fit_transport(FitForm::power_series, T, y, 8);
   CHECK(f8.max_rel_error < f3.max_rel_error / 10);
   double worst = 0, where = 0;
   for (std::size_t i = 0; i < T.size(); ++i) {
@@ -69,7 +70,7 @@ TEST_CASE("the error is the consumer's: the rule evaluated with the written coef
   CHECK(f3.max_rel_error == Approx(worst).epsilon(1e-9));
   CHECK(f3.T_at_max_error == where);
   // Hard spheres are Sutherland with T_s = 0 and a power law with ω = 1/2.
-  const TransportFit s = fit_transport(FitForm::sutherland, T, y);
+  const TransportFitResult s = fit_transport(FitForm::sutherland, T, y);
   CHECK(std::abs(s.coefficients[1]) < 1e-6);
   CHECK(fit_transport(FitForm::power_law, T, y).coefficients[1] == Approx(0.5).epsilon(1e-12));
 }

@@ -152,7 +152,7 @@ TEST_CASE("enskog: contact values, hard-body inversion, ratios", "[enskog]") {
   for (int dim : {2, 3})
     for (double phi : {0.05, 0.3, 0.45}) {
       const double rho = 2.5, per = dim == 2 ? 2 : 4;
-      const EquivalentHardBody h = equivalent_hard_body(dim, rho, 1 + per * phi * contact_value(dim, phi));
+      const EquivalentHardBodyResult h = equivalent_hard_body(dim, rho, 1 + per * phi * contact_value(dim, phi));
       CHECK(h.packing == Approx(phi).epsilon(1e-12));
       const double sigma = dim == 2 ? std::sqrt(4 * phi / (M_PI * rho)) : std::cbrt(6 * phi / (M_PI * rho));
       CHECK(h.sigma == Approx(sigma).epsilon(1e-12));
@@ -164,7 +164,7 @@ TEST_CASE("enskog: contact values, hard-body inversion, ratios", "[enskog]") {
   CHECK(one.kappa == 1);
   const EnskogResult r = enskog_ratios(3, 1.0, 1.0 + 0.625);
   CHECK(r.eta == Approx(1 / 1.625 + 0.8 + 0.7614 * 1.625).epsilon(1e-14));
-  const EquivalentHardBody none = equivalent_hard_body(2, 4, 0.9);
+  const EquivalentHardBodyResult none = equivalent_hard_body(2, 4, 0.9);
   CHECK(none.status == Status::degenerate);
   CHECK(none.ratios.eta == 1);
   CHECK_THROWS_AS(equivalent_hard_body(4, 1, 2), InvalidArgument);

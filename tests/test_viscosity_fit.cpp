@@ -21,7 +21,7 @@ TEST_CASE("refit recovers known coefficients and reports residuals", "[viscosity
     T.push_back(0.01 * std::pow(1000.0, i / 12.0));
     eta.push_back(eta_interpolation(T.back(), 1.0, 0.28, 0.97));
   }
-  const ViscosityRefit f = refit_eta_interpolation(T, eta);
+  const ViscosityRefitResult f = refit_eta_interpolation(T, eta);
   REQUIRE(f.status == Status::ok);
   CHECK(std::abs(f.a - 0.28) < 1e-12);
   CHECK(std::abs(f.c - 0.97) < 1e-12);
@@ -29,7 +29,7 @@ TEST_CASE("refit recovers known coefficients and reports residuals", "[viscosity
   CHECK(f.points == 13);
   // A perturbed point shows up in the residuals.
   eta[6] *= 1.1;
-  const ViscosityRefit g = refit_eta_interpolation(T, eta);
+  const ViscosityRefitResult g = refit_eta_interpolation(T, eta);
   CHECK(g.max_rel_residual > 0.05);
   CHECK_THROWS_AS(refit_eta_interpolation({1.0}, {1.0}), InvalidArgument);
   CHECK_THROWS_AS(refit_eta_interpolation({1.0, 2.0}, {1.0}), InvalidArgument);

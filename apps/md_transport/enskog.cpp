@@ -53,10 +53,10 @@ int enskog_main(StateOptions& o, const EnskogCli& c, const CLI::App& sub) {
     const ktc::SonineValue e0 = ktc::sonine_value(st.eta), k0 = ktc::sonine_value(st.kappa), d0 = ktc::sonine_value(st.nD);
     const double D0 = d0.value / sp.rho;
     const auto [ratio, ratio_error] = thermal_pressure_ratio(pot, md_state(o, sp, k, 2), c.dT);
-    const ktc::EquivalentHardBody h = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio);
+    const ktc::EquivalentHardBodyResult h = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio);
     // The thermal-pressure error carried through the hard body (half the spread at ±1σ).
-    const ktc::EquivalentHardBody hi = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio + ratio_error),
-                                  lo = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio - ratio_error);
+    const ktc::EquivalentHardBodyResult hi = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio + ratio_error),
+                                        lo = ktc::equivalent_hard_body(pot.dim(), sp.rho, ratio - ratio_error);
     auto err = [](double a, double b, double x0, double dx0, double ratio0) { return 0.5 * std::abs(a - b) * x0 + dx0 * ratio0; };
     ok[k] = h.status == ktc::Status::ok && e0.converged && k0.converged && d0.converged;
     rows[k] = {sp.rho, sp.T, o.particles, e0.value * h.ratios.eta, err(hi.ratios.eta, lo.ratios.eta, e0.value, e0.error, h.ratios.eta),

@@ -126,7 +126,8 @@ void put_sequence(py::dict& d, const std::string& name, const ktc::SonineSequenc
 py::dict enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
                                   const std::vector<double>& n, double T, int order, const std::vector<double>& chi,
                                   double boltzmann, double tol) {
-  const ktc::HardMixtureTransport r = ktc::enskog_mixture_transport(dim, sigma, mass, n, T, order, boltzmann, chi, tol);
+  const ktc::HardMixtureTransportResult r =
+      ktc::enskog_mixture_transport(dim, sigma, mass, n, T, order, boltzmann, chi, tol);
   const auto S = static_cast<py::ssize_t>(sigma.size());
   py::dict d;
   put_sequence(d, "eta", r.eta);
@@ -161,11 +162,16 @@ void bind_dense(py::module_& m) {
   }, py::arg("dim"), py::arg("b_rho"), py::arg("chi"));
   m.def("enskog_mixture_transport", &enskog_mixture_transport, py::arg("dim"), py::arg("sigma"), py::arg("mass"), py::arg("n"),
         py::arg("T"), py::arg("order"), py::arg("chi"), py::arg("boltzmann"), py::arg("tol"));
-  m.def("equivalent_hard_body", [](int dim, double rho, double ratio) {
-    const ktc::EquivalentHardBody h = ktc::equivalent_hard_body(dim, rho, ratio);
-    py::dict d;
-    d["sigma"] = h.sigma, d["packing"] = h.packing, d["chi"] = h.chi, d["b_rho"] = h.b_rho, d["eta_ratio"] = h.ratios.eta;
-    d["kappa_ratio"] = h.ratios.kappa, d["D_ratio"] = h.ratios.D, d["status"] = std::string(ktc::to_string(h.status));
-    return d;
-  }, py::arg("dim"), py::arg("rho"), py::arg("thermal_pressure_ratio"));
+  m.def(
+      "equivalent_hard_body",
+      [](int dim, double rho, double ratio) {
+        const ktc::EquivalentHardBodyResult h = ktc::equivalent_hard_body(dim, rho, ratio);
+        py::dict d;
+        d["sigma"] = h.sigma, d["packing"] = h.packing, d["chi"] = h.chi, d["b_rho"] = h.b_rho,
+        d["eta_ratio"] = h.ratios.eta;
+        d["kappa_ratio"] = h.ratios.kappa, d["D_ratio"] = h.ratios.D,
+        d["status"] = std::string(ktc::to_string(h.status));
+        return d;
+      },
+      py::arg("dim"), py::arg("rho"), py::arg("thermal_pressure_ratio"));
 }

@@ -32,11 +32,11 @@ py::dict mixture_transport(const ktc::Mixture& mix, const std::vector<double>& T
   ktc::MixtureColumnOptions columns;
   columns.boltzmann = boltzmann;
   if (p) ktc::validate_pressure("ktc.mixture_transport", *p), columns.pressure = *p;
-  const std::vector<ktc::MixtureValues> r =
+  const std::vector<ktc::MixtureCoefficientsResult> r =
       ktcpy::interruptible([&] { return ktc::mixture_transport(mix, T, x, so, o, threads); });
   std::map<std::string, std::vector<double>> c;
   std::vector<std::string> names;
-  for (const ktc::MixtureValues& v : r) {
+  for (const ktc::MixtureCoefficientsResult& v : r) {
     for (const ktc::NamedValue& n : ktc::mixture_columns(mix, v, columns)) {
       if (!c.count(n.name)) names.push_back(n.name);
       c[n.name].push_back(n.value);

@@ -326,13 +326,18 @@ void bind_dilute(py::module_& m) {
         py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("rtol"), py::arg("threads"));
   m.def("bird_shear", &bird_shear, py::arg("pot"), py::arg("T"), py::arg("rate"), py::arg("particles"), py::arg("collisions"),
         py::arg("step"), py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("rtol"), py::arg("threads"));
-  m.def("refit", [](const Array& T, const Array& eta, double h) {
-    const ktc::ViscosityRefit f = ktc::refit_eta_interpolation(to_vector(T), to_vector(eta), h);
-    py::dict d;
-    d["a"] = f.a, d["c"] = f.c, d["rms_log_residual"] = f.rms_log_residual, d["max_rel_residual"] = f.max_rel_residual;
-    d["T_min"] = f.T_min, d["T_max"] = f.T_max, d["points"] = f.points, d["status"] = std::string(ktc::to_string(f.status));
-    return d;
-  }, py::arg("T"), py::arg("eta"), py::arg("h") = 1.0);
+  m.def(
+      "refit",
+      [](const Array& T, const Array& eta, double h) {
+        const ktc::ViscosityRefitResult f = ktc::refit_eta_interpolation(to_vector(T), to_vector(eta), h);
+        py::dict d;
+        d["a"] = f.a, d["c"] = f.c, d["rms_log_residual"] = f.rms_log_residual,
+        d["max_rel_residual"] = f.max_rel_residual;
+        d["T_min"] = f.T_min, d["T_max"] = f.T_max, d["points"] = f.points,
+        d["status"] = std::string(ktc::to_string(f.status));
+        return d;
+      },
+      py::arg("T"), py::arg("eta"), py::arg("h") = 1.0);
   m.def("limits", [](const ktc::Potential& p) {
     const ktc::ViscosityLimits l = ktc::viscosity_limits(p);
     py::dict d;

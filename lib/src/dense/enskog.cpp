@@ -44,12 +44,12 @@ EnskogResult enskog_ratios(int dim, double y, double chi) {
   return r;
 }
 
-EquivalentHardBody equivalent_hard_body(int dim, double density, double ratio) {
+EquivalentHardBodyResult equivalent_hard_body(int dim, double density, double ratio) {
   const char* fn = "equivalent_hard_body";
   require_dimension(fn, dim);
   require_positive(fn, "density", density);
   require_finite(fn, "thermal_pressure_ratio", ratio);
-  EquivalentHardBody h;
+  EquivalentHardBodyResult h;
   const double target = ratio - 1, per_phi = dim == 2 ? 2.0 : 4.0;  // bρ = per_phi · φ
   if (!(target > 0)) {
     h.status = Status::degenerate;

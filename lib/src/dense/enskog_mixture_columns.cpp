@@ -29,7 +29,8 @@ std::vector<double> hard_body_diameters(const std::vector<MixtureSpecies>& speci
   return sigma;
 }
 
-EnskogMixtureColumns enskog_mixture_columns(const HardMixtureTransport& r, const std::vector<std::string>& names, int order) {
+EnskogMixtureColumns enskog_mixture_columns(const HardMixtureTransportResult& r, const std::vector<std::string>& names,
+                                            int order) {
   const std::size_t S = r.K_eta.size();
   if (names.size() != S)
     throw InvalidArgument("enskog_mixture_columns", "names", std::to_string(names.size()) + " names",

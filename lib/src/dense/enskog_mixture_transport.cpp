@@ -115,13 +115,14 @@ void add(SonineSequenceResult& s, double part) {
 
 }  // namespace
 
-HardMixtureTransport enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
-                                              const std::vector<double>& n, double T, int order, double boltzmann,
-                                              const std::vector<double>& chi, double tol) {
+HardMixtureTransportResult enskog_mixture_transport(int dim, const std::vector<double>& sigma,
+                                                    const std::vector<double>& mass, const std::vector<double>& n,
+                                                    double T, int order, double boltzmann,
+                                                    const std::vector<double>& chi, double tol) {
   require_index(fn, "order", order, max_mixture_order);
   require_relative_tolerance(fn, "tol", tol);
   const HardState h = hard_state(dim, sigma, mass, n, T, boltzmann, chi);
-  HardMixtureTransport out;
+  HardMixtureTransportResult out;
   out.chi = h.chi;
   for (double c : h.chi) out.diffusion_ratio.push_back(1 / c);
   k_factors(h, out.K_eta, out.K_kappa);

@@ -41,7 +41,7 @@ MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const st
   for (int i = 0; i < mix.size(); ++i)
     for (int j = i + 1; j < mix.size(); ++j) d.pairs.emplace_back(i, j);
   d.pair_nD.assign(d.pairs.size(), {});
-  for (const MixtureValues& v : values) {
+  for (const MixtureCoefficientsResult& v : values) {
     Status carried = Status::ok;  // the pairs' 𝒟_ij are what the file carries of this run
     for (std::size_t p = 0; p < d.pairs.size(); ++p) {
       const auto [i, j] = d.pairs[p];

@@ -31,7 +31,7 @@ double vss_nD(const VssParameters& v, double m, double k, double T) {
 }
 
 /// The Schmidt number η/(m n D) that best carries ktc's n D with the fitted η (least squares in ln).
-double schmidt_number(const TransportData& d, const TransportFit& eta) {
+double schmidt_number(const TransportData& d, const TransportFitResult& eta) {
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < d.transport.size(); ++i)
@@ -40,7 +40,8 @@ double schmidt_number(const TransportData& d, const TransportFit& eta) {
   return std::exp(sum / n);
 }
 
-VssParameters vss_parameters(const std::string& format, const TransportData& d, const TransportFit& eta, double T_ref) {
+VssParameters vss_parameters(const std::string& format, const TransportData& d, const TransportFitResult& eta,
+                             double T_ref) {
   VssParameters v;
   v.omega = eta.coefficients[1], v.T_ref = T_ref;
   if (!(v.omega < 2.5))
@@ -74,7 +75,9 @@ void require_within(const std::string& format, const FitReport& f, double tolera
 
 Export write_sparta(const TransportData& d, const ExportOptions& o) {
   const std::string format = "sparta";
-  const TransportFit eta = fit_or_refuse(format, "eta", FitForm::power_law, d, values(d, &SonineOrderResult::eta), 2, 1.0).fit;  // ω, η_ref: judged below
+  const TransportFitResult eta =
+      fit_or_refuse(format, "eta", FitForm::power_law, d, values(d, &SonineOrderResult::eta), 2, 1.0)
+          .fit;  // ω, η_ref: judged below
   const double T_ref = o.T_ref > 0 ? o.T_ref : std::sqrt(eta.T_min * eta.T_max);
   const VssParameters v = vss_parameters(format, d, eta, T_ref);  // written exactly (format_value())
   std::vector<FitReport> fits = vss_errors(d, v);

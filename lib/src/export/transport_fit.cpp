@@ -156,9 +156,10 @@ int fixed_coefficient_count(FitForm f) noexcept { return traits_of(f).fixed_coun
 
 double evaluate_fit(FitForm form, const std::vector<double>& a, double T) { return traits_of(form).evaluate(a, T); }
 
-TransportFit measure_fit(FitForm form, std::vector<double> coefficients, const std::vector<double>& T, const std::vector<double>& y) {
+TransportFitResult measure_fit(FitForm form, std::vector<double> coefficients, const std::vector<double>& T,
+                               const std::vector<double>& y) {
   check_points(T, y, 1);
-  TransportFit out;
+  TransportFitResult out;
   out.form = form;
   out.coefficients = std::move(coefficients);
   out.points = out.checked_points = static_cast<int>(T.size());
@@ -172,7 +173,7 @@ TransportFit measure_fit(FitForm form, std::vector<double> coefficients, const s
   return out;
 }
 
-TransportFit fit_transport(FitForm form, const std::vector<double>& T, const std::vector<double>& y, int n) {
+TransportFitResult fit_transport(FitForm form, const std::vector<double>& T, const std::vector<double>& y, int n) {
   const FormTraits& f = traits_of(form);
   if (form == FitForm::table) throw InvalidArgument("fit_transport", "form", "table", "is written, not fitted (measure_fit gives a table's error)");
   if (n == 0 && f.fixed_count) n = f.fixed_count;

@@ -79,8 +79,8 @@ std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mix, const 
   return out;
 }
 
-MixtureValues mixture_values(const MixtureTransportResult& r, int order, double tolerance) {
-  MixtureValues v;
+MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int order, double tolerance) {
+  MixtureCoefficientsResult v;
   v.T = r.T, v.x = r.x;
   v.cross_sections = r.cross_sections, v.chi_evaluations = r.chi_evaluations, v.evaluations = r.evaluations;
   auto take = [&](const SonineSequenceResult& s) {
@@ -97,9 +97,10 @@ MixtureValues mixture_values(const MixtureTransportResult& r, int order, double 
   return v;
 }
 
-std::vector<MixtureValues> mixture_transport(const Mixture& mix, const std::vector<double>& T,
-                                             const std::vector<std::vector<double>>& compositions,
-                                             const SonineOrderOptions& so, const CollisionOptions& opt, int threads) {
+std::vector<MixtureCoefficientsResult> mixture_transport(const Mixture& mix, const std::vector<double>& T,
+                                                         const std::vector<std::vector<double>>& compositions,
+                                                         const SonineOrderOptions& so, const CollisionOptions& opt,
+                                                         int threads) {
   static const char* fn = "mixture_transport";
   if (so.order != 0) check_order(fn, so.order);
   require_index(fn, "max_order", so.max_order, max_mixture_order);
@@ -108,7 +109,7 @@ std::vector<MixtureValues> mixture_transport(const Mixture& mix, const std::vect
   for (const auto& x : compositions) check_mole_fractions(fn, x, mix.size());
   const int order = so.order == 0 ? so.max_order : so.order;
   const std::vector<MixtureOmega> om = mixture_collision_integrals(mix, T, order, opt, threads);
-  std::vector<MixtureValues> out;
+  std::vector<MixtureCoefficientsResult> out;
   for (const MixtureOmega& o : om)
     for (const auto& x : compositions)
       out.push_back(mixture_values(mixture_transport(o, x, order, so.tol, opt.boltzmann), so.order, opt.rel_tol));
@@ -123,7 +124,8 @@ double diffusion_at_pressure(double nD, double T, double pressure, double boltzm
 
 void validate_pressure(const char* function, double pressure) { require_positive(function, "p", pressure); }
 
-std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureValues& v, const MixtureColumnOptions& o) {
+std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureCoefficientsResult& v,
+                                        const MixtureColumnOptions& o) {
   const int S = mix.size();
   auto name = [&](int i) { return mix.species(i).name; };
   const auto at = [S](int i, int j) { return static_cast<std::size_t>(i * S + j); };

@@ -19,7 +19,7 @@ double eta_interpolation(double T, double h, double a, double c, double m) {
   return a * s / h + c * s * (T * h * h) * (T * h * h) / h;
 }
 
-ViscosityRefit refit_eta_interpolation(const std::vector<double>& T, const std::vector<double>& eta, double h) {
+ViscosityRefitResult refit_eta_interpolation(const std::vector<double>& T, const std::vector<double>& eta, double h) {
   static const char* fn = "refit_eta_interpolation";
   if (T.size() != eta.size()) throw InvalidArgument(fn, "eta", format_value(static_cast<double>(eta.size())), "must have as many points as T");
   if (T.size() < 2) throw InvalidArgument(fn, "T", format_value(static_cast<double>(T.size())), "needs at least 2 points");
@@ -42,7 +42,7 @@ ViscosityRefit refit_eta_interpolation(const std::vector<double>& T, const std::
     y(static_cast<Eigen::Index>(i)) = 1;
   }
   Eigen::Vector2d p = A.colPivHouseholderQr().solve(y);
-  ViscosityRefit out;
+  ViscosityRefitResult out;
   out.status = Status::max_iterations;
   for (int it = 0; it < 100; ++it) {
     Eigen::MatrixXd J(n, 2);

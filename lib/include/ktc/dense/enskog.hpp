@@ -34,7 +34,7 @@ struct EnskogResult {
 /// Enskog's ratios to the dilute values from bρ and χ.
 EnskogResult enskog_ratios(int dim, double b_rho, double chi);
 
-struct EquivalentHardBody {
+struct EquivalentHardBodyResult {
   double sigma = 0, packing = 0, chi = 1, b_rho = 0;
   EnskogResult ratios;
   Status status = Status::ok;
@@ -43,6 +43,6 @@ struct EquivalentHardBody {
 /// The hard body with 1 + bρχ = thermal_pressure_ratio ≡ (1/ρk)(∂P/∂T)_V at number density ρ
 /// (bisection on the packing fraction to rounding). Throws InvalidArgument for a bad dim, density
 /// or a non-finite ratio.
-EquivalentHardBody equivalent_hard_body(int dim, double density, double thermal_pressure_ratio);
+EquivalentHardBodyResult equivalent_hard_body(int dim, double density, double thermal_pressure_ratio);
 
 }  // namespace ktc

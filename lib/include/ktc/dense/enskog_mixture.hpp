@@ -57,7 +57,7 @@ struct EquivalentHardMixture {
 /// The hard-body mixture with diameters ∝ `ranges` whose excess pressure is
 /// thermal_pressure_ratio − 1 at total density `density` and mole fractions x (bisection on the
 /// packing fraction to rounding).
-struct HardMixtureTransport {
+struct HardMixtureTransportResult {
   SonineSequenceResult eta, kappa;  ///< orders 1 … N: the whole (kinetic, collisional transfer, Maxwellian)
   double eta_maxwellian = 0, kappa_maxwellian = 0;  ///< η_c, κ_c (in every order's value)
   std::vector<double> K_eta, K_kappa;  ///< per species
@@ -73,9 +73,11 @@ struct HardMixtureTransport {
 /// sequence's converged order (as mixture_transport's: every later step within tol·|value|). Throws
 /// InvalidArgument for bad sizes, diameters, masses, densities (at least one positive), T, order,
 /// tol or χ.
-HardMixtureTransport enskog_mixture_transport(int dim, const std::vector<double>& sigma, const std::vector<double>& mass,
-                                              const std::vector<double>& n, double T, int order, double boltzmann = 1,
-                                              const std::vector<double>& chi = {}, double tol = SonineOrderOptions{}.tol);
+HardMixtureTransportResult enskog_mixture_transport(int dim, const std::vector<double>& sigma,
+                                                    const std::vector<double>& mass, const std::vector<double>& n,
+                                                    double T, int order, double boltzmann = 1,
+                                                    const std::vector<double>& chi = {},
+                                                    double tol = SonineOrderOptions{}.tol);
 
 EquivalentHardMixture equivalent_hard_mixture(int dim, double density, const std::vector<double>& x,
                                               const std::vector<double>& ranges, double thermal_pressure_ratio);

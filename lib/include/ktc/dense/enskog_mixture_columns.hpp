@@ -29,6 +29,7 @@ struct EnskogMixtureColumns {
   std::vector<NamedValue> values;
   Status status = Status::ok;
 };
-EnskogMixtureColumns enskog_mixture_columns(const HardMixtureTransport& r, const std::vector<std::string>& names, int order);
+EnskogMixtureColumns enskog_mixture_columns(const HardMixtureTransportResult& r, const std::vector<std::string>& names,
+                                            int order);
 
 }  // namespace ktc

@@ -109,7 +109,7 @@ struct ExportOptions {
 /// One fitted quantity and its error.
 struct FitReport {
   std::string quantity;  ///< "eta", "kappa", "D", …
-  TransportFit fit;
+  TransportFitResult fit;
   std::string note;  ///< how the quantity is carried (e.g. κ by OpenFOAM's Eucken rule), or ""
 };
 

@@ -35,7 +35,7 @@ const char* fit_rule(FitForm f) noexcept;
 int fixed_coefficient_count(FitForm f) noexcept;
 
 /// A fitted form and how well it carries the data.
-struct TransportFit {
+struct TransportFitResult {
   FitForm form = FitForm::power_series;
   std::vector<double> coefficients;  ///< the consumer's coefficients (lowest power first)
   double max_rel_error = 0;          ///< max |y_fit/y − 1| over the points, y_fit as the consumer evaluates it
@@ -54,7 +54,7 @@ class DegenerateFit : public InvalidArgument {
 /// The fitted value at T by the consumer's rule (fit_rule): powers by repeated multiplication,
 /// lowest coefficient first, in double.
 double evaluate_fit(FitForm form, const std::vector<double>& coefficients, double T);
-inline double evaluate_fit(const TransportFit& f, double T) { return evaluate_fit(f.form, f.coefficients, T); }
+inline double evaluate_fit(const TransportFitResult& f, double T) { return evaluate_fit(f.form, f.coefficients, T); }
 
 /// Fits `form` (not `table`, which is written, not fitted: measure_fit gives its error) with `coefficients` terms (a degree + 1; the fixed count for sutherland and
 /// power_law, where 0 means that count) to the points (T_i, y_i), minimising the relative
@@ -62,11 +62,13 @@ inline double evaluate_fit(const TransportFit& f, double T) { return evaluate_fi
 /// fewer points than coefficients, non-positive or non-finite T or y, repeated temperatures, a
 /// count outside 1 … 8 (the fixed count for the fixed forms); DegenerateFit for a rank-deficient
 /// basis or a Sutherland A ≤ 0.
-TransportFit fit_transport(FitForm form, const std::vector<double>& T, const std::vector<double>& y, int coefficients = 0);
+TransportFitResult fit_transport(FitForm form, const std::vector<double>& T, const std::vector<double>& y,
+                                 int coefficients = 0);
 
 /// The error of given coefficients against the points: max_rel_error and where, the range and
 /// the counts (points = checked_points = the points given; sizes must agree, T and y positive).
-TransportFit measure_fit(FitForm form, std::vector<double> coefficients, const std::vector<double>& T, const std::vector<double>& y);
+TransportFitResult measure_fit(FitForm form, std::vector<double> coefficients, const std::vector<double>& T,
+                               const std::vector<double>& y);
 
 /// The largest number of coefficients fit_transport takes (OpenFOAM's 8).
 inline constexpr int max_fit_coefficients = 8;

@@ -93,7 +93,7 @@ std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mixture, co
 /// result[t · compositions + c]. Every value has its own status (SonineValue: the collision
 /// integrals' judged against its error, degenerate for a matrix that is not positive definite,
 /// max_iterations when order 0 found no converged order for it); `status` is the worst of them.
-struct MixtureValues {
+struct MixtureCoefficientsResult {
   double T = 0;
   std::vector<double> x;
   SonineValue eta, kappa, kappa_prime;
@@ -101,15 +101,15 @@ struct MixtureValues {
   long cross_sections = 0, chi_evaluations = 0, evaluations = 0;
   Status status = Status::ok;
 };
-std::vector<MixtureValues> mixture_transport(const Mixture& mixture, const std::vector<double>& T,
-                                             const std::vector<std::vector<double>>& compositions,
-                                             const SonineOrderOptions& order = {}, const CollisionOptions& opt = {},
-                                             int threads = 1);
+std::vector<MixtureCoefficientsResult> mixture_transport(const Mixture& mixture, const std::vector<double>& T,
+                                                         const std::vector<std::vector<double>>& compositions,
+                                                         const SonineOrderOptions& order = {},
+                                                         const CollisionOptions& opt = {}, int threads = 1);
 
 /// The values of one result at `order` (0: converged), as mixture_transport above, each with its
 /// own status (sonine_value: the collision integrals' judged against its error at `tolerance`, the
 /// Ω's relative tolerance); the row's status is the worst of them.
-MixtureValues mixture_values(const MixtureTransportResult& r, int order, double tolerance = 0);
+MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int order, double tolerance = 0);
 
 /// The sign convention of k_T and α_T, as the apps print it ("# convention:", --help) and
 /// Python's docstring states it (docs/mixtures.md).
@@ -140,6 +140,7 @@ struct MixtureColumnOptions {
 /// species only: A the first, B the second; thermal_diffusion_convention), each followed by its
 /// `_error`, then eta_order, kappa_order, nD_order (the first pair's), kT_order, cross_sections,
 /// evaluations. (The status is not a number: v.status.)
-std::vector<NamedValue> mixture_columns(const Mixture& mixture, const MixtureValues& v, const MixtureColumnOptions& o = {});
+std::vector<NamedValue> mixture_columns(const Mixture& mixture, const MixtureCoefficientsResult& v,
+                                        const MixtureColumnOptions& o = {});
 
 }  // namespace ktc

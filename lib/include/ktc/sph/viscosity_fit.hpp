@@ -26,7 +26,7 @@ inline constexpr double paper_fit_a = 0.24, paper_fit_c = 0.94;
 double eta_interpolation(double T, double h = 1.0, double a = paper_fit_a, double c = paper_fit_c, double m = 1.0);
 
 /// The refit of (a, c) to points (T_i, η_i), minimising Σ [ln η_i − ln η_fit(T_i)]².
-struct ViscosityRefit {
+struct ViscosityRefitResult {
   double a = 0, c = 0;
   double rms_log_residual = 0;   ///< √(mean squared residual in ln η)
   double max_rel_residual = 0;   ///< max |η_i/η_fit(T_i) − 1|
@@ -35,7 +35,8 @@ struct ViscosityRefit {
   Status status = Status::ok;
 };
 /// Throws InvalidArgument for fewer than 2 points, sizes that differ, or non-positive values.
-ViscosityRefit refit_eta_interpolation(const std::vector<double>& T, const std::vector<double>& eta, double h = 1.0);
+ViscosityRefitResult refit_eta_interpolation(const std::vector<double>& T, const std::vector<double>& eta,
+                                             double h = 1.0);
 
 /// Limit coefficients of the first-approximation viscosity (m = k = 1).
 struct ViscosityLimits {
