@@ -48,8 +48,8 @@ TEST_CASE("green-kubo: D from the VACF equals D from the mean-square displacemen
   INFO("VACF " << r.D.value << " ± " << r.D.error << ", MSD " << r.D_msd.value << " ± " << r.D_msd.error);
   CHECK(std::abs(r.D.value - r.D_msd.value) < 4 * std::hypot(r.D.error, r.D_msd.error));
   CHECK(r.D.error < 0.05 * r.D.value);
-  CHECK(std::isnan(r.D_infinite));  // no Yeh–Hummer D∞ in 2D
-  CHECK(std::isnan(r.D_infinite_error));
+  CHECK(std::isnan(r.D_inf));  // no Yeh–Hummer D∞ in 2D
+  CHECK(std::isnan(r.D_inf_error));
 }
 
 TEST_CASE("green-kubo and sllod refuse bad input", "[green_kubo][sllod]") {
@@ -133,11 +133,11 @@ TEST_CASE("zero-rate fit: a chi^2 its errors reject is not ok", "[sllod][faults]
   CHECK(good.status == Status::ok);
   // issue 31 (b): the fit through rounding-level errors had chi2/dof 6e27 and status ok
   const ZeroRateFitResult bad = zero_rate_viscosity({run(0.1, 0.39, 1.5e-15), run(0.2, 0.197, 7.6e-16), run(0.4, 0.098, 3.8e-16)});
-  CHECK(bad.chi2_per_dof > 1e20);
+  CHECK(bad.chi2_dof > 1e20);
   CHECK(bad.status == Status::inaccurate);
   // chi2 = 16 on one degree of freedom: probability 6e-5 < min_fit_probability
   const ZeroRateFitResult off = zero_rate_viscosity({run(0.1, 1.0, 0.01), run(0.2, 1.0 + 0.0653, 0.01), run(0.4, 1.0, 0.01)});
-  CHECK(off.chi2_per_dof > 10);
+  CHECK(off.chi2_dof > 10);
   CHECK(off.status == Status::inaccurate);
   // two rates: no chi2, the fit's own error decides
   CHECK(zero_rate_viscosity({run(0.1, 1.0, 0.01), run(0.2, 1.0, 0.01)}).status == Status::ok);

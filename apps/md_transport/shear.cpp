@@ -86,9 +86,9 @@ int shear_main(StateOptions& o, const ShearCli& c, const CLI::App& sub) {
     if (rates.size() < 2 || !all) continue;  // no zero-rate fit through a failed run
     const ktc::ZeroRateFitResult f = ktc::zero_rate_viscosity(res, c.exponent);
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    t.rows.push_back({sp.rho, sp.T, o.particles, f.eta0, f.eta0_error, 0.0, std::string("zero-rate-fit"), f.chi2_per_dof, nan,
+    t.rows.push_back({sp.rho, sp.T, o.particles, f.eta0, f.eta0_error, 0.0, std::string("zero-rate-fit"), f.chi2_dof, nan,
                       nan, nan, nan, nan, nan, nan, 0L, std::string(ktc::to_string(f.status)), std::string("fit")});
-    outcome.add(f.status, "zero-rate fit: chi2/dof " + ktc::format_value(f.chi2_per_dof));
+    outcome.add(f.status, "zero-rate fit: chi2/dof " + ktc::format_value(f.chi2_dof));
   }
   return ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
 }

@@ -135,7 +135,7 @@ void add_diffusion(int dim, const GreenKuboOptions& opt, const std::vector<doubl
     // switch's fluctuation), as D and η are.
     const YehHummerResult yh =
         yeh_hummer(res.D.value, res.D.error, res.eta.value, res.eta.error, s.boltzmann * res.run.temperature, L, 3, 1.0);
-    res.D_infinite = yh.D, res.D_infinite_error = yh.D_error;
+    res.D_inf = yh.D, res.D_inf_error = yh.D_error;
   }
 }
 

@@ -121,7 +121,7 @@ ZeroRateFitResult zero_rate_viscosity(const std::vector<SllodResult>& runs, doub
     chi2 += res * res;
   }
   const double dof = static_cast<double>(runs.size()) - 2;
-  f.chi2_per_dof = dof > 0 ? chi2 / dof : std::numeric_limits<double>::quiet_NaN();
+  f.chi2_dof = dof > 0 ? chi2 / dof : std::numeric_limits<double>::quiet_NaN();
   f.status = check_error(Status::ok, f.eta0, f.eta0_error);
   if (dof > 0 && !(boost::math::gamma_q(dof / 2, chi2 / 2) >= min_fit_probability)) f.status = Status::inaccurate;
   return f;

@@ -93,7 +93,7 @@ struct GreenKuboResult {
   TransportEstimate eta, kappa, D, D_msd;
   /// Yeh–Hummer's D∞ = D + ξ kT/(6π η L) (ktc/md/finite_size.hpp) from this run's D (VACF), η and
   /// measured kT (run.temperature); NaN in 2D, in an elongated box, without diffusion or with a non-finite or non-positive η.
-  double D_infinite = not_measured, D_infinite_error = not_measured;
+  double D_inf = not_measured, D_inf_error = not_measured;
   RunningIntegral eta_t, kappa_t, D_t;
   RunInfo run;
   TargetOutcome target;  ///< how a run under a target error ended (requested false without one)

@@ -61,7 +61,7 @@ SllodResult sllod_shear(const Potential& p, const SllodOptions& opt);
 
 struct ZeroRateFitResult {
   double eta0 = 0, eta0_error = 0, slope = 0, slope_error = 0;
-  double chi2_per_dof = 0;  ///< NaN with two rates
+  double chi2_dof = 0;  ///< NaN with two rates
   double exponent = 1;
   /// ok, or inaccurate when η0 fails check_error or the fit's χ² is beyond what its errors allow:
   /// a probability below min_fit_probability of a χ² as large (the form η0 + a γ̇^e does not
