@@ -13,8 +13,9 @@ using namespace ktc;
 namespace {
 
 /// Runs the controller with an estimator that after n blocks says value ± error0/√n.
-TargetErrorResult run_fake(const TargetErrorOptions& o, double value, double error0, int* calls = nullptr) {
-  TargetErrorController c(o);
+TargetErrorResult run_fake(const TargetRequest& t, const TargetBlocks& b, double value, double error0,
+                           int* calls = nullptr) {
+  TargetErrorController c(t, b);
   TargetErrorResult r;
   int n = 0;
   do {
@@ -28,30 +29,33 @@ TargetErrorResult run_fake(const TargetErrorOptions& o, double value, double err
 }  // namespace
 
 TEST_CASE("target error: stops at the first block whose error is within the target", "[target_error]") {
-  TargetErrorOptions o;
-  o.target_error = 0.02, o.block_steps = 500, o.max_steps = 1'000'000;
+  TargetRequest t;
+  t.error = 0.02, t.max_steps = 1'000'000;
+  TargetBlocks b;
+  b.block_steps = 500;
   // η = 3.5 ± 1.4/√n: 1.4/√n ≤ 0.07 at n = 400 exactly (κ = 7 is reached earlier, at n = 100).
   int calls = 0;
-  const TargetErrorResult r = run_fake(o, 3.5, 1.4 * (1 - 1e-12), &calls);
+  const TargetErrorResult r = run_fake(t, b, 3.5, 1.4 * (1 - 1e-12), &calls);
   CHECK(r.reason == StopReason::target_reached);
   CHECK(r.blocks == 400);
   CHECK(calls == 400);
   CHECK(r.steps == 400 * 500L);
   CHECK(r.progress == "eta 3.5 ± 2 %, kappa 7 ± 1 % (target 2 %)");
   // Already within the target at the first block: the minimum of blocks still runs.
-  CHECK(run_fake(o, 3.5, 1e-6).blocks == default_target_min_blocks);
+  CHECK(run_fake(t, b, 3.5, 1e-6).blocks == default_target_min_blocks);
 }
 
 TEST_CASE("target error: the budget stops a run that cannot reach the target", "[target_error]") {
-  TargetErrorOptions o;
-  o.target_error = 0.02, o.block_steps = 300, o.max_steps = 10'000;
-  const TargetErrorResult r = run_fake(o, 3.5, 1.4);
+  TargetRequest t;
+  t.error = 0.02, t.max_steps = 10'000;
+  const TargetBlocks b{default_target_min_blocks, 300};
+  const TargetErrorResult r = run_fake(t, b, 3.5, 1.4);
   CHECK(r.reason == StopReason::max_steps);
   CHECK(r.blocks == 33);  // 33 · 300 = 9900 ≤ 10⁴ < 34 · 300
   CHECK(r.steps == 9900);
-  CHECK(r.steps + o.block_steps > o.max_steps);
+  CHECK(r.steps + b.block_steps > t.max_steps);
   // A value of zero, or a NaN error, never reaches a relative target.
-  TargetErrorController c(o);
+  TargetErrorController c(t, b);
   TargetErrorResult z;
   do z = c.after_block({{"D", 0.0, 0.0}, {"eta", 1.0, std::nan("")}}); while (!z.stop);
   CHECK(z.reason == StopReason::max_steps);
@@ -62,16 +66,19 @@ TEST_CASE("target error: the enum's spelling and bad options", "[target_error]")
   for (StopReason s : {StopReason::target_reached, StopReason::max_steps}) CHECK(stop_reason_from_string(to_string(s)) == s);
   CHECK(std::string(to_string(StopReason::target_reached)) == "target_reached");
   CHECK_THROWS_AS(stop_reason_from_string("budget"), InvalidArgument);
-  TargetErrorOptions o;
-  o.target_error = 1;
-  CHECK_THROWS_AS(TargetErrorController(o), InvalidArgument);
-  o = TargetErrorOptions{};
-  o.max_steps = 7 * o.block_steps;  // fewer than min_blocks = 8 blocks
-  CHECK_THROWS_AS(TargetErrorController(o), InvalidArgument);
-  o = TargetErrorOptions{};
-  o.block_steps = 0;
-  CHECK_THROWS_AS(TargetErrorController(o), InvalidArgument);
-  TargetErrorController c{TargetErrorOptions{}};
+  TargetRequest t;
+  t.error = 0.02;
+  const TargetBlocks b{default_target_min_blocks, 1000};
+  CHECK_THROWS_AS(TargetErrorController(TargetRequest{}, b), InvalidArgument);  // error 0: no target to control
+  TargetRequest bad = t;
+  bad.error = 1;
+  CHECK_THROWS_AS(TargetErrorController(bad, b), InvalidArgument);
+  bad = t;
+  bad.max_steps = 7 * b.block_steps;  // fewer than min_blocks = 8 blocks
+  CHECK_THROWS_AS(TargetErrorController(bad, b), InvalidArgument);
+  CHECK_THROWS_AS(TargetErrorController(t, TargetBlocks{default_target_min_blocks, 0}), InvalidArgument);
+  CHECK_THROWS_AS(TargetErrorController(t, TargetBlocks{1, 1000}), InvalidArgument);
+  TargetErrorController c(t, b);
   CHECK_THROWS_AS(c.after_block({}), InvalidArgument);
 }
 
@@ -90,9 +97,9 @@ SequentialStop sequential_stop(double target, int min_blocks, double spread, int
   SequentialStop s;
   double sq = 0;
   for (int rep = 0; rep < repeats; ++rep) {
-    TargetErrorOptions o;
-    o.target_error = target, o.min_blocks = min_blocks, o.block_steps = 1, o.max_steps = 100'000;
-    TargetErrorController c(o);
+    TargetRequest t;
+    t.error = target, t.max_steps = 100'000;
+    TargetErrorController c(t, TargetBlocks{min_blocks, 1});
     double sum = 0, sum2 = 0, mean = 0, error = 0;
     for (int n = 1;; ++n) {
       const double x = block(rng);

@@ -22,16 +22,17 @@ StopReason stop_reason_from_string(const std::string& name) {
   return detail::enum_from_string("stop_reason_from_string", name, {StopReason::target_reached, StopReason::max_steps});
 }
 
-TargetErrorController::TargetErrorController(const TargetErrorOptions& opt) : opt_(opt) {
+TargetErrorController::TargetErrorController(const TargetRequest& target, const TargetBlocks& blocks)
+    : error_(target.error), max_steps_(target.max_steps), b_(blocks) {
   const char* fn = "TargetErrorController";
-  require_relative_tolerance(fn, "opt.target_error", opt.target_error);
-  if (opt.min_blocks < 2) throw InvalidArgument(fn, "opt.min_blocks", std::to_string(opt.min_blocks), "must be ≥ 2");
-  if (opt.block_steps < 1)
-    throw InvalidArgument(fn, "opt.block_steps", std::to_string(opt.block_steps), "must be ≥ 1");
-  if (opt.max_steps / opt.block_steps < opt.min_blocks)
-    throw InvalidArgument(fn, "opt.max_steps", std::to_string(opt.max_steps),
-                          "allows fewer than min_blocks (" + std::to_string(opt.min_blocks) + ") blocks of " +
-                              std::to_string(opt.block_steps) + " steps");
+  require_relative_tolerance(fn, "target.error", error_);
+  if (b_.min_blocks < 2) throw InvalidArgument(fn, "blocks.min_blocks", std::to_string(b_.min_blocks), "must be ≥ 2");
+  if (b_.block_steps < 1)
+    throw InvalidArgument(fn, "blocks.block_steps", std::to_string(b_.block_steps), "must be ≥ 1");
+  if (max_steps_ / b_.block_steps < b_.min_blocks)
+    throw InvalidArgument(fn, "target.max_steps", std::to_string(max_steps_),
+                          "allows fewer than min_blocks (" + std::to_string(b_.min_blocks) + ") blocks of " +
+                              std::to_string(b_.block_steps) + " steps");
 }
 
 TargetErrorResult TargetErrorController::after_block(const std::vector<TargetEstimate>& estimates) {
@@ -40,15 +41,15 @@ TargetErrorResult TargetErrorController::after_block(const std::vector<TargetEst
   if (stopped_) throw InvalidArgument(fn, "estimates", estimates.front().name, "the run has already stopped");
   TargetErrorResult r;
   r.blocks = ++blocks_;
-  r.steps = static_cast<long>(blocks_) * opt_.block_steps;
-  r.progress = target_progress(estimates, opt_.target_error);
-  bool reached = blocks_ >= opt_.min_blocks;
+  r.steps = static_cast<long>(blocks_) * b_.block_steps;
+  r.progress = target_progress(estimates, error_);
+  bool reached = blocks_ >= b_.min_blocks;
   for (const TargetEstimate& e : estimates)
     reached = reached && std::isfinite(e.value) && std::isfinite(e.value_error) &&
-              e.value_error <= opt_.target_error * std::abs(e.value) && e.value != 0;
+              e.value_error <= error_ * std::abs(e.value) && e.value != 0;
   if (reached)
     r.stop = true, r.reason = StopReason::target_reached;
-  else if (r.steps > opt_.max_steps - opt_.block_steps)  // the next block would exceed the budget
+  else if (r.steps > max_steps_ - b_.block_steps)  // the next block would exceed the budget
     r.stop = true, r.reason = StopReason::max_steps;
   stopped_ = r.stop;
   return r;
@@ -81,9 +82,7 @@ void validate(const char* fn, const std::string& name, const TargetRequest& t, i
 RoundsUnderTarget::RoundsUnderTarget(const TargetRequest& t, int min_rounds, long round_steps)
     : t_(t), min_rounds_(min_rounds) {
   if (t.error == 0) return;
-  TargetErrorOptions o;
-  o.target_error = t.error, o.min_blocks = std::max(2, min_rounds), o.block_steps = round_steps, o.max_steps = t.max_steps;
-  controller_.emplace(o);
+  controller_.emplace(t, TargetBlocks{std::max(2, min_rounds), round_steps});
   out_.requested = true;
 }
 

@@ -3,9 +3,15 @@
 /// Precision on demand: run blocks until every requested coefficient's error is at most a target
 /// fraction of its value, or until the step budget would be exceeded.
 ///
+/// One request type, `TargetRequest` (in every MD method's options: error, max_steps, the
+/// coefficients, a progress hook), with the one set of defaults: error 0 (no target: the run is its
+/// stated length) and max_steps default_target_max_steps (2·10⁶ production steps over all runs).
+/// The controller takes the request's error and max_steps and, separately, the blocks it counts
+/// (`TargetBlocks`: min_blocks, default 8, and block_steps, the steps of one block or round).
+///
 /// The controller is told, after each block, the current estimates (value and error over all blocks
 /// so far) and decides: stop with `target_reached` when at least `min_blocks` blocks are done and
-/// every estimate has value_error ≤ target_error · |value|; stop with `max_steps` when one more block
+/// every estimate has value_error ≤ error · |value|; stop with `max_steps` when one more block
 /// would go beyond `max_steps`; otherwise continue. A value of 0 or a non-finite error never reaches
 /// the target.
 ///
@@ -38,15 +44,6 @@ const char* to_string(StopReason r) noexcept;
 /// The reason named `name` (the spelling of to_string); throws InvalidArgument listing the names otherwise.
 StopReason stop_reason_from_string(const std::string& name);
 
-inline constexpr int default_target_min_blocks = 8;
-
-struct TargetErrorOptions {
-  double target_error = 0.02;                 ///< relative, in (0, 1)
-  int min_blocks = default_target_min_blocks;  ///< never stop for the target before this many blocks
-  long block_steps = 1000;                    ///< steps of one block (> 0)
-  long max_steps = 1'000'000;                 ///< the budget; at least min_blocks · block_steps
-};
-
 /// What a user asks of an MD method's length (GreenKuboOptions::target, SllodOptions::target,
 /// HeatFlowOptions::target). With error = 0 the run is its stated length (MdState::steps). With
 /// error > 0 the stated length is cut into its blocks, and whole rounds of one more block (per run)
@@ -63,6 +60,14 @@ struct TargetRequest {
   std::vector<std::string> coefficients;
   /// Called after each round with the progress line ("eta 3.41 ± 2.9 % (target 2 %)"); may be empty.
   std::function<void(const std::string&)> progress;
+};
+
+inline constexpr int default_target_min_blocks = 8;
+
+/// The blocks a TargetErrorController counts (the methods: their rounds, RoundsUnderTarget).
+struct TargetBlocks {
+  int min_blocks = default_target_min_blocks;  ///< never stop for the target before this many blocks (≥ 2)
+  long block_steps = 1;                        ///< steps of one block (≥ 1): the budget counts blocks · block_steps
 };
 
 /// How a run under a target ended (every zero `requested` when no target was given).
@@ -93,17 +98,20 @@ struct TargetErrorResult {
   std::string progress;                       ///< "eta 3.41 ± 2.9 % (target 2 %)"
 };
 
-/// Decides after each block. Throws InvalidArgument for a target outside (0, 1), min_blocks < 2,
-/// block_steps < 1, or max_steps < min_blocks · block_steps.
+/// Decides after each block, from the request's error and max_steps (its coefficients and progress
+/// hook are RoundsUnderTarget's). Throws InvalidArgument for an error outside (0, 1) (a target is
+/// needed), min_blocks < 2, block_steps < 1, or max_steps < min_blocks · block_steps.
 class TargetErrorController {
  public:
-  explicit TargetErrorController(const TargetErrorOptions& opt);
+  TargetErrorController(const TargetRequest& target, const TargetBlocks& blocks);
   /// One more block is done; `estimates` over all blocks so far (at least one). Throws
   /// InvalidArgument for an empty list or a call after a stop.
   TargetErrorResult after_block(const std::vector<TargetEstimate>& estimates);
 
  private:
-  TargetErrorOptions opt_;
+  double error_;
+  long max_steps_;
+  TargetBlocks b_;
   int blocks_ = 0;
   bool stopped_ = false;
 };
