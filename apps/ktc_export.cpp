@@ -60,7 +60,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
   cli.add_option("--species", o.species, "a mixture's species NAME=POTENTIAL[;m=MASS] (repeat; instead of --potential/--m; cantera)")
       ->type_name("SPEC");
   cli.add_option("--pair", o.pairs, "a mixture's unlike potential NAME-NAME=POTENTIAL (as ktc-mixture)")->type_name("SPEC");
-  ktc::app::option(cli, "--rule", o.rule, "a mixture's unlike potentials not given by --pair: none (default) | lorentz-berthelot | mean-range | mean-kernel");
+  ktc::app::option(cli, "--rule", o.rule, "a mixture's unlike potentials not given by --pair: " + ktc::mixing_rule_choices());
   ktc::app::option(cli, "--output", o.output, "write the file(s) here (PATH, PATH.species, ...) instead of stdout, each via a temporary renamed into place");
   ktc::app::option(cli, "--format", o.report_format, "the fit report: table | csv | json");
   cli.footer(format_list() + "\n" + ktc::potential_help() +

@@ -48,7 +48,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
       ->required()
       ->type_name("SPEC");
   cli.add_option("--pair", o.pairs, "an unlike potential: NAME-NAME=POTENTIAL, e.g. 'A-B=lucy:h=1.25' (overrides --rule)")->type_name("SPEC");
-  ktc::app::option(cli, "--rule", o.rule, "unlike potentials not given by --pair: none (default) | lorentz-berthelot | mean-range | mean-kernel");
+  ktc::app::option(cli, "--rule", o.rule, "unlike potentials not given by --pair: " + ktc::mixing_rule_choices());
   cli.add_option("--x", o.compositions, "mole fractions x1,x2,... summing to 1 (repeat for several compositions; default equimolar)")
       ->type_name("LIST");
   ktc::app::add_temperature_options(cli, o.temps, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default " + default_temperature_text() + ")");
@@ -196,7 +196,7 @@ void header(ktc::app::Table& t, const ktc::Mixture& mix, const MixtureAppOptions
   for (int i = 0; i < mix.size(); ++i)
     for (int j = i + 1; j < mix.size(); ++j)
       t.meta.emplace_back("pair " + mix.species(i).name + "-" + mix.species(j).name,
-                          mix.pair(i, j).spec() + (mix.by_rule(i, j) ? std::string(" (") + ktc::mixing_rule_name(mix.rule()) + ")" : ""));
+                          mix.pair(i, j).spec() + (mix.by_rule(i, j) ? std::string(" (") + ktc::to_string(mix.rule()) + ")" : ""));
   t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.tol) + ", up to " +
                                                         std::to_string(o.sonine.max_order) + ")"
                                                   : std::to_string(o.sonine.order));

@@ -242,7 +242,7 @@ TEST_CASE("mixture rules: the mean of two equal kernels is the kernel, mean-rang
     const Mixture mix({{"A", 1, lucy}, {"B", 1, lucy}}, rule);
     const std::vector<MixtureCoefficientsResult> m = mixture_transport(mix, T, {{0.3, 0.7}}, so, opt, 2);
     for (std::size_t i = 0; i < T.size(); ++i) {
-      INFO(mixing_rule_name(rule) << " T " << T[i]);
+      INFO(to_string(rule) << " T " << T[i]);
       CHECK(m[i].status == Status::ok);
       CHECK(close(m[i].eta.value, pure[i].eta.value, 1e-9));
       CHECK(close(m[i].kappa.value, pure[i].kappa.value, 1e-9));

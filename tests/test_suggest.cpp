@@ -77,12 +77,20 @@ TEST_CASE("enum words: any case, the accepted words and the closest", "[suggest]
     CHECK(has(e.what(), "did you mean \"unstable\"?"));
   }
   try {
-    mixing_rule("lorentz");
+    mixing_rule_from_string("lorentz");
     FAIL("no exception");
   } catch (const InvalidArgument& e) {
     CHECK(has(e.what(), "did you mean \"lorentz-berthelot\"?"));
   }
-  CHECK(mixing_rule("Mean-Range") == MixingRule::mean_range);
+  CHECK(mixing_rule_from_string("Mean-Range") == MixingRule::mean_range);
+  for (MixingRule r : mixing_rules()) CHECK(mixing_rule_from_string(to_string(r)) == r);
+  CHECK(mixing_rule_choices() == "none (default) | lorentz-berthelot | mean-range | mean-kernel");
+  for (Shift s : shifts()) CHECK(shift_from_string(to_string(s)) == s);
+  CHECK(shift_from_string("Force") == Shift::force);
+  CHECK_THROWS_WITH(shift_from_string("yes"), Catch::Contains("must be one of energy, force, none"));
+  for (FitForm f : {FitForm::power_series, FitForm::sutherland, FitForm::power_law, FitForm::table})
+    CHECK(fit_form_from_string(to_string(f)) == f);
+  CHECK_THROWS_WITH(fit_form_from_string("sutherlnd"), Catch::Contains("did you mean \"sutherland\"?"));
   CHECK(unit_system_from_string("SI") == UnitSystem::si);
   CHECK(unit_system_from_string("Reduced") == UnitSystem::reduced);
   CHECK_THROWS_WITH(unit_system_from_string("cgs"), Catch::Contains("must be one of reduced, si"));

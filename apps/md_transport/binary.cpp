@@ -26,7 +26,7 @@ struct BinaryCli {
 void add_binary_options(CLI::App& sub, StateOptions& o, BinaryCli& b) {
   sub.add_option("--species", b.species, "a species NAME=POTENTIAL[;m=MASS] (exactly two; see ktc-mixture)")->required()->type_name("SPEC");
   sub.add_option("--pair", b.pairs, "the unlike potential NAME-NAME=POTENTIAL (else --rule)")->type_name("SPEC");
-  ktc::app::option(sub, "--rule", b.rule, "none (default) | lorentz-berthelot | mean-range | mean-kernel");
+  ktc::app::option(sub, "--rule", b.rule, ktc::mixing_rule_choices());
   ktc::app::option(sub, "--x", b.x, "mole fractions x1,x2 (default 0.5,0.5; the counts are round(x N), each >= 1)");
   ktc::app::option(sub, "--dim", b.dim, "dimension of species specs without dim= (default 2)");
   add_run_options(sub, o);

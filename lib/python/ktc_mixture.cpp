@@ -73,7 +73,7 @@ void bind_mixture(py::module_& m) {
       .def("__repr__", &mixture_repr)
       .def_property_readonly("size", &ktc::Mixture::size)
       .def_property_readonly("dim", &ktc::Mixture::dim)
-      .def_property_readonly("rule", [](const ktc::Mixture& x) { return ktc::mixing_rule_name(x.rule()); })
+      .def_property_readonly("rule", [](const ktc::Mixture& x) { return ktc::to_string(x.rule()); })
       .def_property_readonly("names", [](const ktc::Mixture& x) {
         std::vector<std::string> n;
         for (int i = 0; i < x.size(); ++i) n.push_back(x.species(i).name);
@@ -100,14 +100,10 @@ void bind_mixture(py::module_& m) {
            const std::map<std::pair<int, int>, ktc::Potential>& unlike, const std::string& rule) {
           std::vector<ktc::MixtureSpecies> s;
           for (std::size_t i = 0; i < names.size() && i < masses.size() && i < pots.size(); ++i) s.push_back({names[i], masses[i], pots[i]});
-          return ktc::Mixture(std::move(s), ktc::mixing_rule(rule), unlike);
+          return ktc::Mixture(std::move(s), ktc::mixing_rule_from_string(rule), unlike);
         },
         py::arg("names"), py::arg("masses"), py::arg("potentials"), py::arg("unlike"), py::arg("rule"));
-  m.def("mixing_rules", [] {
-    std::vector<std::string> n;
-    for (ktc::MixingRule r : ktc::mixing_rules()) n.emplace_back(ktc::mixing_rule_name(r));
-    return n;
-  });
+  m.def("mixing_rules", &ktc::mixing_rule_names);
   m.def("mixture_transport", &mixture_transport, py::arg("mixture"), py::arg("T"), py::arg("x"), py::arg("order"),
         py::arg("max_order"), py::arg("tol"), py::arg("rtol"), py::arg("k_B"), py::arg("max_evaluations"), py::arg("threads"), py::arg("p"));
   m.attr("thermal_diffusion_convention") = ktc::thermal_diffusion_convention;

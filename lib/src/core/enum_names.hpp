@@ -12,12 +12,18 @@
 namespace ktc::detail {
 
 template <class E>
-E enum_from_string(const char* function, const std::string& name, std::initializer_list<E> values,
+E enum_from_string(const char* function, const std::string& name, const std::vector<E>& values,
                    const char* argument = "name") {
   std::vector<std::string> words;
   for (E v : values) words.emplace_back(to_string(v));
-  if (const auto i = match_word(name, words)) return *(values.begin() + *i);
+  if (const auto i = match_word(name, words)) return values[*i];
   throw InvalidArgument(function, argument, quote_input(name), unknown_word_reason(name, words));
+}
+
+template <class E>
+E enum_from_string(const char* function, const std::string& name, std::initializer_list<E> values,
+                   const char* argument = "name") {
+  return enum_from_string(function, name, std::vector<E>(values), argument);
 }
 
 }  // namespace ktc::detail

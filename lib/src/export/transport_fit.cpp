@@ -2,6 +2,8 @@
 
 #include <Eigen/QR>
 
+#include "core/enum_names.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -152,6 +154,12 @@ void check_points(const std::vector<double>& T, const std::vector<double>& y, in
 
 const char* to_string(FitForm f) noexcept { return traits_of(f).name; }
 const char* fit_rule(FitForm f) noexcept { return traits_of(f).rule; }
+
+FitForm fit_form_from_string(const std::string& name) {
+  std::vector<FitForm> all;
+  for (std::size_t i = 0; i < traits.size(); ++i) all.push_back(static_cast<FitForm>(i));
+  return detail::enum_from_string("fit_form_from_string", name, all);
+}
 int fixed_coefficient_count(FitForm f) noexcept { return traits_of(f).fixed_count; }
 
 double evaluate_fit(FitForm form, const std::vector<double>& a, double T) { return traits_of(form).evaluate(a, T); }

@@ -3,6 +3,8 @@
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/core/suggest.hpp>
 
+#include "core/enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -20,7 +22,7 @@ struct is_kernel<Kernel<Shape>> : std::true_type {};
 std::string pair_text(const Potential& a, const Potential& b) { return quote_input(a.spec()) + " and " + quote_input(b.spec()); }
 
 [[noreturn]] void refuse(const Potential& a, const Potential& b, MixingRule rule, const std::string& why) {
-  throw InvalidArgument("mix_potentials", "rule", mixing_rule_name(rule), "cannot mix " + pair_text(a, b) + ": " + why);
+  throw InvalidArgument("mix_potentials", "rule", to_string(rule), "cannot mix " + pair_text(a, b) + ": " + why);
 }
 
 /// ∫ φ d^D r of a kernel: its amplitude times the shape's unit-ball integral times h^D.
@@ -93,7 +95,7 @@ Potential lorentz_berthelot(const Potential& pa, const Potential& pb) {
 }
 
 Potential kernel_rule(const Potential& pa, const Potential& pb, MixingRule rule) {
-  const std::string spec = std::string(mixing_rule_name(rule)) + "(" + pa.spec() + ";" + pb.spec() + ")";
+  const std::string spec = std::string(to_string(rule)) + "(" + pa.spec() + ";" + pb.spec() + ")";
   return std::visit(
       [&](const auto& a, const auto& b) -> Potential {
         using A = std::decay_t<decltype(a)>;
@@ -115,7 +117,7 @@ const std::vector<MixingRule>& mixing_rules() {
   return all;
 }
 
-const char* mixing_rule_name(MixingRule rule) {
+const char* to_string(MixingRule rule) noexcept {
   switch (rule) {
     case MixingRule::none: return "none";
     case MixingRule::lorentz_berthelot: return "lorentz-berthelot";
@@ -127,14 +129,19 @@ const char* mixing_rule_name(MixingRule rule) {
 
 std::vector<std::string> mixing_rule_names() {
   std::vector<std::string> names;
-  for (MixingRule r : mixing_rules()) names.emplace_back(mixing_rule_name(r));
+  for (MixingRule r : mixing_rules()) names.emplace_back(to_string(r));
   return names;
 }
 
-MixingRule mixing_rule(const std::string& name) {
-  const std::vector<std::string> names = mixing_rule_names();
-  if (const auto i = match_word(name, names)) return mixing_rules()[*i];
-  throw InvalidArgument("mixing_rule", "rule", quote_input(name), unknown_word_reason(name, names));
+std::string mixing_rule_choices() {
+  std::string s;
+  for (MixingRule r : mixing_rules())
+    s += std::string(s.empty() ? "" : " | ") + to_string(r) + (r == MixingRule::none ? " (default)" : "");
+  return s;
+}
+
+MixingRule mixing_rule_from_string(const std::string& name) {
+  return detail::enum_from_string("mixing_rule_from_string", name, mixing_rules(), "rule");
 }
 
 Potential mix_potentials(const Potential& a, const Potential& b, MixingRule rule) {
@@ -175,7 +182,7 @@ void check_species(const std::vector<MixtureSpecies>& species) {
 /// An unlike pair neither given nor mixed: what to give instead (the pair, or a rule and its words).
 [[noreturn]] void refuse_missing_pair(const std::string& pair) {
   std::vector<std::string> rules = mixing_rule_names();
-  rules.erase(std::remove(rules.begin(), rules.end(), mixing_rule_name(MixingRule::none)), rules.end());
+  rules.erase(std::remove(rules.begin(), rules.end(), to_string(MixingRule::none)), rules.end());
   throw InvalidArgument("Mixture", "unlike potential", pair,
                         "is not given and there is no mixing rule: give the pair (" + pair +
                             "=POTENTIAL) or a rule (rule= in Python, --rule in the apps): " + word_list(rules));

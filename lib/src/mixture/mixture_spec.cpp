@@ -78,7 +78,7 @@ Mixture parse_mixture(const std::vector<std::string>& species, const std::vector
                       int default_dim) {
   std::vector<MixtureSpecies> list;
   for (const std::string& s : species) list.push_back(parse_species(s, default_dim));
-  const MixingRule r = mixing_rule(rule);
+  const MixingRule r = mixing_rule_from_string(rule);
   auto index = [&](const std::string& name, const std::string& text) {
     for (std::size_t i = 0; i < list.size(); ++i)
       if (list[i].name == name) return static_cast<int>(i);
@@ -103,7 +103,7 @@ std::string pair_text(const Mixture& mix, int i, int j) {
 
 MixtureText mixture_text(const Mixture& mix) {
   MixtureText t;
-  t.rule = mixing_rule_name(mix.rule());
+  t.rule = to_string(mix.rule());
   for (int i = 0; i < mix.size(); ++i) t.species.push_back(species_text(mix.species(i)));
   for (int i = 0; i < mix.size(); ++i)
     for (int j = i + 1; j < mix.size(); ++j)

@@ -3,6 +3,7 @@
 #include "ktc/potential/potential_registry.hpp"
 #include "ktc/potential/potential_spec.hpp"
 
+#include "core/enum_names.hpp"
 #include "core/golden.hpp"
 
 #include <algorithm>
@@ -219,6 +220,13 @@ const char* to_string(Shift s) noexcept {
   }
   return "?";
 }
+
+const std::vector<Shift>& shifts() {
+  static const std::vector<Shift> all{Shift::energy, Shift::force, Shift::none};
+  return all;
+}
+
+Shift shift_from_string(const std::string& name) { return detail::enum_from_string("shift_from_string", name, shifts()); }
 
 Shift default_shift() noexcept { return Shift::energy; }
 

@@ -123,7 +123,7 @@ double number(const std::string& key, const std::string& val) {
 constexpr const char* kShiftKey = "shift";  // the truncation's word (TruncatedPotential), not a number
 
 Shift shift_value(const std::string& val) {
-  return detail::enum_from_string(kFn, val, {Shift::energy, Shift::force, Shift::none}, kShiftKey);
+  return detail::enum_from_string(kFn, val, shifts(), kShiftKey);  // shift_from_string's, named as the spec's key
 }
 
 bool is_text_key(const PotentialInfo& info, const std::string& key) {

@@ -30,6 +30,8 @@ enum class FitForm {
 
 /// The form's name ("power_series", …) and its evaluation rule as a formula in T and a_k.
 const char* to_string(FitForm f) noexcept;
+/// The form spelled `name` by to_string (any case, where unambiguous); InvalidArgument otherwise.
+FitForm fit_form_from_string(const std::string& name);
 const char* fit_rule(FitForm f) noexcept;
 /// The number of coefficients a form has when it is not free (sutherland, power_law: 2), else 0.
 int fixed_coefficient_count(FitForm f) noexcept;

@@ -34,13 +34,16 @@ struct MixtureSpecies {
 /// How the unlike potentials are made when not given (see the file comment).
 enum class MixingRule { none, lorentz_berthelot, mean_range, mean_kernel };
 
-/// The spelling of a rule ("none", "lorentz-berthelot", "mean-range", "mean-kernel") and back;
-/// mixing_rule throws InvalidArgument for an unknown name.
-const char* mixing_rule_name(MixingRule rule);
-MixingRule mixing_rule(const std::string& name);
+/// The spelling of a rule ("none", "lorentz-berthelot", "mean-range", "mean-kernel") and back
+/// (any case, where unambiguous); mixing_rule_from_string throws InvalidArgument for an unknown
+/// name, naming the rules and the closest.
+const char* to_string(MixingRule rule) noexcept;
+MixingRule mixing_rule_from_string(const std::string& name);
 const std::vector<MixingRule>& mixing_rules();
-/// The names of mixing_rules(), in their order (the words of mixing_rule and its messages).
+/// The names of mixing_rules(), in their order (the words of mixing_rule_from_string and its messages).
 std::vector<std::string> mixing_rule_names();
+/// The rules as the apps' help says them: "none (default) | lorentz-berthelot | …".
+std::string mixing_rule_choices();
 
 /// Species, masses and the symmetric table of pair potentials.
 class Mixture {

@@ -22,6 +22,10 @@ class Potential;
 ///   - none:   φ(r) — φ jumps by −φ(rc) at rc (an impulse the MD does not see).
 enum class Shift { energy, force, none };
 const char* to_string(Shift s) noexcept;  ///< "energy", "force", "none": the spec's words
+/// The shifts in to_string's order, and the shift spelled `name` (any case, where unambiguous);
+/// InvalidArgument naming the words and the closest otherwise.
+const std::vector<Shift>& shifts();
+Shift shift_from_string(const std::string& name);
 Shift default_shift() noexcept;           ///< Shift::energy
 
 /// Any potential cut at rc: φ_t(r) = φ(r) − φ(rc) − (r − rc) φ′(rc) (the terms per `Shift`) for
