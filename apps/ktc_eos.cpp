@@ -212,7 +212,7 @@ int run_eos(const CLI::App& cli, const ktc::Potential& pot, EosCli o, const ktc:
     throw ktc::app::BadInput("--units si needs --rho with --T or --E (the paper's tables are reduced)");
   ktc::app::Table t = eos_table(pot, o, co, s.with_paper);
   const bool ok = ktc::app::parallel_rows(t, "ktc-eos", s.points.size(), co.threads, co.quiet, [&](std::size_t k) {
-    const ktc::EosResult r = ktc::molecular_dynamics(pot, row_options(o, co, integrator, s.isokinetic, s.points[k], k));
+    const ktc::EosResult r = ktc::md_eos(pot, row_options(o, co, integrator, s.isokinetic, s.points[k], k));
     return eos_row(pot, o, co, s.points[k], s.with_paper, r);
   });
   return ktc::app::finish("ktc-eos", t, fmt, ok, "some runs failed (see the status column)");

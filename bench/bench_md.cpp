@@ -20,7 +20,7 @@ void BM_md_lucy(benchmark::State& state) {
   o.state.equilibration = 0;
   long atom_steps = 0, pairs = 0, forces = 0, builds = 0;
   for (auto _ : state) {
-    const ktc::EosResult r = ktc::molecular_dynamics(ktc::Lucy(2), o);
+    const ktc::EosResult r = ktc::md_eos(ktc::Lucy(2), o);
     benchmark::DoNotOptimize(r.PV_pot);
     atom_steps += r.run.steps * o.state.particles;
     pairs += r.run.pair_evaluations;

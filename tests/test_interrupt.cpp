@@ -80,9 +80,9 @@ TEST_CASE("resources are checked before they are spent", "[md][faults]") {
   CHECK_THROWS_AS(ktc::validate_run("t", s, lucy), ktc::InvalidArgument);
   ktc::EosOptions m;
   m.state.particles = 20'000'000, m.state.density = 1;  // issue 20: 6.4 GB with no estimate (then at 1e7; 6.2 GB now)
-  CHECK_THROWS_AS(ktc::molecular_dynamics(lucy, m), ktc::InvalidArgument);
+  CHECK_THROWS_AS(ktc::md_eos(lucy, m), ktc::InvalidArgument);
   m.state.particles = 64, m.state.steps = 9223372036854775807L;
-  CHECK_THROWS_AS(ktc::molecular_dynamics(lucy, m), ktc::InvalidArgument);
+  CHECK_THROWS_AS(ktc::md_eos(lucy, m), ktc::InvalidArgument);
   ktc::HeatFlowOptions h;
   h.state = small_state(), h.state.particles = 256, h.slabs = 100000;  // issue 20: kappa = 0
   CHECK_THROWS_AS(ktc::heat_flow(lucy, h), ktc::InvalidArgument);

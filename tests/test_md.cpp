@@ -62,7 +62,7 @@ double energy_order(const char* spec, Integrator integ, double dt) {
     o.state.equilibration = 0;
     o.state.steps = std::lround(8.0 / o.state.dt);
     o.blocks = 2;
-    drift[k] = molecular_dynamics(p, o).run.energy_drift;
+    drift[k] = md_eos(p, o).run.energy_drift;
   }
   return std::log2(drift[0] / drift[1]);
 }
@@ -168,15 +168,15 @@ TEST_CASE("momentum is conserved to rounding; Gauss's constraint and Newton hold
     return o;
   };
   for (Integrator integ : {Integrator::rk4, Integrator::verlet})
-    CHECK(molecular_dynamics(lucy, options(integ, true, 0.02)).run.momentum < 1e-13);
-  const EosResult rg = molecular_dynamics(lucy, options(Integrator::rk4, false, 0.01));
+    CHECK(md_eos(lucy, options(integ, true, 0.02)).run.momentum < 1e-13);
+  const EosResult rg = md_eos(lucy, options(Integrator::rk4, false, 0.01));
   CHECK(rg.run.momentum < 1e-13);
   CHECK(std::abs(rg.E_kin - 2.0) < 1e-6);  // K/N = kT in 2D, held by the constraint force only
   EosOptions n = options(Integrator::rk4, false, 0.01);
   n.ensemble = Ensemble::isoenergetic;
   n.energy = 5;
   n.state.equilibration = 2000;  // 2000 steps of free NVE before the 400 measured
-  const EosResult rn = molecular_dynamics(lucy, n);
+  const EosResult rn = md_eos(lucy, n);
   CHECK(rn.run.momentum < 1e-13);
   CHECK(rn.run.energy_drift < 2e-5);  // measured 4e-6: RK4 with Lucy's C² kink at the range
   CHECK(std::abs(rn.E_pot + rn.E_kin - 5) < 1e-5);  // the block means of a conserved total
@@ -201,7 +201,7 @@ TEST_CASE("Tables 2 and 3: within the printed precision (0.01) or 1 %", "[md][pa
       o.state.steps = 2000;
       o.state.equilibration = 300;
       o.state.seed = 11 + k;
-      const EosResult r = molecular_dynamics(lucy, o);
+      const EosResult r = md_eos(lucy, o);
       INFO(name << " rho " << pr.rho << " x " << pr.x << ": E_pot " << r.E_pot << " ± " << r.E_pot_error << " (paper "
                 << pr.E_pot << "), PV_pot " << r.PV_pot << " ± " << r.PV_pot_error << " (paper " << pr.PV_pot
                 << "), E_kin " << r.E_kin << " (paper " << pr.E_kin << ")");
@@ -228,7 +228,7 @@ TEST_CASE("finite size: N = 100 and N = 1024 agree within errors", "[md][paper]"
     o.state.dt = 0.01;
     o.state.steps = n == 100 ? 20000 : 2000;
     o.state.equilibration = 500;
-    const EosResult r = molecular_dynamics(lucy, o);
+    const EosResult r = md_eos(lucy, o);
     e[k] = r.PV_pot;
     s[k] = r.PV_pot_error;
     ++k;
@@ -250,7 +250,7 @@ TEST_CASE("mean-field limit: PV_pot/N and E_pot/N approach rho/2 at high density
     o.state.dt = 0.02 / std::sqrt(o.state.temperature);
     o.state.steps = 600;
     o.state.equilibration = 100;
-    const EosResult r = molecular_dynamics(lucy, o);
+    const EosResult r = md_eos(lucy, o);
     const double d = std::abs(r.PV_pot / (rho / 2) - 1);
     INFO("rho " << rho << ": PV_pot " << r.PV_pot << ", E_pot " << r.E_pot << ", rho/2 " << rho / 2);
     CHECK(d < prev);
@@ -260,25 +260,25 @@ TEST_CASE("mean-field limit: PV_pot/N and E_pot/N approach rho/2 at high density
   CHECK(prev < 0.01);
 }
 
-TEST_CASE("molecular_dynamics: bad input", "[md][errors]") {
+TEST_CASE("md_eos: bad input", "[md][errors]") {
   const Potential lucy = parse_potential("lucy");
   EosOptions o;
   o.state.particles = 1;
-  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  CHECK_THROWS_AS(md_eos(lucy, o), InvalidArgument);
   o.state.particles = 16;
   o.state.density = 10;  // box 1.26 < 2 ranges
-  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  CHECK_THROWS_AS(md_eos(lucy, o), InvalidArgument);
   o.state.density = 1;
   o.state.dt = 0;
-  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  CHECK_THROWS_AS(md_eos(lucy, o), InvalidArgument);
   o.state.dt = 0.02;
   o.blocks = 1;
-  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
+  CHECK_THROWS_AS(md_eos(lucy, o), InvalidArgument);
   o.blocks = 16;
   o.ensemble = Ensemble::isoenergetic;
   o.energy = -1;
-  CHECK_THROWS_AS(molecular_dynamics(lucy, o), InvalidArgument);
-  CHECK_THROWS_AS(molecular_dynamics(parse_potential("hard-disk"), EosOptions{}), InvalidArgument);
+  CHECK_THROWS_AS(md_eos(lucy, o), InvalidArgument);
+  CHECK_THROWS_AS(md_eos(parse_potential("hard-disk"), EosOptions{}), InvalidArgument);
 }
 
 TEST_CASE("md enums: X_from_string inverts to_string and lists the names on a bad one", "[md]") {

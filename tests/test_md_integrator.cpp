@@ -125,7 +125,7 @@ TEST_CASE("transport md: the pressure-tensor trace equals the EOS MD's pressure"
   const Potential p = parse_potential("lucy:dim=2");
   EosOptions o;
   o.state.density = 4, o.state.temperature = 1, o.state.steps = 4000, o.state.equilibration = 500;
-  const EosResult eos = molecular_dynamics(p, o);
+  const EosResult eos = md_eos(p, o);
   Simulation sim(p, state(256, 4, 1, 0.01), {Thermostat::gaussian});
   for (int k = 0; k < 500; ++k) sim.step();
   std::vector<double> blocks(16, 0.0);

@@ -219,7 +219,7 @@ TEST_CASE("catalogue: every registry potential through chi, eta and (finite rang
       mo.state.steps = 300;
       mo.state.equilibration = 100;
       mo.blocks = 4;
-      const EosResult r = molecular_dynamics(p, mo);
+      const EosResult r = md_eos(p, mo);
       CHECK(r.run.status == Status::ok);
       CHECK(std::isfinite(r.E_pot));
       CHECK(std::isfinite(r.PV_pot));

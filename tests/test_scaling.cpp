@@ -58,7 +58,7 @@ TEST_CASE("corresponding states for the equation of state (MD) and Bird's chain"
       b.state.temperature = T1;
       a.state.mass = m;
       b.state.mass = m1;
-      const EosResult rh = molecular_dynamics(Lucy(dim, h), a), r1 = molecular_dynamics(Lucy(dim, 1.0), b);
+      const EosResult rh = md_eos(Lucy(dim, h), a), r1 = md_eos(Lucy(dim, 1.0), b);
       CHECK(rh.E_pot == Approx(from_unit_range(Quantity::energy, dim, h, r1.E_pot)).epsilon(1e-8));
       CHECK(rh.PV_pot == Approx(from_unit_range(Quantity::energy, dim, h, r1.PV_pot)).epsilon(1e-8));
       CHECK(rh.PV_pot / T == Approx(r1.PV_pot / T1).epsilon(1e-8));

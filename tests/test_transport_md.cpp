@@ -101,7 +101,7 @@ TEST_CASE("the production is never shorter than the steps asked: at most a sixte
     CHECK(run <= steps + steps / 16);
     EosOptions e;
     e.state = s.state;
-    const long eos = molecular_dynamics(p, e).run.steps;
+    const long eos = md_eos(p, e).run.steps;
     CHECK(eos >= steps);
     CHECK(eos <= steps + steps / 16);
   }

@@ -25,7 +25,7 @@ std::pair<double, double> thermal_pressure_ratio(const ktc::Potential& pot, cons
     m.state = s;
     m.state.temperature = s.temperature * (1 + (k ? rel : -rel)), m.state.seed = s.seed + static_cast<std::uint64_t>(k);
     m.integrator = ktc::Integrator::verlet;
-    const ktc::EosResult r = ktc::molecular_dynamics(pot, m);
+    const ktc::EosResult r = ktc::md_eos(pot, m);
     pv[k] = r.PV_pot, err[k] = r.PV_pot_error;
   }
   const double h = 2 * rel * s.temperature * s.boltzmann;  // k ΔT

@@ -28,7 +28,7 @@ py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const
                                     ktc::EosOptions m;
                                     m.state = o.at(d[i], t[i], i);
                                     m.integrator = o.integrator;
-                                    const ktc::EosResult r = ktc::molecular_dynamics(p, m);
+                                    const ktc::EosResult r = ktc::md_eos(p, m);
                                     c.at("E_pot")[i] = r.E_pot, c.at("E_pot_error")[i] = r.E_pot_error, c.at("E_kin")[i] = r.E_kin;
                                     c.at("PV_pot")[i] = r.PV_pot, c.at("PV_pot_error")[i] = r.PV_pot_error, c.at("PV_kin")[i] = r.PV_kin;
                                     c.at("T")[i] = r.run.temperature, c.at("energy_drift")[i] = r.run.energy_drift;

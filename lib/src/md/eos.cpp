@@ -26,7 +26,7 @@ MdState eos_state() {
 
 namespace {
 
-constexpr const char* fn = "molecular_dynamics";
+constexpr const char* fn = "md_eos";
 
 /// The checks before anything is allocated (isoenergetic: the time step waits for the lattice's
 /// temperature, check_isoenergetic_start).
@@ -103,7 +103,7 @@ class EosSampler : public Sampler {
 
 }  // namespace
 
-EosResult molecular_dynamics(const Potential& p, const EosOptions& opt) {
+EosResult md_eos(const Potential& p, const EosOptions& opt) {
   validate_eos(opt, p);
   Simulation sim(p, opt.state, dynamics(opt));
   if (opt.ensemble == Ensemble::isoenergetic) check_isoenergetic_start(opt, p, sim);

@@ -64,6 +64,6 @@ struct EosResult {
 /// potential energy of the starting lattice. A run that leaves its sane range (ktc/md/state.hpp;
 /// free isoenergetic dynamics: the energy drift beyond MdState::max_energy_drift) stops with
 /// Status::unstable and the step in `run.steps`.
-EosResult molecular_dynamics(const Potential& p, const EosOptions& opt);
+EosResult md_eos(const Potential& p, const EosOptions& opt);
 
 }  // namespace ktc
