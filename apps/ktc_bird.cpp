@@ -46,7 +46,7 @@ struct BirdCli {
 CLI::App* add_options(CLI::App& cli, ktc::app::CommonOptions& co, BirdCli& o) {
   cli.require_subcommand(1);
   cli.fallthrough();
-  co.rtol = ktc::ChiTableOptions{}.tol;
+  co.rtol = ktc::ChiTableOptions{}.abs_tol;
   ktc::app::add_common_options(cli, co,
                                "chi table tolerance in radians (default " + ktc::app::help_value(co.rtol) +
                                    "; cells above it use the exact chi)",
@@ -136,7 +136,7 @@ ktc::BirdOptions checked_options(const BirdCli& o, const ktc::app::CommonOptions
 ktc::ChiTable chi_table(const ktc::Potential& pot, const std::vector<double>& Ts, const ktc::app::CommonOptions& co) {
   const auto [t_lo, t_hi] = std::minmax_element(Ts.begin(), Ts.end());
   ktc::ChiTableOptions to;
-  to.tol = co.rtol;
+  to.abs_tol = co.rtol;
   to.threads = co.threads;
   return ktc::bird_chi_table(pot, *t_lo, *t_hi, co.boltzmann(), to);
 }

@@ -50,9 +50,12 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
   ktc::app::option(cli, "--order", o.order_text,
                    "Sonine order of eta, kappa, D: converged (default: per coefficient, successive orders agree to --order-tol) or 1 … " +
                        std::to_string(ktc::max_sonine_order));
-  ktc::app::option(cli, "--order-tol", o.sonine.tol, "agreement of successive orders for converged (default " + ktc::app::help_value(o.sonine.tol) + ")");
-  ktc::app::option(cli, "--fit-tol", o.exp.tolerance,
-                   "the largest relative error a fit may have against ktc's values (default " + ktc::app::help_value(ktc::default_fit_tolerance) +
+  ktc::app::option(
+      cli, "--order-tol", o.sonine.order_tol,
+      "agreement of successive orders for converged (default " + ktc::app::help_value(o.sonine.order_tol) + ")");
+  ktc::app::option(cli, "--fit-tol", o.exp.rel_tol,
+                   "the largest relative error a fit may have against ktc's values (default " +
+                       ktc::app::help_value(ktc::default_fit_tolerance) +
                        "); a fit above it is refused and nothing is written");
   ktc::app::option(cli, "--coefficients", o.exp.coefficients, "terms of the polynomial fits, at most what the consumer reads (default: the format's, --list)");
   ktc::app::option(cli, "--T-ref", o.exp.T_ref, "SPARTA's reference temperature (default: the geometric mean of the range)");
@@ -90,8 +93,8 @@ ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const 
   t.columns = report_columns();
   for (const auto& f : e.fits)
     t.rows.push_back({f.quantity, std::string(ktc::to_string(f.fit.form)), static_cast<long>(f.fit.coefficients.size()),
-                      f.fit.max_rel_error, f.fit.T_at_max_error, f.fit.T_min, f.fit.T_max, static_cast<long>(f.fit.points),
-                      static_cast<long>(f.fit.checked_points), o.exp.tolerance});
+                      f.fit.max_rel_error, f.fit.T_at_max_error, f.fit.T_min, f.fit.T_max,
+                      static_cast<long>(f.fit.points), static_cast<long>(f.fit.checked_points), o.exp.rel_tol});
   return t;
 }
 
@@ -156,7 +159,7 @@ int mixture_export(const ktc::ExportFormatInfo& format, const CLI::App& cli, con
   const ktc::Mixture mix = ktc::parse_mixture(o.species, o.pairs, o.rule, co.dim ? co.dim : ktc::default_mixture_dim);
   ktc::app::check_species_scales(mix, co);
   ktc::check_export_request(format, o.exp, mix.dim(), co.units == "si", Ts.size());
-  const ktc::MixtureTransportData data = ktc::compute_mixture_transport_data(mix, Ts, o.sonine, opt, co.units == "si", co.threads);
+  const ktc::MixtureTransportData data = ktc::compute_mixture_transport_data(mix, Ts, o.sonine, opt, co.units == "si");
   for (std::size_t i = 0; i < data.species.size(); ++i)
     if (const std::string why = ktc::unconverged_values(data.species[i], format); !why.empty())
       return unconverged(data.species[i], data.names[i] + ": " + why, co, fmt);
@@ -196,6 +199,7 @@ int main(int argc, char** argv) {
     const auto Ts = energies ? ktc::app::parse_list(o.e_list, "--E") : ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), {});
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol, opt.mass = co.mass, opt.boltzmann = co.boltzmann(), opt.max_evaluations = co.max_evaluations;
+    opt.threads = co.threads;
     ktc::WorkBudget budget(co.max_evaluations);
     opt.budget = &budget;
     o.exp.command = command_line(argc, argv);
@@ -203,7 +207,7 @@ int main(int argc, char** argv) {
     if (!o.pairs.empty() || cli.count("--rule")) throw ktc::app::BadInput("--pair and --rule need --species (a mixture)");
     ktc::check_export_request(format, o.exp, pot.dim(), co.units == "si", Ts.size());  // before anything is computed
     const ktc::TransportData data =
-        ktc::compute_transport_data(pot, Ts, format.needs, o.sonine, opt, co.units == "si", co.threads, format.checked_between);
+        ktc::compute_transport_data(pot, Ts, format.needs, o.sonine, opt, co.units == "si", format.checked_between);
     if (const std::string why = ktc::unconverged_values(data, format); !why.empty()) return unconverged(data, why, co, fmt);
     const ktc::Export e = ktc::export_transport(format.name, data, o.exp);
     return write_or_print(e, data, o, co, fmt);

@@ -57,7 +57,9 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
                    "Sonine order N: 1 (default) … " + std::to_string(ktc::max_mixture_order) +
                        ", or 0 / converged (per value, searched up to --max-order; the error then includes the last step)");
   ktc::app::option(cli, "--max-order", o.sonine.max_order, "highest order for converged and --sequence (default " + std::to_string(ktc::max_mixture_order) + ")");
-  ktc::app::option(cli, "--order-tol", o.sonine.tol, "relative agreement of successive orders for converged (default " + ktc::app::help_value(o.sonine.tol) + ")");
+  ktc::app::option(cli, "--order-tol", o.sonine.order_tol,
+                   "relative agreement of successive orders for converged (default " +
+                       ktc::app::help_value(o.sonine.order_tol) + ")");
   ktc::app::option(cli, "--rtol", o.rtol, "relative error target on every collision integral (default 1e-10)");
   ktc::app::option(cli, "--p", o.pressure,
                    "pressure: adds D_A_B = nD_A_B/n beside each nD_A_B, n = p/(k_B T) (SI: p in Pa, N/m in 2D; D in m^2/s)")
@@ -159,11 +161,11 @@ std::vector<std::string> key_columns(const ktc::Mixture& mix, bool sequence) {
 int table(const ktc::Mixture& mix, const std::vector<double>& Ts, const std::vector<std::vector<double>>& xs,
           const MixtureAppOptions& o, const ktc::CollisionOptions& opt, ktc::app::Table& t, ktc::app::Format fmt) {
   const int top = o.sequence || o.sonine.order == 0 ? o.sonine.max_order : o.sonine.order;
-  const std::vector<ktc::MixtureOmega> om = ktc::mixture_collision_integrals(mix, Ts, top, opt, o.threads);
+  const std::vector<ktc::MixtureOmega> om = ktc::mixture_collision_integrals(mix, Ts, top, opt);
   bool ok = true;
   for (const ktc::MixtureOmega& w : om)
     for (const auto& x : xs) {
-      const ktc::MixtureTransportResult r = ktc::mixture_transport(w, x, top, o.sonine.tol, opt.boltzmann);
+      const ktc::MixtureTransportResult r = ktc::mixture_transport(w, x, top, o.sonine.order_tol, opt.boltzmann);
       for (int N = o.sequence ? 1 : top; N <= top; ++N) {
         const ktc::MixtureCoefficientsResult v = ktc::mixture_values(r, o.sequence ? N : o.sonine.order, opt.rel_tol);
         ok = ok && v.status == ktc::Status::ok;
@@ -181,7 +183,8 @@ void resolve(MixtureAppOptions& o) {
   if (o.sonine.max_order < 1 || o.sonine.max_order > ktc::max_mixture_order)
     throw ktc::app::BadInput("--max-order: " + std::to_string(o.sonine.max_order) + " is outside 1 … " +
                              std::to_string(ktc::max_mixture_order));
-  if (!(o.sonine.tol > 0)) throw ktc::app::BadInput("--order-tol: " + ktc::format_value(o.sonine.tol) + " must be positive");
+  if (!(o.sonine.order_tol > 0))
+    throw ktc::app::BadInput("--order-tol: " + ktc::format_value(o.sonine.order_tol) + " must be positive");
   if (!(o.rtol > 0) || o.rtol >= 1) throw ktc::app::BadInput("--rtol: " + ktc::format_value(o.rtol) + " must be in (0, 1)");
   ktc::validate_threads("--threads", o.threads);
   if (o.dim != 2 && o.dim != 3) throw ktc::app::BadInput("--dim: " + std::to_string(o.dim) + " must be 2 or 3");
@@ -197,9 +200,9 @@ void header(ktc::app::Table& t, const ktc::Mixture& mix, const MixtureAppOptions
     for (int j = i + 1; j < mix.size(); ++j)
       t.meta.emplace_back("pair " + mix.species(i).name + "-" + mix.species(j).name,
                           mix.pair(i, j).spec() + (mix.by_rule(i, j) ? std::string(" (") + ktc::to_string(mix.rule()) + ")" : ""));
-  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.tol) + ", up to " +
-                                                        std::to_string(o.sonine.max_order) + ")"
-                                                  : std::to_string(o.sonine.order));
+  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.order_tol) +
+                                                         ", up to " + std::to_string(o.sonine.max_order) + ")"
+                                                   : std::to_string(o.sonine.order));
   t.meta.emplace_back("units", ktc::app::units_description(co, mix.dim()) + "; DT in kg/(m s) (3D), kg/s (2D)");
   if (o.pressure) t.meta.emplace_back("pressure", ktc::format_value(*o.pressure) + " (D_A_B = nD_A_B/n, n = p/(k_B T))");
   t.meta.emplace_back("convention", ktc::thermal_diffusion_convention);
@@ -216,7 +219,7 @@ int enskog(const MixtureAppOptions& o, const ktc::app::CommonOptions& co, const 
   r.T = ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), kDefaultTemperatures);
   r.density = ktc::app::parse_list(o.density_list, "--density");
   r.compositions = compositions(o, static_cast<int>(r.species.size()));
-  r.order = o.sonine.order, r.max_order = o.sonine.max_order, r.tol = o.sonine.tol, r.sequence = o.sequence;
+  r.order = o.sonine.order, r.max_order = o.sonine.max_order, r.order_tol = o.sonine.order_tol, r.sequence = o.sequence;
   r.boltzmann = co.boltzmann();
   const auto fmt = ktc::app::parse_format(o.format);
   ktc::app::check_columns(ktc::app::enskog_mixture_column_names(r));
@@ -224,9 +227,9 @@ int enskog(const MixtureAppOptions& o, const ktc::app::CommonOptions& co, const 
   for (const ktc::MixtureSpecies& s : r.species)
     t.meta.emplace_back("species " + s.name, s.potential.spec() + "; m=" + ktc::format_value(s.mass));
   t.meta.emplace_back("method", "Enskog (revised), hard-body mixture");
-  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.tol) + ", up to " +
-                                                        std::to_string(o.sonine.max_order) + ")"
-                                                  : std::to_string(o.sonine.order));
+  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.order_tol) +
+                                                         ", up to " + std::to_string(o.sonine.max_order) + ")"
+                                                   : std::to_string(o.sonine.order));
   t.meta.emplace_back("units", ktc::app::units_description(co, r.dim) + (co.units == "si" ? "; n in 1/m^3 (3D), 1/m^2 (2D)" : ""));
   const bool ok = ktc::app::enskog_mixture_rows(r, t);
   return ktc::app::finish("ktc-mixture", t, fmt, ok, "some rows did not converge in order or are degenerate (see the status column)");
@@ -258,6 +261,7 @@ int main(int argc, char** argv) {
     header(t, mix, o, co);
     ktc::CollisionOptions opt;
     opt.rel_tol = o.rtol, opt.max_evaluations = co.max_evaluations, opt.boltzmann = co.boltzmann();
+    opt.threads = o.threads;
     ktc::WorkBudget budget(co.max_evaluations);
     ktc::app::Progress progress("ktc-mixture", 0, ktc::app::progress_wanted(co.quiet));
     budget.observe([&](long used) { progress.work(used, budget.limit()); }, 2'000'000);

@@ -54,7 +54,7 @@ HardMixtureTransportResult transport(const EnskogMixtureRequest& r, const std::v
                                      double density, const std::vector<double>& x, int top) {
   std::vector<double> mass, n;
   for (std::size_t k = 0; k < r.species.size(); ++k) mass.push_back(r.species[k].mass), n.push_back(density * x[k]);
-  return enskog_mixture_transport(r.dim, sigma, mass, n, T, top, r.boltzmann, {}, r.tol);
+  return enskog_mixture_transport(r.dim, sigma, mass, n, T, top, r.boltzmann, {}, r.order_tol);
 }
 
 }  // namespace

@@ -13,14 +13,14 @@ namespace ktc::app {
 
 /// What --enskog computes: hard-body species (their diameters from the potentials), temperatures,
 /// total number densities, compositions, and the Sonine order (0: converged, per value, up to
-/// max_order with the test `tol`; sequence: every order 1 … max_order).
+/// max_order with the test `order_tol`; sequence: every order 1 … max_order).
 struct EnskogMixtureRequest {
   std::vector<MixtureSpecies> species;
   int dim = 2;
   std::vector<double> T, density;
   std::vector<std::vector<double>> compositions;
   int order = 1, max_order = 1;
-  double tol = 1e-6, boltzmann = 1;
+  double order_tol = 1e-6, boltzmann = 1;
   bool sequence = false;
 };
 

@@ -65,7 +65,9 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ViscosityOptions& o
                      ", or 0 / converged: per coefficient, the order from which successive values agree to "
                      "--order-tol (searched up to --max-order; eta_error then includes the last step)");
   ktc::app::option(cli, "--max-order", o.sonine.max_order, "highest order for --order converged and --sequence (default " + std::to_string(ktc::max_sonine_order) + ")");
-  ktc::app::option(cli, "--order-tol", o.sonine.tol, "relative agreement of successive orders for 'converged' (default " + ktc::format_value(o.sonine.tol) + ")");
+  ktc::app::option(cli, "--order-tol", o.sonine.order_tol,
+                   "relative agreement of successive orders for 'converged' (default " +
+                       ktc::format_value(o.sonine.order_tol) + ")");
   cli.add_flag("--sequence", o.sequence,
                "print eta and kappa at every order 1 … --max-order, their ratios to first order, the condition "
                "numbers of the bracket matrices, and (m/k) kappa/eta next to the BGK and Fokker-Planck values");
@@ -117,7 +119,7 @@ int sequence_mode(const ktc::Potential& pot, const std::vector<double>& Ts, cons
                   const ktc::CollisionOptions& opt, const ktc::app::CommonOptions& co, ktc::app::Table& t,
                   ktc::app::Format fmt) {
   const int n_max = o.sonine.max_order;
-  const auto res = ktc::sonine_transport(pot, Ts, n_max, o.sonine.tol, opt, co.threads);  // one T: direct path
+  const auto res = ktc::sonine_transport(pot, Ts, n_max, o.sonine.order_tol, opt);  // one T: direct path
   t.keys = {"T", "order"};
   t.columns = {"T", "order", "eta", "eta_error", "eta_over_first", "eta_condition", "kappa", "kappa_error",
                "kappa_over_first", "kappa_condition", "nD", "nD_error", "nD_over_first", "nD_condition",
@@ -185,10 +187,10 @@ void resolve_order(ViscosityOptions& o, ktc::app::Table& t) {
   if (max_order < 1 || max_order > ktc::max_sonine_order)
     throw ktc::app::BadInput("--max-order: " + std::to_string(max_order) + " is outside 1 … " +
                              std::to_string(ktc::max_sonine_order));
-  if (!(o.sonine.tol > 0) || !std::isfinite(o.sonine.tol))
-    throw ktc::app::BadInput("--order-tol: " + ktc::format_value(o.sonine.tol) + " must be a positive number");
-  t.meta[1].second = o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.tol) + ", up to " +
-                                               std::to_string(max_order) + ")"
+  if (!(o.sonine.order_tol > 0) || !std::isfinite(o.sonine.order_tol))
+    throw ktc::app::BadInput("--order-tol: " + ktc::format_value(o.sonine.order_tol) + " must be a positive number");
+  t.meta[1].second = o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.order_tol) +
+                                               ", up to " + std::to_string(max_order) + ")"
                                          : std::to_string(o.sonine.order);
 }
 
@@ -211,6 +213,7 @@ int main(int argc, char** argv) {
     const auto Ts = ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), default_temperatures(pot));
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol, opt.mass = co.mass, opt.boltzmann = co.boltzmann(), opt.max_evaluations = co.max_evaluations;
+    opt.threads = co.threads;
     ktc::WorkBudget budget(co.max_evaluations);  // one budget for the whole run, reporting its progress
     ktc::app::Progress progress("ktc-viscosity", 0, ktc::app::progress_wanted(co.quiet));
     budget.observe([&](long used) { progress.work(used, budget.limit()); }, 2'000'000);
@@ -219,7 +222,7 @@ int main(int argc, char** argv) {
     t.meta.emplace_back("units", ktc::app::units_description(co, pot.dim()));
     if (o.omega) return omega_mode(pot, Ts, opt, co, t, fmt);
     if (o.sequence) return sequence_mode(pot, Ts, o, opt, co, t, fmt);
-    const auto res = ktc::transport_at_order(pot, Ts, o.sonine, opt, co.threads);  // one T: direct path
+    const auto res = ktc::transport_at_order(pot, Ts, o.sonine, opt);  // one T: direct path
     if (o.refit && o.sonine.order == 1) return refit_mode(pot, Ts, res, t, fmt);
     return order_table(pot, res, o, co, t, fmt);
   });

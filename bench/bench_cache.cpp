@@ -21,7 +21,9 @@ std::vector<double> temperatures() {
 std::vector<ktc::SonineOrderResult> eta_order3(int threads) {
   ktc::SonineOrderOptions so;
   so.order = 3;
-  return ktc::transport_at_order(ktc::LennardJones(3), temperatures(), so, {}, threads);
+  ktc::CollisionOptions opt;
+  opt.threads = threads;
+  return ktc::transport_at_order(ktc::LennardJones(3), temperatures(), so, opt);
 }
 
 void BM_lj_eta_50T_order3_first(benchmark::State& state) {

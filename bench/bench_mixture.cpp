@@ -81,7 +81,9 @@ void BM_binary_1000_T(benchmark::State& state) {
   for (int i = 0; i < 1000; ++i) T.push_back(0.1 * std::pow(100.0, i / 999.0));
   ktc::SonineOrderOptions so;
   so.order = 4;
-  for (auto _ : state) benchmark::DoNotOptimize(ktc::mixture_transport(mix, T, {{0.5, 0.5}}, so, {}, 2));
+  ktc::CollisionOptions opt;
+  opt.threads = 2;
+  for (auto _ : state) benchmark::DoNotOptimize(ktc::mixture_transport(mix, T, {{0.5, 0.5}}, so, opt));
 }
 
 }  // namespace

@@ -46,11 +46,11 @@ void BM_lucy_table4_order11(benchmark::State& state) {
   ktc::CollisionOptions opt;
   opt.rel_tol = 1e-8;
   const std::vector<double> T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
-  const int threads = static_cast<int>(state.range(0));
-  ktc::sonine_transport(lucy, T, ktc::max_sonine_order, 1e-6, opt, threads);
+  opt.threads = static_cast<int>(state.range(0));
+  ktc::sonine_transport(lucy, T, ktc::max_sonine_order, 1e-6, opt);
   long q = 0, chi = 0, ev = 0, calls = 0;
   for (auto _ : state) {
-    const auto r = ktc::sonine_transport(lucy, T, ktc::max_sonine_order, 1e-6, opt, threads);
+    const auto r = ktc::sonine_transport(lucy, T, ktc::max_sonine_order, 1e-6, opt);
     benchmark::DoNotOptimize(r.back().eta.value.back());
     q += r[0].cross_sections, chi += r[0].chi_evaluations, ev += r[0].evaluations, ++calls;
   }

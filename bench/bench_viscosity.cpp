@@ -47,10 +47,10 @@ void BM_eta_lucy_direct(benchmark::State& state) {
 void BM_eta_lucy_table4(benchmark::State& state) {
   const ktc::Potential lucy = ktc::Lucy(2);
   ktc::CollisionOptions opt;
-  opt.rel_tol = 1e-10;
+  opt.rel_tol = 1e-10, opt.threads = static_cast<int>(state.range(0));
   long q = 0, chi = 0, ev = 0, calls = 0;
   for (auto _ : state) {
-    const auto t = ktc::first_order_transport(lucy, kTable4, opt, static_cast<int>(state.range(0)));
+    const auto t = ktc::first_order_transport(lucy, kTable4, opt);
     benchmark::DoNotOptimize(t.back().eta);
     q += t[0].cross_sections, chi += t[0].chi_evaluations, ev += t[0].evaluations, ++calls;
   }
@@ -65,9 +65,10 @@ void BM_eta_lj_table50(benchmark::State& state) {
   for (int i = 0; i < 50; ++i) T.push_back(0.5 * std::pow(20.0, i / 49.0));
   ktc::CollisionOptions opt;
   opt.rel_tol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  opt.threads = static_cast<int>(state.range(1));
   long q = 0, chi = 0, ev = 0, calls = 0;
   for (auto _ : state) {
-    const auto t = ktc::first_order_transport(lj, T, opt, static_cast<int>(state.range(1)));
+    const auto t = ktc::first_order_transport(lj, T, opt);
     benchmark::DoNotOptimize(t.back().eta);
     q += t[0].cross_sections, chi += t[0].chi_evaluations, ev += t[0].evaluations, ++calls;
   }
@@ -105,7 +106,7 @@ void BM_eta_table4_tabulated_vs_builtin(benchmark::State& state) {
   opt.rel_tol = 1e-10;
   long q = 0, chi = 0, ev = 0, calls = 0;
   for (auto _ : state) {
-    const auto t = ktc::first_order_transport(p, kTable4, opt, 1);
+    const auto t = ktc::first_order_transport(p, kTable4, opt);
     benchmark::DoNotOptimize(t.back().eta);
     q += t[0].cross_sections, chi += t[0].chi_evaluations, ev += t[0].evaluations, ++calls;
   }
@@ -120,7 +121,7 @@ void BM_eta_table4_tabulated_vs_builtin(benchmark::State& state) {
 void BM_eta_lucy_1000T(benchmark::State& state) {
   std::vector<double> T(1000);
   for (std::size_t k = 0; k < T.size(); ++k) T[k] = 0.01 * std::pow(1000.0, static_cast<double>(k) / 999.0);
-  for (auto _ : state) benchmark::DoNotOptimize(ktc::first_order_transport(ktc::Lucy(2), T, {}, 1));
+  for (auto _ : state) benchmark::DoNotOptimize(ktc::first_order_transport(ktc::Lucy(2), T));
 }
 
 BENCHMARK(BM_cross_section_lucy)->Unit(benchmark::kMicrosecond);

@@ -18,7 +18,7 @@ ChiTable small_table(const Potential& p, double E_min, double E_max) {
   ChiTableOptions o;
   o.energy_nodes = 384;
   o.b_nodes = 192;
-  o.tol = 1e-5;
+  o.abs_tol = 1e-5;
   o.threads = 2;
   return ChiTable(p, E_min, E_max, o);
 }

@@ -79,7 +79,9 @@ TEST_CASE("catalogue: every potential in 2D and 3D at the app's defaults stays w
     for (int dim : {2, 3}) {
       const Potential p = parse_potential(info.name + ":dim=" + std::to_string(dim), dim);
       INFO(p.spec());
-      const auto r = first_order_transport(p, T, CollisionOptions{}, 2);
+      CollisionOptions two;
+      two.threads = 2;
+      const auto r = first_order_transport(p, T, two);
       for (const TransportResult& t : r) {
         CHECK(t.evaluations <= default_max_evaluations);
         CHECK(t.status == Status::ok);

@@ -21,8 +21,8 @@ const std::vector<double> temperatures{0.1, 0.3, 1, 3};
 
 std::vector<TransportResult> eta(const Potential& p, double rtol = 1e-8, std::vector<double> T = temperatures) {
   CollisionOptions o;
-  o.rel_tol = rtol;
-  return first_order_transport(p, T, o, 2);
+  o.rel_tol = rtol, o.threads = 2;
+  return first_order_transport(p, T, o);
 }
 
 }  // namespace
@@ -64,11 +64,13 @@ TEST_CASE("cross-section cache: never a caller's callables, a budget-cut table, 
   eta(Potential(UserPotential(s)));
   CHECK(cross_section_cache_stats().tables == 0);
   CollisionOptions tiny;
-  tiny.rel_tol = 1e-8, tiny.max_evaluations = 20000;
-  const auto cut = first_order_transport(lucy, temperatures, tiny, 2);
+  tiny.rel_tol = 1e-8, tiny.max_evaluations = 20000, tiny.threads = 2;
+  const auto cut = first_order_transport(lucy, temperatures, tiny);
   REQUIRE(cut[0].status == Status::budget_exhausted);
   CHECK(cross_section_cache_stats().tables == 0);
-  CHECK(first_order_transport(lucy, temperatures, CollisionOptions{1e-8}, 2)[0].status == Status::ok);  // built anew
+  CollisionOptions again;
+  again.rel_tol = 1e-8, again.threads = 2;
+  CHECK(first_order_transport(lucy, temperatures, again)[0].status == Status::ok);  // built anew
   CHECK(cross_section_cache_stats().tables == 1);
   set_cross_section_cache_capacity(0);
   CHECK(cross_section_cache_stats().tables == 0);

@@ -103,8 +103,10 @@ TEST_CASE("cross-section table: the same panels in SI-sized and reduced units", 
 TEST_CASE("many temperatures through one table equal the direct path", "[table][chapman_enskog]") {
   const std::vector<double> T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
   const Potential lucy = Lucy(2, 1.0);
-  const auto one = first_order_transport(lucy, T, {}, 1);
-  const auto two = first_order_transport(lucy, T, {}, 2);
+  CollisionOptions two_threads;
+  two_threads.threads = 2;
+  const auto one = first_order_transport(lucy, T, {});
+  const auto two = first_order_transport(lucy, T, two_threads);
   REQUIRE(one.size() == T.size());
   for (std::size_t i = 0; i < T.size(); ++i) {
     const TransportResult d = first_order_transport(lucy, T[i]);
@@ -126,9 +128,9 @@ TEST_CASE("many temperatures through one table equal the direct path", "[table][
 TEST_CASE("Lennard-Jones viscosity through the table equals the direct path", "[table][lj]") {
   const Potential lj = LennardJones(3);
   CollisionOptions opt;
-  opt.rel_tol = 1e-6;
+  opt.rel_tol = 1e-6, opt.threads = 2;
   const std::vector<double> T{1.0, 2.3, 10.0};
-  const auto tab = first_order_transport(lj, T, opt, 2);
+  const auto tab = first_order_transport(lj, T, opt);
   for (std::size_t i = 0; i < T.size(); ++i) {
     const TransportResult d = first_order_transport(lj, T[i], opt);
     INFO("T* = " << T[i]);

@@ -83,7 +83,7 @@ TEST_CASE("the midpoints: a fit is checked between its points, where an interpol
   d.transport = kept;
   d.fitted = {true, false, true, false, true};
   ExportOptions o;
-  o.coefficients = 3, o.tolerance = 0.5;
+  o.coefficients = 3, o.rel_tol = 0.5;
   const Export e = export_transport("openfoam-polynomial", d, o);
   CHECK(e.fits[0].fit.points == 3);
   CHECK(e.fits[0].fit.checked_points == 5);
@@ -94,7 +94,7 @@ TEST_CASE("the midpoints: a fit is checked between its points, where an interpol
 TEST_CASE("exports refuse what they cannot carry", "[export][errors]") {
   const TransportData hs = hard_spheres(3e-10, 6.6e-26, 1.380649e-23);
   ExportOptions tight;
-  tight.tolerance = 1e-14;
+  tight.rel_tol = 1e-14;
   CHECK_THROWS_AS(export_transport("openfoam-polynomial", hs, tight), FitRefused);  // √T is no polynomial
   TransportData flat = hs;
   flat.dim = 2;
@@ -130,7 +130,7 @@ TEST_CASE("exports refuse what they cannot carry", "[export][errors]") {
 
 TEST_CASE("write_export writes every file whole, or none", "[export][io]") {
   ExportOptions loose;
-  loose.tolerance = 0.5;
+  loose.rel_tol = 0.5;
   const Export e = export_transport("sparta", hard_spheres(3e-10, 6.6e-26, 1.380649e-23), loose);
   const std::string base = (std::filesystem::temp_directory_path() / ("ktc_test_export_" + std::to_string(std::random_device{}()))).string();
   write_export(e, base);

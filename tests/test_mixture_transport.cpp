@@ -237,10 +237,11 @@ TEST_CASE("mixture rules: the mean of two equal kernels is the kernel, mean-rang
   SonineOrderOptions so;
   so.order = 2;
   const std::vector<double> T{0.5, 2};
-  const std::vector<SonineOrderResult> pure = transport_at_order(lucy, T, so, opt, 2);
+  opt.threads = 2;
+  const std::vector<SonineOrderResult> pure = transport_at_order(lucy, T, so, opt);
   for (MixingRule rule : {MixingRule::mean_kernel, MixingRule::mean_range}) {
     const Mixture mix({{"A", 1, lucy}, {"B", 1, lucy}}, rule);
-    const std::vector<MixtureCoefficientsResult> m = mixture_transport(mix, T, {{0.3, 0.7}}, so, opt, 2);
+    const std::vector<MixtureCoefficientsResult> m = mixture_transport(mix, T, {{0.3, 0.7}}, so, opt);
     for (std::size_t i = 0; i < T.size(); ++i) {
       INFO(to_string(rule) << " T " << T[i]);
       CHECK(m[i].status == Status::ok);

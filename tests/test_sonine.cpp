@@ -274,9 +274,9 @@ TEST_CASE("Maxwell molecules through the whole chain: every order equals the fir
 TEST_CASE("Lucy 2D: converged eta and kappa at the Table 4 temperatures", "[sonine][lucy]") {
   const Potential lucy = parse_potential("lucy");
   CollisionOptions opt;
-  opt.rel_tol = 1e-8;
+  opt.rel_tol = 1e-8, opt.threads = 2;
   const std::vector<double> T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
-  const auto table = sonine_transport(lucy, T, max_sonine_order, 1e-6, opt, 2);
+  const auto table = sonine_transport(lucy, T, max_sonine_order, 1e-6, opt);
   for (std::size_t i = 0; i < T.size(); ++i) {
     const SonineTransportResult& r = table[i];
     INFO("T = " << T[i]);

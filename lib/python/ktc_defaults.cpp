@@ -35,7 +35,7 @@ py::dict collision_defaults(const ktc::CollisionOptions& o = {}) {
 /// Bird's chain: the options and the χ table's tolerance (the Python `rtol`, ktc-bird's --rtol).
 py::dict bird_defaults(const ktc::BirdOptions& o) {
   return py::dict("particles"_a = o.particles, "collisions"_a = o.collisions, "seed"_a = o.seed, "m"_a = o.mass,
-                  "k_B"_a = o.boltzmann, "rtol"_a = ktc::ChiTableOptions{}.tol);
+                  "k_B"_a = o.boltzmann, "rtol"_a = ktc::ChiTableOptions{}.abs_tol);
 }
 
 /// Every MD function's state keywords (equilibration None: default_equilibration(steps)).
@@ -85,15 +85,16 @@ void add_dilute_defaults(py::dict& d) {
   d["omega"] = collision_defaults();
   py::dict transport = collision_defaults();
   const ktc::SonineOrderOptions order;
-  transport["order"] = order.order, transport["tol"] = order.tol;
+  transport["order"] = order.order, transport["tol"] = order.order_tol;
   d["transport"] = transport;
   py::dict mixture = collision_defaults();
   mixture.attr("pop")("m");  // the species carry their masses
-  mixture["order"] = order.order, mixture["tol"] = order.tol, mixture["max_order"] = order.max_order;
+  mixture["order"] = order.order, mixture["tol"] = order.order_tol, mixture["max_order"] = order.max_order;
   d["mixture_transport"] = mixture;
   d["mixture"] = py::dict("dim"_a = ktc::default_mixture_dim);
   // Enskog's hard-body mixture: the Sonine order and convergence test as the dilute mixture's.
-  d["enskog_mixture_transport"] = py::dict("order"_a = order.order, "tol"_a = order.tol, "k_B"_a = ktc::CollisionOptions{}.boltzmann);
+  d["enskog_mixture_transport"] =
+      py::dict("order"_a = order.order, "tol"_a = order.order_tol, "k_B"_a = ktc::CollisionOptions{}.boltzmann);
   const ktc::VirialOptions v;
   d["virial"] = py::dict("rtol"_a = v.rel_tol, "k_B"_a = v.boltzmann, "max_evaluations"_a = v.max_evaluations);
   d["bird_equilibrium"] = bird_defaults(ktc::BirdOptions{});
@@ -104,7 +105,7 @@ void add_dilute_defaults(py::dict& d) {
   py::dict exp = collision_defaults();
   exp.attr("pop")("k_B");  // units="si" or "reduced" decides it
   const ktc::ExportOptions eo;
-  exp["order"] = ktc::default_export_order, exp["tol"] = order.tol, exp["fit_tol"] = eo.tolerance;
+  exp["order"] = ktc::default_export_order, exp["tol"] = order.order_tol, exp["fit_tol"] = eo.rel_tol;
   exp["coefficients"] = eo.coefficients, exp["T_ref"] = eo.T_ref, exp["name"] = eo.name;
   d["export"] = exp;
 }

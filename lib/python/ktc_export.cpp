@@ -2,6 +2,7 @@
 // formats, fits, errors and refusals as ktc-export — returned as the files' texts and the fits'
 // reports, and written (whole or not at all) when an output path is given.
 #include "interruptible.hpp"
+#include "tolerances.hpp"
 
 #include <ktc/export/export.hpp>
 #include <ktc/core/parallel.hpp>
@@ -42,15 +43,14 @@ py::dict export_transport(const std::string& format, const ktc::Potential& p, co
                           int threads) {
   const ktc::ExportFormatInfo& info = ktc::find_export_format(format);
   ktc::validate_threads("export", threads);
-  ktc::SonineOrderOptions so;
-  so.order = order, so.tol = tol;
-  ktc::CollisionOptions o;
-  o.rel_tol = rtol, o.mass = mass, o.boltzmann = si ? ktc::boltzmann_si : 1.0, o.max_evaluations = max_evaluations;
+  const ktc::SonineOrderOptions so = ktcpy::order_options(order, tol);
+  const ktc::CollisionOptions o =
+      ktcpy::collision_options(rtol, mass, si ? ktc::boltzmann_si : 1.0, max_evaluations, threads);
   ktc::ExportOptions eo;
-  eo.tolerance = fit_tol, eo.coefficients = coefficients, eo.T_ref = T_ref, eo.name = name;
+  eo.rel_tol = fit_tol, eo.coefficients = coefficients, eo.T_ref = T_ref, eo.name = name;
   ktc::check_export_request(info, eo, p.dim(), si, T.size());  // before anything is computed
   const ktc::TransportData data = ktcpy::interruptible(
-      [&] { return ktc::compute_transport_data(p, T, info.needs, so, o, si, threads, info.checked_between); });
+      [&] { return ktc::compute_transport_data(p, T, info.needs, so, o, si, info.checked_between); });
   eo.command = "ktc.export('" + format + "', '" + p.spec() + "', ...)";
   return result(ktc::export_transport(info.name, data, eo), output);
 }
@@ -62,19 +62,18 @@ py::dict export_mixture(const std::string& format, const ktc::Mixture& mix, cons
   ktc::validate_threads("export", threads);
   const ktc::ExportFormatInfo& info = ktc::find_export_format(format);
   ktc::require_mixture_form(info);
-  ktc::SonineOrderOptions so;
-  so.order = order, so.tol = tol;
-  ktc::CollisionOptions o;
-  o.rel_tol = rtol, o.boltzmann = si ? ktc::boltzmann_si : 1.0, o.max_evaluations = max_evaluations;
+  const ktc::SonineOrderOptions so = ktcpy::order_options(order, tol);
+  const ktc::CollisionOptions o =
+      ktcpy::collision_options(rtol, 1.0, si ? ktc::boltzmann_si : 1.0, max_evaluations, threads);
   {
     ktc::ExportOptions early;
-    early.tolerance = fit_tol, early.coefficients = coefficients;
+    early.rel_tol = fit_tol, early.coefficients = coefficients;
     ktc::check_export_request(info, early, mix.dim(), si, T.size());
   }
   const ktc::MixtureTransportData data =
-      ktcpy::interruptible([&] { return ktc::compute_mixture_transport_data(mix, T, so, o, si, threads); });
+      ktcpy::interruptible([&] { return ktc::compute_mixture_transport_data(mix, T, so, o, si); });
   ktc::ExportOptions eo;
-  eo.tolerance = fit_tol, eo.coefficients = coefficients;
+  eo.rel_tol = fit_tol, eo.coefficients = coefficients;
   eo.command = "ktc.export('" + format + "', <mixture>, ...)";
   return result(ktc::export_mixture(format, data, eo), output);
 }

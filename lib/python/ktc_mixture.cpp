@@ -2,6 +2,7 @@
 // Chapman–Enskog transport (ktc/mixture/mixture_transport.hpp) over temperatures × compositions, as flat
 // columns named by ktc::mixture_columns (ktc-mixture's names); shapes are the Python layer's.
 #include "interruptible.hpp"
+#include "tolerances.hpp"
 
 #include <ktc/mixture/mixture_spec.hpp>
 #include <ktc/mixture/mixture_transport.hpp>
@@ -24,16 +25,14 @@ namespace {
 py::dict mixture_transport(const ktc::Mixture& mix, const std::vector<double>& T, const std::vector<std::vector<double>>& x,
                            int order, int max_order, double tol, double rtol, double boltzmann, long max_evaluations,
                            int threads, std::optional<double> p) {
-  ktc::SonineOrderOptions so;
-  so.order = order, so.max_order = max_order, so.tol = tol;
-  ktc::CollisionOptions o;
-  o.rel_tol = rtol, o.boltzmann = boltzmann, o.max_evaluations = max_evaluations;
+  const ktc::SonineOrderOptions so = ktcpy::order_options(order, tol, max_order);
+  const ktc::CollisionOptions o = ktcpy::collision_options(rtol, 1.0, boltzmann, max_evaluations, threads);
   ktc::validate_threads("mixture_transport", threads);
   ktc::MixtureColumnOptions columns;
   columns.boltzmann = boltzmann;
   if (p) ktc::validate_pressure("ktc.mixture_transport", *p), columns.pressure = *p;
   const std::vector<ktc::MixtureCoefficientsResult> r =
-      ktcpy::interruptible([&] { return ktc::mixture_transport(mix, T, x, so, o, threads); });
+      ktcpy::interruptible([&] { return ktc::mixture_transport(mix, T, x, so, o); });
   std::map<std::string, std::vector<double>> c;
   std::vector<std::string> names;
   for (const ktc::MixtureCoefficientsResult& v : r) {

@@ -35,6 +35,7 @@
 #include "binding_support.hpp"
 #include "interruptible.hpp"
 #include "method_binding.hpp"
+#include "tolerances.hpp"
 
 #include <pybind11/numpy.h>
 #include <ktc/core/si_units.hpp>
@@ -86,12 +87,6 @@ py::dict cross_section(const ktc::Potential& p, const Array& E, int l, double rt
   }));
 }
 
-ktc::CollisionOptions collision_options(double rtol, double mass, double boltzmann, long max_evaluations) {
-  ktc::CollisionOptions o;
-  o.rel_tol = rtol, o.mass = mass, o.boltzmann = boltzmann, o.max_evaluations = max_evaluations;
-  return o;
-}
-
 py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, double rtol, double mass, double boltzmann,
                long max_evaluations, int threads) {
   const std::vector<double> t = to_vector(T);
@@ -113,11 +108,10 @@ Columns transport_columns(std::size_t n) {
 /// η, κ and n·D at the requested order through the library's transport_at_order, as ktc-viscosity
 /// (order 1: first_order_transport, the app's default path, so the digits are its).
 Columns ordered_transport(const ktc::Potential& p, const std::vector<double>& t, int order, double tol,
-                          const ktc::CollisionOptions& o, int threads) {
-  ktc::SonineOrderOptions so;
-  so.order = order, so.tol = tol;
+                          const ktc::CollisionOptions& o) {
+  const ktc::SonineOrderOptions so = order_options(order, tol);
   std::vector<ktc::SonineOrderResult> r;
-  if (!t.empty()) r = interruptible([&] { return ktc::transport_at_order(p, t, so, o, threads); });
+  if (!t.empty()) r = interruptible([&] { return ktc::transport_at_order(p, t, so, o); });
   Columns c = transport_columns(t.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
     c.at("T")[i] = r[i].T, c.at("eta")[i] = r[i].eta.value, c.at("eta_error")[i] = r[i].eta.error;
@@ -136,9 +130,9 @@ Columns ordered_transport(const ktc::Potential& p, const std::vector<double>& t,
 py::dict transport(const ktc::Potential& p, const Array& T, int order, double rtol, double tol, double mass, double boltzmann,
                    long max_evaluations, int threads) {
   const std::vector<double> t = to_vector(T);
-  const ktc::CollisionOptions o = collision_options(rtol, mass, boltzmann, max_evaluations);
+  const ktc::CollisionOptions o = collision_options(rtol, mass, boltzmann, max_evaluations, threads);
   ktc::require_positive("sonine_transport", "tol", tol);  // its check, also at order 1 (unused there), as ktc-viscosity --order-tol
-  return to_dict(ordered_transport(p, t, order, tol, o, threads));
+  return to_dict(ordered_transport(p, t, order, tol, o));
 }
 
 py::dict virial(const ktc::Potential& p, const Array& T, double rtol, double boltzmann, long max_evaluations, int threads) {
@@ -160,7 +154,7 @@ std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::ve
                                           int threads) {
   const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
   ktc::ChiTableOptions to;
-  to.threads = threads, to.tol = tol;
+  to.threads = threads, to.abs_tol = tol;
   return interruptible([&] { return std::make_unique<ktc::ChiTable>(ktc::bird_chi_table(p, *lo, *hi, boltzmann, to)); });
 }
 

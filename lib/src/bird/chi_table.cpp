@@ -68,7 +68,7 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
     throw InvalidArgument(fn, "potential", p.spec(), "needs a finite range (impact parameters uniform over it)");
   if (opt.energy_nodes < 16) throw InvalidArgument(fn, "opt.energy_nodes", format_value(opt.energy_nodes), "must be ≥ 16");
   if (opt.b_nodes < 8) throw InvalidArgument(fn, "opt.b_nodes", format_value(opt.b_nodes), "must be ≥ 8");
-  require_relative_tolerance(fn, "opt.tol", opt.tol);  // radians: an error of 1 or more is no table
+  require_relative_tolerance(fn, "opt.abs_tol", opt.abs_tol);  // radians: an error of 1 or more is no table
   b_max_ = p.range();
   phi0_ = p.phi0();
   if (p.core() >= p.range()) {  // a pure hard core: χ in closed form
@@ -136,7 +136,7 @@ long ChiTable::check_centres() {
       const double E = e_of(g->side, x);
       for (std::size_t j = 0; j < ncb; ++j) {
         const double err = std::abs(interpolate(*g, x, db_ * (static_cast<double>(j) + 0.5)) - exact_chi(E, b_mid[j]));
-        if (!(err <= opt_.tol)) {
+        if (!(err <= opt_.abs_tol)) {
           g->exact[i * ncb + j] = 1;
           ++row_marked[i];
         } else {

@@ -118,18 +118,18 @@ void add(SonineSequenceResult& s, double part) {
 HardMixtureTransportResult enskog_mixture_transport(int dim, const std::vector<double>& sigma,
                                                     const std::vector<double>& mass, const std::vector<double>& n,
                                                     double T, int order, double boltzmann,
-                                                    const std::vector<double>& chi, double tol) {
+                                                    const std::vector<double>& chi, double order_tol) {
   require_index(fn, "order", order, max_mixture_order);
-  require_relative_tolerance(fn, "tol", tol);
+  require_relative_tolerance(fn, "order_tol", order_tol);
   const HardState h = hard_state(dim, sigma, mass, n, T, boltzmann, chi);
   HardMixtureTransportResult out;
   out.chi = h.chi;
   for (double c : h.chi) out.diffusion_ratio.push_back(1 / c);
   k_factors(h, out.K_eta, out.K_kappa);
   maxwellian_parts(h, out.eta_maxwellian, out.kappa_maxwellian);
-  // tol only marks the converged order; the sequences are the values
+  // order_tol only marks the converged order; the sequences are the values
   detail::EtaKappaSequences s =
-      detail::weighted_eta_kappa(enskog_omega(h, order), h.x, order, tol, boltzmann, out.K_eta, out.K_kappa);
+      detail::weighted_eta_kappa(enskog_omega(h, order), h.x, order, order_tol, boltzmann, out.K_eta, out.K_kappa);
   add(s.eta, out.eta_maxwellian), add(s.kappa, out.kappa_maxwellian);
   out.eta = s.eta, out.kappa = s.kappa;
   for (const SonineSequenceResult* q : {&out.eta, &out.kappa})

@@ -57,8 +57,8 @@ TransportResult first_order_transport(const Potential& p, double T, const Collis
 }
 
 std::vector<TransportResult> first_order_transport(const Potential& p, const std::vector<double>& T,
-                                             const CollisionOptions& opt, int threads) {
-  const std::vector<CollisionIntegralResult> om = collision_integrals(p, T, 2, 2, opt, {{2, 2}}, threads);
+                                                   const CollisionOptions& opt) {
+  const std::vector<CollisionIntegralResult> om = collision_integrals(p, T, 2, 2, opt, {{2, 2}});
   std::vector<TransportResult> out;
   out.reserve(om.size());
   for (const CollisionIntegralResult& o : om) out.push_back(first_order_transport(o, opt));

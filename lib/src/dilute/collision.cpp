@@ -261,8 +261,8 @@ struct TableRequest {
   CrossSectionTableOptions options;
 };
 
-TableRequest table_request(const Potential& p, const std::vector<double>& T, int lmax, int smax, const CollisionOptions& opt,
-                           const std::vector<OmegaIndex>& controlled, int threads, WorkBudget* budget) {
+TableRequest table_request(const Potential& p, const std::vector<double>& T, int lmax, int smax,
+                           const CollisionOptions& opt, const std::vector<OmegaIndex>& controlled, WorkBudget* budget) {
   static const char* fn = "tabulate_cross_sections";
   if (T.empty()) throw InvalidArgument(fn, "T", "{}", "needs at least one temperature");
   for (double t : T) validate(fn, t, lmax, smax, opt);
@@ -270,7 +270,7 @@ TableRequest table_request(const Potential& p, const std::vector<double>& T, int
   TableRequest r;
   CrossSectionTableOptions& to = r.options;
   to.rel_tol = 0.1 * opt.rel_tol;
-  to.threads = threads;
+  to.threads = opt.threads;
   for (const OmegaIndex& c : controlled)
     if (std::find(to.controlled.begin(), to.controlled.end(), c.l) == to.controlled.end()) to.controlled.push_back(c.l);
   if (opt.cross_section.rel_tol > 0) to.cross_section = opt.cross_section;
@@ -284,23 +284,23 @@ TableRequest table_request(const Potential& p, const std::vector<double>& T, int
 
 CrossSectionTable tabulate_cross_sections(const Potential& p, const std::vector<double>& T, int lmax, int smax,
                                           const CollisionOptions& opt, const std::vector<OmegaIndex>& controlled,
-                                          int threads, WorkBudget* budget) {
-  const TableRequest r = table_request(p, T, lmax, smax, opt, controlled, threads, budget);
+                                          WorkBudget* budget) {
+  const TableRequest r = table_request(p, T, lmax, smax, opt, controlled, budget);
   return CrossSectionTable(p, r.e_lo, r.e_hi, lmax, r.options);
 }
 
-std::vector<CollisionIntegralResult> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax, int smax,
-                                                    const CollisionOptions& opt,
-                                                    const std::vector<OmegaIndex>& controlled, int threads) {
+std::vector<CollisionIntegralResult> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax,
+                                                         int smax, const CollisionOptions& opt,
+                                                         const std::vector<OmegaIndex>& controlled) {
   // One temperature needs no table: the direct path (the same digits as the single-T overload).
   if (T.size() == 1) return {collision_integrals(p, T[0], lmax, smax, opt, controlled)};
   WorkBudget own(opt.max_evaluations);
-  const TableRequest req = table_request(p, T, lmax, smax, opt, controlled, threads, opt.budget ? opt.budget : &own);
+  const TableRequest req = table_request(p, T, lmax, smax, opt, controlled, opt.budget ? opt.budget : &own);
   bool built = false;  // a table from the cache (ktc/dilute/cross_section_cache.hpp) cost this call nothing
   const std::shared_ptr<const CrossSectionTable> table =
       cached_cross_section_table(p, req.e_lo, req.e_hi, lmax, req.options, &built);
   std::vector<CollisionIntegralResult> out(T.size());
-  parallel_for(T.size(), threads, [&](std::size_t i) {
+  parallel_for(T.size(), opt.threads, [&](std::size_t i) {
     CollisionIntegralResult r = collision_integrals(*table, T[i], lmax, smax, opt, controlled);
     r.cross_sections = built ? table->cross_sections() : 0;
     r.chi_evaluations = built ? table->chi_evaluations() : 0;

@@ -19,8 +19,8 @@ using VectorL = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
 
 /// The Sonine sequence of one coefficient: `scale` is its first-order value times the Ω its
 /// bracket 00 is normalised to (Ω^(2,2) for η and κ, Ω^(1,1) for nD).
-SonineSequenceResult solve_sequence(const SonineBrackets& br, const CollisionIntegralResult& om, int order, double scale,
-                              double tol) {
+SonineSequenceResult solve_sequence(const SonineBrackets& br, const CollisionIntegralResult& om, int order,
+                                    double scale, double order_tol) {
   MatrixL B(order, order), dB(order, order);
   for (int p = 0; p < order; ++p)
     for (int q = p; q < order; ++q) {
@@ -49,11 +49,11 @@ SonineSequenceResult solve_sequence(const SonineBrackets& br, const CollisionInt
     seq.error.push_back(error);
     seq.condition.push_back(cond);
   }
-  // Converged at N when every later step, up to the highest order computed, is within tol (a
+  // Converged at N when every later step, up to the highest order computed, is within order_tol (a
   // single small step is not enough: soft potentials show near-stalls between orders).
   for (int N = order; N >= 2; --N) {
     const double x = seq.value[static_cast<std::size_t>(N - 1)], x0 = seq.value[static_cast<std::size_t>(N - 2)];
-    if (!(std::abs(x - x0) <= tol * std::abs(x))) break;
+    if (!(std::abs(x - x0) <= order_tol * std::abs(x))) break;
     seq.converged_order = N;
   }
   return seq;
@@ -98,10 +98,11 @@ int sonine_smax(int dim, int order) {
                    sonine_brackets(dim, SonineKind::diffusion, order).smax()});
 }
 
-SonineTransportResult sonine_transport(const CollisionIntegralResult& om, int order, double tol, const CollisionOptions& opt) {
+SonineTransportResult sonine_transport(const CollisionIntegralResult& om, int order, double order_tol,
+                                       const CollisionOptions& opt) {
   static const char* fn = "sonine_transport";
   require_index(fn, "order", order, SonineBrackets::max_order);
-  require_relative_tolerance(fn, "tol", tol);
+  require_relative_tolerance(fn, "order_tol", order_tol);
   require_dimension(fn, om.dim, "omega.dim");
   const int lmax = sonine_lmax(om.dim, order), smax = sonine_smax(om.dim, order);
   if (om.lmax < lmax || om.smax < smax)
@@ -115,9 +116,12 @@ SonineTransportResult sonine_transport(const CollisionIntegralResult& om, int or
   out.status = first.status;
   out.first = first;
   const double o22 = om.omega(2, 2);
-  out.eta = solve_sequence(sonine_brackets(om.dim, SonineKind::viscosity, order), om, order, first.eta * o22, tol);
-  out.kappa = solve_sequence(sonine_brackets(om.dim, SonineKind::conductivity, order), om, order, first.kappa * o22, tol);
-  out.nD = solve_sequence(sonine_brackets(om.dim, SonineKind::diffusion, order), om, order, first.nD * om.omega(1, 1), tol);
+  out.eta =
+      solve_sequence(sonine_brackets(om.dim, SonineKind::viscosity, order), om, order, first.eta * o22, order_tol);
+  out.kappa =
+      solve_sequence(sonine_brackets(om.dim, SonineKind::conductivity, order), om, order, first.kappa * o22, order_tol);
+  out.nD = solve_sequence(sonine_brackets(om.dim, SonineKind::diffusion, order), om, order, first.nD * om.omega(1, 1),
+                          order_tol);
   out.status = worst(worst(out.status, out.eta.status), worst(out.kappa.status, out.nD.status));
   out.cross_sections = om.cross_sections;
   out.chi_evaluations = om.chi_evaluations;
@@ -125,26 +129,26 @@ SonineTransportResult sonine_transport(const CollisionIntegralResult& om, int or
   return out;
 }
 
-SonineTransportResult sonine_transport(const Potential& p, double T, int order, double tol, const CollisionOptions& opt) {
+SonineTransportResult sonine_transport(const Potential& p, double T, int order, double order_tol,
+                                       const CollisionOptions& opt) {
   require_index("sonine_transport", "order", order, max_sonine_order);
   const CollisionIntegralResult om = collision_integrals(p, T, sonine_lmax(p.dim(), order), sonine_smax(p.dim(), order), opt,
                                                     sonine_omega_indices(p.dim(), order));
-  return sonine_transport(om, order, tol, opt);
+  return sonine_transport(om, order, order_tol, opt);
 }
 
-std::vector<SonineTransportResult> sonine_transport(const Potential& p, const std::vector<double>& T, int order, double tol,
-                                              const CollisionOptions& opt, int threads) {
+std::vector<SonineTransportResult> sonine_transport(const Potential& p, const std::vector<double>& T, int order,
+                                                    double order_tol, const CollisionOptions& opt) {
   require_index("sonine_transport", "order", order, max_sonine_order);
-  const std::vector<CollisionIntegralResult> om =
-      collision_integrals(p, T, sonine_lmax(p.dim(), order), sonine_smax(p.dim(), order), opt,
-                          sonine_omega_indices(p.dim(), order), threads);
+  const std::vector<CollisionIntegralResult> om = collision_integrals(
+      p, T, sonine_lmax(p.dim(), order), sonine_smax(p.dim(), order), opt, sonine_omega_indices(p.dim(), order));
   std::vector<SonineTransportResult> out;
   out.reserve(om.size());
-  for (const CollisionIntegralResult& o : om) out.push_back(sonine_transport(o, order, tol, opt));
+  for (const CollisionIntegralResult& o : om) out.push_back(sonine_transport(o, order, order_tol, opt));
   return out;
 }
 
-SonineValue sonine_value(const SonineSequenceResult& s, int order, Status stage, double tolerance) {
+SonineValue sonine_value(const SonineSequenceResult& s, int order, Status stage, double rel_tol) {
   if (order < 0 || order > s.orders())
     throw InvalidArgument("sonine_value", "order", format_value(order), "must be 0 (converged) or 1 … " + format_value(s.orders()));
   const int top = s.orders();
@@ -153,20 +157,20 @@ SonineValue sonine_value(const SonineSequenceResult& s, int order, Status stage,
   const double tail = order > 0 ? 0.0 : std::abs(s.at(top) - s.at(n)) + (top > 1 ? std::abs(s.at(top) - s.at(top - 1)) : 0.0);
   SonineValue v{s.at(n), propagated + tail, n, order > 0 || s.converged_order > 0};
   // The stages' share of the error is the propagated part; the tail is the Sonine truncation's.
-  v.status = worst(value_status(stage, v.value, propagated, tolerance), s.status);
+  v.status = worst(value_status(stage, v.value, propagated, rel_tol), s.status);
   if (!v.converged) v.status = worst(v.status, Status::max_iterations);
   return v;
 }
 
 std::vector<SonineOrderResult> transport_at_order(const Potential& p, const std::vector<double>& T,
-                                                  const SonineOrderOptions& so, const CollisionOptions& opt, int threads) {
+                                                  const SonineOrderOptions& so, const CollisionOptions& opt) {
   static const char* fn = "transport_at_order";
   if (so.order != 0) require_index(fn, "order", so.order, max_sonine_order);
   require_index(fn, "max_order", so.max_order, max_sonine_order);
-  if (so.order != 1) require_relative_tolerance(fn, "tol", so.tol);  // unused at first order
+  if (so.order != 1) require_relative_tolerance(fn, "order_tol", so.order_tol);  // unused at first order
   std::vector<SonineOrderResult> out(T.size());
   if (so.order == 1) {
-    const std::vector<TransportResult> first = first_order_transport(p, T, opt, threads);
+    const std::vector<TransportResult> first = first_order_transport(p, T, opt);
     for (std::size_t i = 0; i < T.size(); ++i) {
       const TransportResult& r = first[i];
       auto value = [&](double x, double error) {
@@ -179,7 +183,8 @@ std::vector<SonineOrderResult> transport_at_order(const Potential& p, const std:
     }
     return out;
   }
-  const std::vector<SonineTransportResult> seq = sonine_transport(p, T, so.order == 0 ? so.max_order : so.order, so.tol, opt, threads);
+  const std::vector<SonineTransportResult> seq =
+      sonine_transport(p, T, so.order == 0 ? so.max_order : so.order, so.order_tol, opt);
   for (std::size_t i = 0; i < T.size(); ++i) {
     const SonineTransportResult& r = seq[i];
     SonineOrderResult& o = out[i];

@@ -49,10 +49,12 @@ std::string nested(std::string text) {
 
 /// One species' entries (viscosity, conductivity, self-diffusion) and their fits.
 std::vector<FitReport> species_fits(const std::string& format, const TransportData& d, const ExportOptions& o, int n) {
-  return {fit_or_refuse(format, "viscosity", FitForm::cantera_viscosity, d, values(d, &SonineOrderResult::eta), n, o.tolerance),
-          fit_or_refuse(format, "thermal-conductivity", FitForm::cantera_conductivity, d, values(d, &SonineOrderResult::kappa), n, o.tolerance),
-          fit_or_refuse(format, "binary-diffusion", FitForm::cantera_diffusion, d, diffusion_at_unit_pressure(d), n, o.tolerance,
-                        "the self-diffusion coefficient at unit pressure, D p = (n D) k_B T")};
+  return {fit_or_refuse(format, "viscosity", FitForm::cantera_viscosity, d, values(d, &SonineOrderResult::eta), n,
+                        o.rel_tol),
+          fit_or_refuse(format, "thermal-conductivity", FitForm::cantera_conductivity, d,
+                        values(d, &SonineOrderResult::kappa), n, o.rel_tol),
+          fit_or_refuse(format, "binary-diffusion", FitForm::cantera_diffusion, d, diffusion_at_unit_pressure(d), n,
+                        o.rel_tol, "the self-diffusion coefficient at unit pressure, D p = (n D) k_B T")};
 }
 
 std::string diffusion_unit(const TransportData& d) {
@@ -119,8 +121,9 @@ Export write_cantera_mixture(const MixtureTransportData& m, const ExportOptions&
   body << "  pairs:\n";
   for (std::size_t p = 0; p < m.pairs.size(); ++p) {
     const std::string names = m.names[static_cast<std::size_t>(m.pairs[p].first)] + "-" + m.names[static_cast<std::size_t>(m.pairs[p].second)];
-    FitReport f = fit_or_refuse(format, names + ":binary-diffusion", FitForm::cantera_diffusion, first, pair_diffusion(m, p), n,
-                                o.tolerance, "first Chapman-Enskog approximation (free of the composition, as Cantera's)");
+    FitReport f =
+        fit_or_refuse(format, names + ":binary-diffusion", FitForm::cantera_diffusion, first, pair_diffusion(m, p), n,
+                      o.rel_tol, "first Chapman-Enskog approximation (free of the composition, as Cantera's)");
     body << "  - species: [" << m.names[static_cast<std::size_t>(m.pairs[p].first)] << ", "
          << m.names[static_cast<std::size_t>(m.pairs[p].second)] << "]\n  " << nested(fit_entry("binary-diffusion", f, diffusion_unit(first)));
     all.push_back(f);

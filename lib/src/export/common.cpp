@@ -84,7 +84,8 @@ std::string provenance(const std::string& format, const TransportData& d, const 
   s << "\n";
   for (const FitReport& f : fits) {
     s << comment << " " << f.quantity << ": " << fit_rule(f.fit.form) << "; largest relative error against ktc "
-      << readable(f.fit.max_rel_error, 2) << " (at T = " << readable(f.fit.T_at_max_error) << ", tolerance " << readable(o.tolerance) << ")\n";
+      << readable(f.fit.max_rel_error, 2) << " (at T = " << readable(f.fit.T_at_max_error) << ", tolerance "
+      << readable(o.rel_tol) << ")\n";
     if (!f.note.empty()) s << comment << "   " << f.note << "\n";
   }
   if (!o.command.empty()) s << comment << " command: " << o.command << "\n";

@@ -100,19 +100,19 @@ const ExportFormatInfo& find_export_format(const std::string& name) {
 }
 
 TransportData compute_transport_data(const Potential& p, const std::vector<double>& given, ExportNeeds needs,
-                                     const SonineOrderOptions& order, const CollisionOptions& opt, bool si, int threads,
+                                     const SonineOrderOptions& order, const CollisionOptions& opt, bool si,
                                      bool midpoints) {
   if (given.size() < 2) throw InvalidArgument("export", "T", std::to_string(given.size()) + " points", "an export needs at least 2");
   const std::vector<double> T = midpoints ? with_midpoints(given) : given;
-  require_positive("export", "order tol", order.tol);  // checked whether or not the order uses it
+  require_positive("export", "order_tol", order.order_tol);  // checked whether or not the order uses it
   TransportData d;
   d.potential = p.spec(), d.dim = p.dim(), d.mass = opt.mass, d.boltzmann = opt.boltzmann, d.si = si, d.order = order.order;
   d.sigma = reference_diameter(p);
   for (std::size_t i = 0; i < T.size(); ++i) d.fitted.push_back(!midpoints || i % 2 == 0);
   if (needs == ExportNeeds::transport) {
-    d.transport = transport_at_order(p, T, order, opt, threads);
+    d.transport = transport_at_order(p, T, order, opt);
   } else if (needs == ExportNeeds::collision_integrals) {
-    d.collision = collision_integrals(p, T, 2, 3, opt, {{1, 1}, {1, 2}, {1, 3}, {2, 2}}, threads);
+    d.collision = collision_integrals(p, T, 2, 3, opt, {{1, 1}, {1, 2}, {1, 3}, {2, 2}});
   } else {
     WorkBudget own(opt.max_evaluations);  // the caller's budget, else one of opt's size
     CrossSectionOptions q;
@@ -149,7 +149,7 @@ void require_species_name(const std::string& name) {
 
 void check_export_request(const ExportFormatInfo& f, const ExportOptions& o, int dim, bool si, std::size_t points) {
   const std::string& name = f.name;
-  require_relative_tolerance("export", "tolerance", o.tolerance);
+  require_relative_tolerance("export", "rel_tol", o.rel_tol);
   require_nonnegative("export", "T_ref", o.T_ref);
   require_species_name(o.name);
   if (o.T_ref > 0 && !f.uses_T_ref) throw InvalidArgument(name, "T_ref", format_value(o.T_ref), "does not apply to this format");

@@ -21,7 +21,7 @@ void require_mixture_form(const ExportFormatInfo& f) {
 
 MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const std::vector<double>& T,
                                                     const SonineOrderOptions& order, const CollisionOptions& opt,
-                                                    bool si, int threads) {
+                                                    bool si) {
   MixtureTransportData d;
   for (int i = 0; i < mix.size(); ++i) d.spec += (i ? ", " : "") + species_text(mix.species(i));
   for (int i = 0; i < mix.size(); ++i)
@@ -30,14 +30,14 @@ MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const st
     CollisionOptions own = opt;
     own.mass = mix.mass(i);
     d.names.push_back(mix.species(i).name);
-    d.species.push_back(compute_transport_data(mix.species(i).potential, T, ExportNeeds::transport, order, own, si, threads));
+    d.species.push_back(compute_transport_data(mix.species(i).potential, T, ExportNeeds::transport, order, own, si));
   }
   if (mix.size() < 2) return d;
   SonineOrderOptions first = order;
   first.order = 1;
   const std::vector<double> equimolar(static_cast<std::size_t>(mix.size()), 1.0 / mix.size());
   const std::vector<double> points = d.species.front().temperatures();  // with the midpoints, as the species'
-  const auto values = mixture_transport(mix, points, {equimolar}, first, opt, threads);  // order 1: 𝒟_ij free of x
+  const auto values = mixture_transport(mix, points, {equimolar}, first, opt);  // order 1: 𝒟_ij free of x
   for (int i = 0; i < mix.size(); ++i)
     for (int j = i + 1; j < mix.size(); ++j) d.pairs.emplace_back(i, j);
   d.pair_nD.assign(d.pairs.size(), {});

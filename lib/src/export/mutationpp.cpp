@@ -49,10 +49,12 @@ Export write_mutationpp(const TransportData& d, const ExportOptions& o) {
   std::vector<FitReport> fits;
   for (std::size_t j = 0; j < columns.size(); ++j) {
     fits.push_back(interpolation_error(mutation_tags[j], d, columns[j]));
-    if (!(fits.back().fit.max_rel_error <= o.tolerance))
-      throw FitRefused(format, mutation_tags[j], format_value(fits.back().fit.max_rel_error) + " at T = " + format_value(fits.back().fit.T_at_max_error),
-                       "is the table's linear-interpolation error, above the tolerance " + format_value(o.tolerance) +
-                           " (give more temperatures); nothing is written");
+    if (!(fits.back().fit.max_rel_error <= o.rel_tol))
+      throw FitRefused(
+          format, mutation_tags[j],
+          format_value(fits.back().fit.max_rel_error) + " at T = " + format_value(fits.back().fit.T_at_max_error),
+          "is the table's linear-interpolation error, above the tolerance " + format_value(o.rel_tol) +
+              " (give more temperatures); nothing is written");
   }
   std::ostringstream s;
   std::string head = provenance(format, d, o, fits, "  ");

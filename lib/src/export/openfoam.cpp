@@ -33,8 +33,9 @@ std::string specie_hint(const TransportData& d) {
 Export polynomial_export(const std::string& format, FitForm form, const std::string& keyword, const TransportData& d,
                          const ExportOptions& o) {
   const int n = o.coefficients ? o.coefficients : 8;
-  std::vector<FitReport> fits{fit_or_refuse(format, "mu", form, d, values(d, &SonineOrderResult::eta), n, o.tolerance),
-                              fit_or_refuse(format, "kappa", form, d, values(d, &SonineOrderResult::kappa), n, o.tolerance)};
+  std::vector<FitReport> fits{
+      fit_or_refuse(format, "mu", form, d, values(d, &SonineOrderResult::eta), n, o.rel_tol),
+      fit_or_refuse(format, "kappa", form, d, values(d, &SonineOrderResult::kappa), n, o.rel_tol)};
   std::string text = provenance(format, d, o, fits, "//") + specie_hint(d);
   text += "transport\n{\n";
   text += coefficient_line("mu" + keyword, fits[0].fit.coefficients);
@@ -60,7 +61,7 @@ Export write_openfoam_sutherland(const TransportData& d, const ExportOptions& o)
   const std::string format = "openfoam-sutherland";
   FitReport mu;
   try {
-    mu = fit_or_refuse(format, "mu", FitForm::sutherland, d, values(d, &SonineOrderResult::eta), 2, o.tolerance, "",
+    mu = fit_or_refuse(format, "mu", FitForm::sutherland, d, values(d, &SonineOrderResult::eta), 2, o.rel_tol, "",
                        "openfoam-polynomial");
   } catch (const DegenerateFit&) {  // the least-squares line gives A <= 0: no Sutherland law fits
     throw FitRefused(format, "mu", "the range", "has no Sutherland law with A > 0 that fits it (eta rises too fast for "
@@ -70,10 +71,12 @@ Export write_openfoam_sutherland(const TransportData& d, const ExportOptions& o)
   const std::vector<double> kappa_coefficients{mu.fit.coefficients[0] * eucken, mu.fit.coefficients[1]};
   FitReport kappa{"kappa", measure_fit(FitForm::sutherland, kappa_coefficients, d.temperatures(), values(d, &SonineOrderResult::kappa)),
                   "kappa is OpenFOAM's mu Cv (1.32 + 1.77 R/Cv) with the monatomic Cv = " + format_value(d.dim / 2.0) + " k_B/m"};
-  if (!(kappa.fit.max_rel_error <= o.tolerance))
-    throw FitRefused(format, "kappa", format_value(kappa.fit.max_rel_error) + " at T = " + format_value(kappa.fit.T_at_max_error),
-                     "is the largest relative error of OpenFOAM's Eucken kappa from the Sutherland mu, above the tolerance " +
-                         format_value(o.tolerance) + " (sutherland cannot carry ktc's kappa closer; use openfoam-polynomial); nothing is written");
+  if (!(kappa.fit.max_rel_error <= o.rel_tol))
+    throw FitRefused(
+        format, "kappa", format_value(kappa.fit.max_rel_error) + " at T = " + format_value(kappa.fit.T_at_max_error),
+        "is the largest relative error of OpenFOAM's Eucken kappa from the Sutherland mu, above the tolerance " +
+            format_value(o.rel_tol) +
+            " (sutherland cannot carry ktc's kappa closer; use openfoam-polynomial); nothing is written");
   kappa.fit.points = mu.fit.points;
   if (mu.fit.coefficients[1] < 0)
     mu.note = "Ts < 0: OpenFOAM's mu has a pole at T = -Ts = " + format_value(-mu.fit.coefficients[1]) + " K; do not use it below the range";

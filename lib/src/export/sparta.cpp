@@ -81,7 +81,7 @@ Export write_sparta(const TransportData& d, const ExportOptions& o) {
   const double T_ref = o.T_ref > 0 ? o.T_ref : std::sqrt(eta.T_min * eta.T_max);
   const VssParameters v = vss_parameters(format, d, eta, T_ref);  // written exactly (format_value())
   std::vector<FitReport> fits = vss_errors(d, v);
-  for (FitReport& f : fits) f.fit.points = eta.points, require_within(format, f, o.tolerance);
+  for (FitReport& f : fits) f.fit.points = eta.points, require_within(format, f, o.rel_tol);
   if (v.omega > 1)
     fits[0].note += "; WARNING: omega > 1 makes the VSS collision rate singular at c_r = 0 (SPARTA issue #604; "
                     "SPARTA before commit c4468f63, 2026-03, can fail)";

@@ -16,7 +16,7 @@ struct EtaKappaSequences {
 /// (the p = 0 rows of the tensor problem) and kappa_weight[i] (the p = 1 rows of the vector one);
 /// the flux is taken with the same weights: η = c (w∘x)ᵀ H⁻¹ (w∘x). All weights 1 is
 /// mixture_transport's η and κ.
-EtaKappaSequences weighted_eta_kappa(const MixtureOmega& om, const std::vector<double>& x, int order, double tol,
+EtaKappaSequences weighted_eta_kappa(const MixtureOmega& om, const std::vector<double>& x, int order, double order_tol,
                                      double boltzmann, const std::vector<double>& eta_weight,
                                      const std::vector<double>& kappa_weight);
 

@@ -39,13 +39,13 @@ void check_omega(const char* fn, const MixtureOmega& om, int order) {
                                 std::to_string(smax) + " in every pair's dimension");
 }
 
-/// Converged at N when every later step is within tol·|x| plus the two values' errors (a step
+/// Converged at N when every later step is within order_tol·|x| plus the two values' errors (a step
 /// below the numerical error cannot be told from none: k_T of identical species is zero).
-void converge(SonineSequenceResult& s, double tol) {
+void converge(SonineSequenceResult& s, double order_tol) {
   for (int N = s.orders(); N >= 2; --N) {
     const std::size_t i = static_cast<std::size_t>(N - 1);
     const double step = std::abs(s.value[i] - s.value[i - 1]);
-    if (!(step <= tol * std::abs(s.value[i]) + s.error[i] + s.error[i - 1])) break;
+    if (!(step <= order_tol * std::abs(s.value[i]) + s.error[i] + s.error[i - 1])) break;
     s.converged_order = N;
   }
 }
@@ -84,11 +84,11 @@ std::vector<SonineSequenceResult*> sequences(MixtureTransportResult& r) {
 
 }  // namespace
 
-MixtureTransportResult mixture_transport(const MixtureOmega& om, const std::vector<double>& x, int order, double tol,
-                                         double boltzmann) {
+MixtureTransportResult mixture_transport(const MixtureOmega& om, const std::vector<double>& x, int order,
+                                         double order_tol, double boltzmann) {
   static const char* fn = "mixture_transport";
   check_order(fn, order);
-  require_relative_tolerance(fn, "tol", tol);
+  require_relative_tolerance(fn, "order_tol", order_tol);
   require_positive(fn, "boltzmann", boltzmann);
   check_omega(fn, om, order);
   check_mole_fractions(fn, x, om.species());
@@ -107,7 +107,7 @@ MixtureTransportResult mixture_transport(const MixtureOmega& om, const std::vect
   }
   out.status = out.stage;
   for (SonineSequenceResult* s : sequences(out)) {
-    converge(*s, tol);
+    converge(*s, order_tol);
     if (std::any_of(s->value.begin(), s->value.end(), [](double v) { return !std::isfinite(v); })) s->status = Status::degenerate;
     out.status = worst(out.status, s->status);
   }
@@ -116,7 +116,7 @@ MixtureTransportResult mixture_transport(const MixtureOmega& om, const std::vect
 
 namespace detail {
 
-EtaKappaSequences weighted_eta_kappa(const MixtureOmega& om, const std::vector<double>& x, int order, double tol,
+EtaKappaSequences weighted_eta_kappa(const MixtureOmega& om, const std::vector<double>& x, int order, double order_tol,
                                      double boltzmann, const std::vector<double>& eta_weight,
                                      const std::vector<double>& kappa_weight) {
   static const char* fn = "weighted_eta_kappa";
@@ -133,7 +133,7 @@ EtaKappaSequences weighted_eta_kappa(const MixtureOmega& om, const std::vector<d
   const Galerkin H = assemble(om, x, MixtureBracketKind::tensor, order);
   EtaKappaSequences out;
   for (int N = 1; N <= order; ++N) push(out.eta, viscosity(H, f, N)), push(out.kappa, conductivity(L, f, N));
-  converge(out.eta, tol), converge(out.kappa, tol);
+  converge(out.eta, order_tol), converge(out.kappa, order_tol);
   return out;
 }
 

@@ -25,9 +25,9 @@ CollisionIntegralResult scaled(CollisionIntegralResult r, double factor) {
 
 /// One pair potential's Ω at every T for particles of mass 1 (reduced mass 1/2): closed form for
 /// hard disks and spheres, else one shared cross-section table.
-std::vector<CollisionIntegralResult> unit_mass_omega(const Potential& p, const std::vector<double>& T, int lmax, int smax,
-                                                     const CollisionOptions& opt, const std::vector<OmegaIndex>& idx,
-                                                     int threads) {
+std::vector<CollisionIntegralResult> unit_mass_omega(const Potential& p, const std::vector<double>& T, int lmax,
+                                                     int smax, const CollisionOptions& opt,
+                                                     const std::vector<OmegaIndex>& idx) {
   if (const auto* hs = std::get_if<HardSphere>(&p.variant())) {
     std::vector<CollisionIntegralResult> out;
     for (double t : T) out.push_back(hard_sphere_collision_integrals(p.dim(), t, lmax, smax, hs->sigma(), 1, opt.boltzmann));
@@ -35,13 +35,13 @@ std::vector<CollisionIntegralResult> unit_mass_omega(const Potential& p, const s
   }
   CollisionOptions o = opt;
   o.mass = 1;
-  return collision_integrals(p, T, lmax, smax, o, idx, threads);
+  return collision_integrals(p, T, lmax, smax, o, idx);
 }
 
 }  // namespace
 
 std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mix, const std::vector<double>& T, int order,
-                                                      const CollisionOptions& opt, int threads) {
+                                                      const CollisionOptions& opt) {
   static const char* fn = "mixture_collision_integrals";
   check_order(fn, order);
   if (T.empty()) throw InvalidArgument(fn, "T", "empty", "needs at least one temperature");
@@ -70,7 +70,7 @@ std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mix, const 
       const bool shareable = !std::get_if<UserPotential>(&p.variant());
       auto it = std::find_if(done.begin(), done.end(), [&](const auto& d) { return shareable && d.first == p.spec(); });
       if (it == done.end()) {
-        done.emplace_back(shareable ? p.spec() : std::string(), unit_mass_omega(p, T, lmax, smax, o, idx, threads));
+        done.emplace_back(shareable ? p.spec() : std::string(), unit_mass_omega(p, T, lmax, smax, o, idx));
         it = done.end() - 1;
       }
       const double factor = 1 / std::sqrt(2 * mix.reduced_mass(i, j));
@@ -79,13 +79,13 @@ std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mix, const 
   return out;
 }
 
-MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int order, double tolerance) {
+MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int order, double rel_tol) {
   MixtureCoefficientsResult v;
   v.T = r.T, v.x = r.x;
   v.cross_sections = r.cross_sections, v.chi_evaluations = r.chi_evaluations, v.evaluations = r.evaluations;
   auto take = [&](const SonineSequenceResult& s) {
     if (s.value.empty()) return SonineValue{nan, nan, 0, true, Status::ok};
-    const SonineValue x = sonine_value(s, order, r.stage, tolerance);
+    const SonineValue x = sonine_value(s, order, r.stage, rel_tol);
     v.status = worst(v.status, x.status);
     return x;
   };
@@ -99,20 +99,19 @@ MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int or
 
 std::vector<MixtureCoefficientsResult> mixture_transport(const Mixture& mix, const std::vector<double>& T,
                                                          const std::vector<std::vector<double>>& compositions,
-                                                         const SonineOrderOptions& so, const CollisionOptions& opt,
-                                                         int threads) {
+                                                         const SonineOrderOptions& so, const CollisionOptions& opt) {
   static const char* fn = "mixture_transport";
   if (so.order != 0) check_order(fn, so.order);
   require_index(fn, "max_order", so.max_order, max_mixture_order);
-  require_relative_tolerance(fn, "tol", so.tol);
+  require_relative_tolerance(fn, "order_tol", so.order_tol);
   if (compositions.empty()) throw InvalidArgument(fn, "compositions", "empty", "needs at least one composition");
   for (const auto& x : compositions) check_mole_fractions(fn, x, mix.size());
   const int order = so.order == 0 ? so.max_order : so.order;
-  const std::vector<MixtureOmega> om = mixture_collision_integrals(mix, T, order, opt, threads);
+  const std::vector<MixtureOmega> om = mixture_collision_integrals(mix, T, order, opt);
   std::vector<MixtureCoefficientsResult> out;
   for (const MixtureOmega& o : om)
     for (const auto& x : compositions)
-      out.push_back(mixture_values(mixture_transport(o, x, order, so.tol, opt.boltzmann), so.order, opt.rel_tol));
+      out.push_back(mixture_values(mixture_transport(o, x, order, so.order_tol, opt.boltzmann), so.order, opt.rel_tol));
   return out;
 }
 

@@ -12,7 +12,7 @@
 /// above (logarithmic toward the barrier top from both sides; the grids stop at φ(0)(1 ∓ 1e-6), so
 /// no stencil straddles the head-on transition). χ is interpolated by a local 4×4-point (bicubic
 /// Lagrange) stencil in (x, s). Every cell is checked at its centre against
-/// the exact χ when the table is built; a cell whose check error exceeds `tol` is marked, and χ
+/// the exact χ when the table is built; a cell whose check error exceeds `abs_tol` is marked, and χ
 /// there is computed exactly. The reported bound is four times the largest check error of the
 /// unmarked cells (tests measure the true worst error on random points against it).
 ///
@@ -33,7 +33,7 @@ namespace ktc {
 struct ChiTableOptions {
   int energy_nodes = 1024;  ///< nodes in the energy variable (shared between the two sides of φ(0))
   int b_nodes = 512;        ///< nodes in s (see above)
-  double tol = 1e-6;       ///< cells whose centre error exceeds this use the exact χ
+  double abs_tol = 1e-6;    ///< χ error (radians) beyond which a cell's centre uses the exact χ
   ScatteringOptions exact{1e-10, 200};  ///< options of the exact χ (nodes, checks and fallback)
   int threads = 1;         ///< workers for the build (the table does not depend on their number)
 };

@@ -69,15 +69,15 @@ struct HardMixtureTransportResult {
 
 /// Enskog's η and κ of hard disks (2D) or spheres (3D) with diameters `sigma`, masses `mass` and
 /// number densities `n` (per species) at temperature T, orders 1 … `order` (≤ max_mixture_order);
-/// χ_ij from mixture_contact_values, or `chi` (S × S, symmetric) when given. `tol` marks each
-/// sequence's converged order (as mixture_transport's: every later step within tol·|value|). Throws
+/// χ_ij from mixture_contact_values, or `chi` (S × S, symmetric) when given. `order_tol` marks each
+/// sequence's converged order (as mixture_transport's: every later step within order_tol·|value|). Throws
 /// InvalidArgument for bad sizes, diameters, masses, densities (at least one positive), T, order,
-/// tol or χ.
+/// order_tol or χ.
 HardMixtureTransportResult enskog_mixture_transport(int dim, const std::vector<double>& sigma,
                                                     const std::vector<double>& mass, const std::vector<double>& n,
                                                     double T, int order, double boltzmann = 1,
                                                     const std::vector<double>& chi = {},
-                                                    double tol = SonineOrderOptions{}.tol);
+                                                    double order_tol = SonineOrderOptions{}.order_tol);
 
 EquivalentHardMixture equivalent_hard_mixture(int dim, double density, const std::vector<double>& x,
                                               const std::vector<double>& ranges, double thermal_pressure_ratio);

@@ -53,9 +53,10 @@ TransportResult first_order_transport(const Potential& p, double T, const Collis
 /// The same at many temperatures, sharing one cross-section table (ktc/dilute/cross_section_table.hpp)
 /// over the energies all of them need: the cross sections are paid for once, each temperature
 /// then costs a γ-quadrature over table look-ups. The table's nodes and then the temperatures are
-/// processed by `threads` workers; the result does not depend on their number. Each TransportResult reports the table's total work in its counters
-/// (the same numbers in every row). Throws InvalidArgument for an empty list or a bad T.
+/// processed by opt.threads workers; the result does not depend on their number. Each TransportResult reports the
+/// table's total work in its counters (the same numbers in every row). Throws InvalidArgument for an empty list or a
+/// bad T.
 std::vector<TransportResult> first_order_transport(const Potential& p, const std::vector<double>& T,
-                                             const CollisionOptions& opt = {}, int threads = 1);
+                                                   const CollisionOptions& opt = {});
 
 }  // namespace ktc

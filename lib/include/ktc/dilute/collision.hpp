@@ -41,6 +41,9 @@ struct CollisionOptions {
   WorkBudget* budget = nullptr;
   /// Cross-section options; rel_tol ≤ 0 means "rel_tol / 10 of the collision integral".
   CrossSectionOptions cross_section{-1.0};
+  /// Workers of the many-temperature calls (the table's nodes, then the temperatures; ktc's results
+  /// do not depend on their number); a single temperature runs on the caller's thread.
+  int threads = 1;
 };
 
 /// An (l, s) index pair.
@@ -86,21 +89,21 @@ CollisionIntegralResult collision_integrals(const Potential& p, double T, int lm
 
 /// The cross-section table every temperature of T needs (the many-temperature path, built in this
 /// one place): [collision_energy_min(min T), collision_energy_max(max T)], refined to rel_tol/10 on
-/// the orders l of the `controlled` pairs (all l when empty), nodes evaluated by `threads`
+/// the orders l of the `controlled` pairs (all l when empty), nodes evaluated by opt.threads
 /// workers, charging `budget` (may be null). Throws InvalidArgument for an empty list or a bad T.
 CrossSectionTable tabulate_cross_sections(const Potential& p, const std::vector<double>& T, int lmax, int smax,
                                           const CollisionOptions& opt, const std::vector<OmegaIndex>& controlled,
-                                          int threads, WorkBudget* budget);
+                                          WorkBudget* budget);
 
 /// The same at many temperatures through one table (tabulate_cross_sections; a single temperature
 /// takes the direct path instead, as the overload above): the cross sections
 /// are paid for once, each temperature then costs a γ-quadrature over table look-ups; then the
-/// temperatures are processed by `threads` workers. The result does not depend on their number.
+/// temperatures are processed by opt.threads workers. The result does not depend on their number.
 /// Every element reports the table's total work in its counters and the table's status folded
 /// into its own.
-std::vector<CollisionIntegralResult> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax, int smax,
-                                                    const CollisionOptions& opt = {},
-                                                    const std::vector<OmegaIndex>& controlled = {}, int threads = 1);
+std::vector<CollisionIntegralResult> collision_integrals(const Potential& p, const std::vector<double>& T, int lmax,
+                                                         int smax, const CollisionOptions& opt = {},
+                                                         const std::vector<OmegaIndex>& controlled = {});
 
 /// Ω^(l,s) of hard disks (dim 2) or hard spheres (dim 3) of diameter σ in closed form, for any
 /// l ≥ 1 and 1 ≤ s ≤ 30 (error zero), in the layout of the numerical results.

@@ -22,7 +22,7 @@
 /// refine for: η and κ cost what they did, and nD_N carries the propagated, larger error of those
 /// Ω — about 1e-5 relative for Lucy at order 11, against 1e-8 changes when they are controlled too);
 /// and the sequence is tested for convergence: the converged order is the smallest N ≥ 2 from which
-/// every step up to the highest order computed satisfies |x_M − x_{M−1}| ≤ tol·|x_M| (one small
+/// every step up to the highest order computed satisfies |x_M − x_{M−1}| ≤ order_tol·|x_M| (one small
 /// step is not enough: soft potentials show near-stalls, e.g. Lucy at T = 10 between N = 3 and 4).
 #include <ktc/dilute/chapman_enskog.hpp>
 #include <ktc/dilute/collision.hpp>
@@ -39,7 +39,7 @@ inline constexpr int max_sonine_order = max_cross_section_order - 1;
 /// One transport coefficient along the Sonine sequence; index N − 1 holds order N.
 struct SonineSequenceResult {
   std::vector<double> value, error, condition;
-  int converged_order = 0;  ///< see above; 0 if the last step is still above tol
+  int converged_order = 0;     ///< see above; 0 if the last step is still above order_tol
   Status status = Status::ok;  ///< this coefficient's own: degenerate when a bracket matrix is not positive definite
   /// The value at order N (1 ≤ N ≤ size) and its ratio to first order.
   double at(int N) const { return value.at(static_cast<std::size_t>(N - 1)); }
@@ -76,7 +76,7 @@ struct SonineValue {
   bool converged = false;
   Status status = Status::ok;
 };
-SonineValue sonine_value(const SonineSequenceResult& s, int order = 0, Status stage = Status::ok, double tolerance = 0);
+SonineValue sonine_value(const SonineSequenceResult& s, int order = 0, Status stage = Status::ok, double rel_tol = 0);
 
 /// The l and s the brackets of order N need (both kinds).
 int sonine_lmax(int dim, int order);
@@ -84,27 +84,28 @@ int sonine_smax(int dim, int order);
 
 /// η_N, κ_N, (nD)_N for N = 1 … order from collision integrals that hold l ≤ sonine_lmax, s ≤ sonine_smax
 /// (for instance hard_sphere_collision_integrals, any order ≤ SonineBrackets::max_order).
-/// `tol` is the convergence test's tolerance. Throws InvalidArgument for a bad order or omega
-/// without the needed (l, s).
-SonineTransportResult sonine_transport(const CollisionIntegralResult& omega, int order, double tol = 1e-6,
-                                 const CollisionOptions& opt = {});
+/// `order_tol` is the convergence test's tolerance (between successive orders). Throws InvalidArgument for a bad order
+/// or omega without the needed (l, s).
+SonineTransportResult sonine_transport(const CollisionIntegralResult& omega, int order, double order_tol = 1e-6,
+                                       const CollisionOptions& opt = {});
 
 /// The same at temperature T: one γ-pass over the cross sections serves every Ω^(l,s) needed
 /// (1 ≤ order ≤ max_sonine_order); every one of them is controlled to opt.rel_tol.
-SonineTransportResult sonine_transport(const Potential& p, double T, int order, double tol = 1e-6,
-                                 const CollisionOptions& opt = {});
+SonineTransportResult sonine_transport(const Potential& p, double T, int order, double order_tol = 1e-6,
+                                       const CollisionOptions& opt = {});
 
 /// The same at many temperatures through one shared cross-section table.
 std::vector<SonineTransportResult> sonine_transport(const Potential& p, const std::vector<double>& T, int order,
-                                              double tol = 1e-6, const CollisionOptions& opt = {}, int threads = 1);
+                                                    double order_tol = 1e-6, const CollisionOptions& opt = {});
 
 /// Which Sonine order a request for η, κ and nD is served at (ktc-viscosity --order, Python's
 /// ktc.transport): `order` 1 … max_sonine_order, or 0 for the converged order of each coefficient,
-/// searched up to `max_order` with the convergence tolerance `tol`.
+/// searched up to `max_order` with the convergence tolerance `order_tol` (between successive
+/// orders; not an accuracy tolerance, which is CollisionOptions::rel_tol).
 struct SonineOrderOptions {
   int order = 1;
   int max_order = max_sonine_order;
-  double tol = 1e-6;
+  double order_tol = 1e-6;
 };
 
 /// η, κ and nD at the requested order, each with its error, the order it was taken at and its own
@@ -122,10 +123,10 @@ struct SonineOrderResult {
 /// The transport coefficients at the requested order at every T: order 1 through
 /// first_order_transport (only Ω^(1,1), Ω^(2,2)), any other through the Sonine sequence up to
 /// `order`, or up to max_order for order 0. Many temperatures share one cross-section table, one
-/// takes the direct path. Throws InvalidArgument for an order or max_order out of range or tol ≤ 0.
+/// takes the direct path. Throws InvalidArgument for an order or max_order out of range or order_tol ≤ 0.
 std::vector<SonineOrderResult> transport_at_order(const Potential& p, const std::vector<double>& T,
                                                   const SonineOrderOptions& order = {},
-                                                  const CollisionOptions& opt = {}, int threads = 1);
+                                                  const CollisionOptions& opt = {});
 
 /// The pairs (l, s) the brackets of order N use.
 std::vector<OmegaIndex> sonine_omega_indices(int dim, int order);

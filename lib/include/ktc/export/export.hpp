@@ -58,7 +58,7 @@ enum class ExportNeeds { transport, collision_integrals, cross_sections };
 /// its points, not only the points. Throws InvalidArgument for fewer than 2 points or a repeated one.
 TransportData compute_transport_data(const Potential& p, const std::vector<double>& T, ExportNeeds needs,
                                      const SonineOrderOptions& order, const CollisionOptions& opt, bool si,
-                                     int threads = 1, bool midpoints = true);
+                                     bool midpoints = true);
 
 /// The sorted temperatures with the geometric midpoints between neighbours (2n − 1 points);
 /// InvalidArgument for fewer than 2, a repeated or a non-positive one.
@@ -81,7 +81,7 @@ struct MixtureTransportData {
 /// species). Throws InvalidArgument for fewer than 2 temperatures.
 MixtureTransportData compute_mixture_transport_data(const Mixture& mix, const std::vector<double>& T,
                                                     const SonineOrderOptions& order, const CollisionOptions& opt,
-                                                    bool si, int threads = 1);
+                                                    bool si);
 
 /// One transport coefficient a format's file carries: its name and the member of SonineOrderResult.
 struct CarriedValue {
@@ -99,7 +99,7 @@ std::string unconverged_values(const TransportData& d, const ExportFormatInfo& f
 
 /// The caller's choices; 0 and "" mean the format's own default.
 struct ExportOptions {
-  double tolerance = default_fit_tolerance;  ///< the largest relative error a fit may have
+  double rel_tol = default_fit_tolerance;    ///< the largest relative error a fit may have
   int coefficients = 0;                      ///< terms of the polynomial fits (0: the format's)
   double T_ref = 0;                          ///< SPARTA's reference temperature (0: the range's geometric mean)
   std::string name = "ktc";                  ///< the species' name in the files (one-species exports)

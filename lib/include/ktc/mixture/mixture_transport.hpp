@@ -73,11 +73,11 @@ struct MixtureTransportResult {
 inline constexpr int max_mixture_order = max_sonine_order;
 
 /// The sequences from the pair collision integrals (which must hold the (l, s) of
-/// mixture_omega_indices(dim, order)) at mole fractions x. `tol` is the convergence test's:
-/// converged at N when every later step up to `order` is within tol·|value| plus the two
-/// values' numerical errors. Throws InvalidArgument for a bad order, tol, x or omega.
+/// mixture_omega_indices(dim, order)) at mole fractions x. `order_tol` is the convergence test's:
+/// converged at N when every later step up to `order` is within order_tol·|value| plus the two
+/// values' numerical errors. Throws InvalidArgument for a bad order, order_tol, x or omega.
 MixtureTransportResult mixture_transport(const MixtureOmega& omega, const std::vector<double>& x, int order,
-                                         double tol = 1e-6, double boltzmann = 1);
+                                         double order_tol = 1e-6, double boltzmann = 1);
 
 /// The (l, s) a mixture computation of `order` needs.
 std::vector<OmegaIndex> mixture_omega_indices(int dim, int order);
@@ -86,7 +86,7 @@ std::vector<OmegaIndex> mixture_omega_indices(int dim, int order);
 /// potential, shared across temperatures and across pairs of one potential, whose Ω differ only
 /// by the reduced mass), controlled on every (l, s) of the order. Result [T index].
 std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mixture, const std::vector<double>& T, int order,
-                                                      const CollisionOptions& opt = {}, int threads = 1);
+                                                      const CollisionOptions& opt = {});
 
 /// The coefficients at the requested order (SonineOrderOptions: 1 … max_mixture_order, or 0 for
 /// the converged order of each, searched up to max_order), at every temperature and composition:
@@ -104,12 +104,12 @@ struct MixtureCoefficientsResult {
 std::vector<MixtureCoefficientsResult> mixture_transport(const Mixture& mixture, const std::vector<double>& T,
                                                          const std::vector<std::vector<double>>& compositions,
                                                          const SonineOrderOptions& order = {},
-                                                         const CollisionOptions& opt = {}, int threads = 1);
+                                                         const CollisionOptions& opt = {});
 
 /// The values of one result at `order` (0: converged), as mixture_transport above, each with its
 /// own status (sonine_value: the collision integrals' judged against its error at `tolerance`, the
 /// Ω's relative tolerance); the row's status is the worst of them.
-MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int order, double tolerance = 0);
+MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int order, double rel_tol = 0);
 
 /// The sign convention of k_T and α_T, as the apps print it ("# convention:", --help) and
 /// Python's docstring states it (docs/mixtures.md).
