@@ -48,8 +48,8 @@ TEST_CASE("green-kubo: D from the VACF equals D from the mean-square displacemen
   INFO("VACF " << r.D.value << " ± " << r.D.error << ", MSD " << r.D_msd.value << " ± " << r.D_msd.error);
   CHECK(std::abs(r.D.value - r.D_msd.value) < 4 * std::hypot(r.D.error, r.D_msd.error));
   CHECK(r.D.error < 0.05 * r.D.value);
-  CHECK(std::isnan(r.D_infinite));  // no Yeh–Hummer D∞ in 2D
-  CHECK(std::isnan(r.D_infinite_error));
+  CHECK(std::isnan(r.D_inf));  // no Yeh–Hummer D∞ in 2D
+  CHECK(std::isnan(r.D_inf_error));
 }
 
 TEST_CASE("green-kubo and sllod refuse bad input", "[green_kubo][sllod]") {
@@ -101,7 +101,7 @@ TEST_CASE("the production is never shorter than the steps asked: at most a sixte
     CHECK(run <= steps + steps / 16);
     EosOptions e;
     e.state = s.state;
-    const long eos = molecular_dynamics(p, e).run.steps;
+    const long eos = md_eos(p, e).run.steps;
     CHECK(eos >= steps);
     CHECK(eos <= steps + steps / 16);
   }
@@ -133,11 +133,11 @@ TEST_CASE("zero-rate fit: a chi^2 its errors reject is not ok", "[sllod][faults]
   CHECK(good.status == Status::ok);
   // issue 31 (b): the fit through rounding-level errors had chi2/dof 6e27 and status ok
   const ZeroRateFitResult bad = zero_rate_viscosity({run(0.1, 0.39, 1.5e-15), run(0.2, 0.197, 7.6e-16), run(0.4, 0.098, 3.8e-16)});
-  CHECK(bad.chi2_per_dof > 1e20);
+  CHECK(bad.chi2_dof > 1e20);
   CHECK(bad.status == Status::inaccurate);
   // chi2 = 16 on one degree of freedom: probability 6e-5 < min_fit_probability
   const ZeroRateFitResult off = zero_rate_viscosity({run(0.1, 1.0, 0.01), run(0.2, 1.0 + 0.0653, 0.01), run(0.4, 1.0, 0.01)});
-  CHECK(off.chi2_per_dof > 10);
+  CHECK(off.chi2_dof > 10);
   CHECK(off.status == Status::inaccurate);
   // two rates: no chi2, the fit's own error decides
   CHECK(zero_rate_viscosity({run(0.1, 1.0, 0.01), run(0.2, 1.0, 0.01)}).status == Status::ok);
@@ -152,7 +152,7 @@ TEST_CASE("enskog: contact values, hard-body inversion, ratios", "[enskog]") {
   for (int dim : {2, 3})
     for (double phi : {0.05, 0.3, 0.45}) {
       const double rho = 2.5, per = dim == 2 ? 2 : 4;
-      const EquivalentHardBody h = equivalent_hard_body(dim, rho, 1 + per * phi * contact_value(dim, phi));
+      const EquivalentHardBodyResult h = equivalent_hard_body(dim, rho, 1 + per * phi * contact_value(dim, phi));
       CHECK(h.packing == Approx(phi).epsilon(1e-12));
       const double sigma = dim == 2 ? std::sqrt(4 * phi / (M_PI * rho)) : std::cbrt(6 * phi / (M_PI * rho));
       CHECK(h.sigma == Approx(sigma).epsilon(1e-12));
@@ -164,7 +164,7 @@ TEST_CASE("enskog: contact values, hard-body inversion, ratios", "[enskog]") {
   CHECK(one.kappa == 1);
   const EnskogResult r = enskog_ratios(3, 1.0, 1.0 + 0.625);
   CHECK(r.eta == Approx(1 / 1.625 + 0.8 + 0.7614 * 1.625).epsilon(1e-14));
-  const EquivalentHardBody none = equivalent_hard_body(2, 4, 0.9);
+  const EquivalentHardBodyResult none = equivalent_hard_body(2, 4, 0.9);
   CHECK(none.status == Status::degenerate);
   CHECK(none.ratios.eta == 1);
   CHECK_THROWS_AS(equivalent_hard_body(4, 1, 2), InvalidArgument);

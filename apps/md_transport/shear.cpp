@@ -51,7 +51,7 @@ std::vector<Cell> fit_row(const StatePoint& sp, long particles, const ktc::ZeroR
     else row.emplace_back(std::numeric_limits<double>::quiet_NaN());
   }
   row.emplace_back(std::string("zero-rate-fit"));
-  row.emplace_back(f.chi2_per_dof);
+  row.emplace_back(f.chi2_dof);
   return row;
 }
 
@@ -110,7 +110,7 @@ int shear_main(StateOptions& o, const ShearCli& c, const CLI::App& sub) {
     if (rates.size() < 2 || !all) continue;  // no zero-rate fit through a failed run
     const ktc::ZeroRateFitResult f = ktc::zero_rate_viscosity(res, c.exponent);
     t.rows.push_back(fit_row(sp, o.particles, f));
-    outcome.add(f.status, "zero-rate fit: chi2/dof " + ktc::format_value(f.chi2_per_dof));
+    outcome.add(f.status, "zero-rate fit: chi2/dof " + ktc::format_value(f.chi2_dof));
   }
   return ktc::app::finish("ktc-md-transport", t, fmt, outcome.ok, outcome.warning());
 }

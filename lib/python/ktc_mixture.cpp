@@ -2,6 +2,7 @@
 // Chapman–Enskog transport (ktc/mixture/mixture_transport.hpp) over temperatures × compositions, as flat
 // columns named by ktc::mixture_columns (ktc-mixture's names); shapes are the Python layer's.
 #include "interruptible.hpp"
+#include "tolerances.hpp"
 
 #include <ktc/mixture/mixture_spec.hpp>
 #include <ktc/mixture/mixture_transport.hpp>
@@ -24,19 +25,17 @@ namespace {
 py::dict mixture_transport(const ktc::Mixture& mix, const std::vector<double>& T, const std::vector<std::vector<double>>& x,
                            int order, int max_order, double tol, double rtol, double boltzmann, long max_evaluations,
                            int threads, std::optional<double> p) {
-  ktc::SonineOrderOptions so;
-  so.order = order, so.max_order = max_order, so.tol = tol;
-  ktc::CollisionOptions o;
-  o.rel_tol = rtol, o.boltzmann = boltzmann, o.max_evaluations = max_evaluations;
+  const ktc::SonineOrderOptions so = ktcpy::order_options(order, tol, max_order);
+  const ktc::CollisionOptions o = ktcpy::collision_options(rtol, 1.0, boltzmann, max_evaluations, threads);
   ktc::validate_threads("mixture_transport", threads);
   ktc::MixtureColumnOptions columns;
   columns.boltzmann = boltzmann;
   if (p) ktc::validate_pressure("ktc.mixture_transport", *p), columns.pressure = *p;
-  const std::vector<ktc::MixtureValues> r =
-      ktcpy::interruptible([&] { return ktc::mixture_transport(mix, T, x, so, o, threads); });
+  const std::vector<ktc::MixtureCoefficientsResult> r =
+      ktcpy::interruptible([&] { return ktc::mixture_transport(mix, T, x, so, o); });
   std::map<std::string, std::vector<double>> c;
   std::vector<std::string> names;
-  for (const ktc::MixtureValues& v : r) {
+  for (const ktc::MixtureCoefficientsResult& v : r) {
     for (const ktc::NamedValue& n : ktc::mixture_columns(mix, v, columns)) {
       if (!c.count(n.name)) names.push_back(n.name);
       c[n.name].push_back(n.value);
@@ -73,7 +72,7 @@ void bind_mixture(py::module_& m) {
       .def("__repr__", &mixture_repr)
       .def_property_readonly("size", &ktc::Mixture::size)
       .def_property_readonly("dim", &ktc::Mixture::dim)
-      .def_property_readonly("rule", [](const ktc::Mixture& x) { return ktc::mixing_rule_name(x.rule()); })
+      .def_property_readonly("rule", [](const ktc::Mixture& x) { return ktc::to_string(x.rule()); })
       .def_property_readonly("names", [](const ktc::Mixture& x) {
         std::vector<std::string> n;
         for (int i = 0; i < x.size(); ++i) n.push_back(x.species(i).name);
@@ -100,14 +99,10 @@ void bind_mixture(py::module_& m) {
            const std::map<std::pair<int, int>, ktc::Potential>& unlike, const std::string& rule) {
           std::vector<ktc::MixtureSpecies> s;
           for (std::size_t i = 0; i < names.size() && i < masses.size() && i < pots.size(); ++i) s.push_back({names[i], masses[i], pots[i]});
-          return ktc::Mixture(std::move(s), ktc::mixing_rule(rule), unlike);
+          return ktc::Mixture(std::move(s), ktc::mixing_rule_from_string(rule), unlike);
         },
         py::arg("names"), py::arg("masses"), py::arg("potentials"), py::arg("unlike"), py::arg("rule"));
-  m.def("mixing_rules", [] {
-    std::vector<std::string> n;
-    for (ktc::MixingRule r : ktc::mixing_rules()) n.emplace_back(ktc::mixing_rule_name(r));
-    return n;
-  });
+  m.def("mixing_rules", &ktc::mixing_rule_names);
   m.def("mixture_transport", &mixture_transport, py::arg("mixture"), py::arg("T"), py::arg("x"), py::arg("order"),
         py::arg("max_order"), py::arg("tol"), py::arg("rtol"), py::arg("k_B"), py::arg("max_evaluations"), py::arg("threads"), py::arg("p"));
   m.attr("thermal_diffusion_convention") = ktc::thermal_diffusion_convention;

@@ -17,8 +17,8 @@ using R = EnskogMdResult;
 /// The Enskog values from the dilute ones and the hard body of `ratio` ± `ratio_error`.
 void apply_hard_body(R& r, int dim, const SonineValue& e0, const SonineValue& k0, const SonineValue& d0, double ratio,
                      double ratio_error) {
-  const EquivalentHardBody h = equivalent_hard_body(dim, r.density, ratio);
-  const EquivalentHardBody hi = equivalent_hard_body(dim, r.density, ratio + ratio_error),
+  const EquivalentHardBodyResult h = equivalent_hard_body(dim, r.density, ratio);
+  const EquivalentHardBodyResult hi = equivalent_hard_body(dim, r.density, ratio + ratio_error),
                            lo = equivalent_hard_body(dim, r.density, ratio - ratio_error);
   // The thermal-pressure error carried through the hard body (half the spread at ±1σ), plus the dilute value's.
   auto err = [](double a, double b, double x0, double dx0, double ratio0) { return 0.5 * std::abs(a - b) * x0 + dx0 * ratio0; };
@@ -38,7 +38,7 @@ std::pair<double, double> thermal_pressure_ratio(const Potential& p, const MdSta
     m.state = s;
     m.state.temperature = s.temperature * (1 + (k ? dT : -dT)), m.state.seed = s.seed + static_cast<std::uint64_t>(k);
     m.integrator = Integrator::verlet;
-    const EosResult r = molecular_dynamics(p, m);
+    const EosResult r = md_eos(p, m);
     pv[k] = r.PV_pot, err[k] = r.PV_pot_error, runs[k] = r.run;
   }
   const double h = 2 * dT * s.temperature * s.boltzmann;  // k ΔT

@@ -2,6 +2,8 @@
 
 #include <Eigen/QR>
 
+#include "core/enum_names.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -152,13 +154,20 @@ void check_points(const std::vector<double>& T, const std::vector<double>& y, in
 
 const char* to_string(FitForm f) noexcept { return traits_of(f).name; }
 const char* fit_rule(FitForm f) noexcept { return traits_of(f).rule; }
+
+FitForm fit_form_from_string(const std::string& name) {
+  std::vector<FitForm> all;
+  for (std::size_t i = 0; i < traits.size(); ++i) all.push_back(static_cast<FitForm>(i));
+  return detail::enum_from_string("fit_form_from_string", name, all);
+}
 int fixed_coefficient_count(FitForm f) noexcept { return traits_of(f).fixed_count; }
 
 double evaluate_fit(FitForm form, const std::vector<double>& a, double T) { return traits_of(form).evaluate(a, T); }
 
-TransportFit measure_fit(FitForm form, std::vector<double> coefficients, const std::vector<double>& T, const std::vector<double>& y) {
+TransportFitResult measure_fit(FitForm form, std::vector<double> coefficients, const std::vector<double>& T,
+                               const std::vector<double>& y) {
   check_points(T, y, 1);
-  TransportFit out;
+  TransportFitResult out;
   out.form = form;
   out.coefficients = std::move(coefficients);
   out.points = out.checked_points = static_cast<int>(T.size());
@@ -172,7 +181,7 @@ TransportFit measure_fit(FitForm form, std::vector<double> coefficients, const s
   return out;
 }
 
-TransportFit fit_transport(FitForm form, const std::vector<double>& T, const std::vector<double>& y, int n) {
+TransportFitResult fit_transport(FitForm form, const std::vector<double>& T, const std::vector<double>& y, int n) {
   const FormTraits& f = traits_of(form);
   if (form == FitForm::table) throw InvalidArgument("fit_transport", "form", "table", "is written, not fitted (measure_fit gives a table's error)");
   if (n == 0 && f.fixed_count) n = f.fixed_count;

@@ -73,11 +73,11 @@ struct MixtureTransportResult {
 inline constexpr int max_mixture_order = max_sonine_order;
 
 /// The sequences from the pair collision integrals (which must hold the (l, s) of
-/// mixture_omega_indices(dim, order)) at mole fractions x. `tol` is the convergence test's:
-/// converged at N when every later step up to `order` is within tol·|value| plus the two
-/// values' numerical errors. Throws InvalidArgument for a bad order, tol, x or omega.
+/// mixture_omega_indices(dim, order)) at mole fractions x. `order_tol` is the convergence test's:
+/// converged at N when every later step up to `order` is within order_tol·|value| plus the two
+/// values' numerical errors. Throws InvalidArgument for a bad order, order_tol, x or omega.
 MixtureTransportResult mixture_transport(const MixtureOmega& omega, const std::vector<double>& x, int order,
-                                         double tol = 1e-6, double boltzmann = 1);
+                                         double order_tol = 1e-6, double boltzmann = 1);
 
 /// The (l, s) a mixture computation of `order` needs.
 std::vector<OmegaIndex> mixture_omega_indices(int dim, int order);
@@ -86,14 +86,14 @@ std::vector<OmegaIndex> mixture_omega_indices(int dim, int order);
 /// potential, shared across temperatures and across pairs of one potential, whose Ω differ only
 /// by the reduced mass), controlled on every (l, s) of the order. Result [T index].
 std::vector<MixtureOmega> mixture_collision_integrals(const Mixture& mixture, const std::vector<double>& T, int order,
-                                                      const CollisionOptions& opt = {}, int threads = 1);
+                                                      const CollisionOptions& opt = {});
 
 /// The coefficients at the requested order (SonineOrderOptions: 1 … max_mixture_order, or 0 for
 /// the converged order of each, searched up to max_order), at every temperature and composition:
 /// result[t · compositions + c]. Every value has its own status (SonineValue: the collision
 /// integrals' judged against its error, degenerate for a matrix that is not positive definite,
 /// max_iterations when order 0 found no converged order for it); `status` is the worst of them.
-struct MixtureValues {
+struct MixtureCoefficientsResult {
   double T = 0;
   std::vector<double> x;
   SonineValue eta, kappa, kappa_prime;
@@ -101,15 +101,15 @@ struct MixtureValues {
   long cross_sections = 0, chi_evaluations = 0, evaluations = 0;
   Status status = Status::ok;
 };
-std::vector<MixtureValues> mixture_transport(const Mixture& mixture, const std::vector<double>& T,
-                                             const std::vector<std::vector<double>>& compositions,
-                                             const SonineOrderOptions& order = {}, const CollisionOptions& opt = {},
-                                             int threads = 1);
+std::vector<MixtureCoefficientsResult> mixture_transport(const Mixture& mixture, const std::vector<double>& T,
+                                                         const std::vector<std::vector<double>>& compositions,
+                                                         const SonineOrderOptions& order = {},
+                                                         const CollisionOptions& opt = {});
 
 /// The values of one result at `order` (0: converged), as mixture_transport above, each with its
 /// own status (sonine_value: the collision integrals' judged against its error at `tolerance`, the
 /// Ω's relative tolerance); the row's status is the worst of them.
-MixtureValues mixture_values(const MixtureTransportResult& r, int order, double tolerance = 0);
+MixtureCoefficientsResult mixture_values(const MixtureTransportResult& r, int order, double rel_tol = 0);
 
 /// The sign convention of k_T and α_T, as the apps print it ("# convention:", --help) and
 /// Python's docstring states it (docs/mixtures.md).
@@ -140,6 +140,7 @@ struct MixtureColumnOptions {
 /// species only: A the first, B the second; thermal_diffusion_convention), each followed by its
 /// `_error`, then eta_order, kappa_order, nD_order (the first pair's), kT_order, cross_sections,
 /// evaluations. (The status is not a number: v.status.)
-std::vector<NamedValue> mixture_columns(const Mixture& mixture, const MixtureValues& v, const MixtureColumnOptions& o = {});
+std::vector<NamedValue> mixture_columns(const Mixture& mixture, const MixtureCoefficientsResult& v,
+                                        const MixtureColumnOptions& o = {});
 
 }  // namespace ktc
