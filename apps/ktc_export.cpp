@@ -64,7 +64,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
       ->type_name("SPEC");
   cli.add_option("--pair", o.pairs, "a mixture's unlike potential NAME-NAME=POTENTIAL (as ktc-mixture)")->type_name("SPEC");
   ktc::app::option(cli, "--rule", o.rule, "a mixture's unlike potentials not given by --pair: " + ktc::mixing_rule_choices());
-  ktc::app::option(cli, "--output", o.output, "write the file(s) here (PATH, PATH.species, ...) instead of stdout, each via a temporary renamed into place");
+  ktc::app::option(cli, "--output", o.output, "write the file(s) here (PATH, PATH.species, ...) instead of stdout, each via a temporary renamed into place (-: stdout)");
   ktc::app::option(cli, "--format", o.report_format, "the fit report: table | csv | json");
   cli.footer(format_list() + "\n" + ktc::potential_help() +
              "\nReport columns: quantity,form,coefficients,max_rel_error,T_at_max_error,T_min,T_max,points,checked,tolerance\n"
@@ -187,6 +187,7 @@ int main(int argc, char** argv) {
   return ktc::app::run("ktc-export", cli, argc, argv, [&]() {
     if (o.list) return std::cout << format_list(), ktc::app::exit_ok;
     if (o.format_name.empty()) throw ktc::app::BadInput("a FORMAT is required (--list prints them)");
+    if (o.output == "-") o.output.clear();  // the usual spelling of stdout (it wrote a file named "-")
     const ktc::ExportFormatInfo& format = ktc::find_export_format(o.format_name);
     const bool energies = format.needs == ktc::ExportNeeds::cross_sections;
     check_points_given(cli, format, energies);

@@ -62,7 +62,8 @@ def run(kind, text, apps, python_path):
     p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True, timeout=300)
     if kind == "python" and p.returncode != 0:
         sys.stderr.write(p.stderr)
-    return p.stdout + f"# exit {p.returncode}\n"
+    # The app's own path (an export's "command:" line) is the build's: written as APPS/
+    return p.stdout.replace(apps + os.sep, "APPS/") + f"# exit {p.returncode}\n"
 
 
 def main():
