@@ -43,8 +43,8 @@ void add_run_options(CLI::App& sub, StateOptions& o) {
   ktc::app::option(sub, "--dt", o.dt, "time step (default " + ktc::format_value(o.dt) + ktc::app::si_default_help("tau = L (m/E)^1/2") + ")");
   ktc::app::option(sub, "--skin", o.skin, "neighbour-list skin in ranges (default " + ktc::format_value(o.skin) + ")");
   ktc::app::option(sub, "--seed", o.seed,
-                   "random seed: state point k (shear: run k over state points x rates) uses seed + k, times the runs of "
-                   "green-kubo and binary, times 2 in enskog (default " + std::to_string(o.seed) + ")");
+                   "random seed: state point k (shear: run k over state points x rates) uses seed + k times the "
+                   "method's seeds per point (its runs, or 2 in enskog; docs/method_reference.md) (default " + std::to_string(o.seed) + ")");
 }
 
 void add_state_options(CLI::App& sub, StateOptions& o) {

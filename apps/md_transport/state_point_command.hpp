@@ -1,5 +1,5 @@
 #pragma once
-// A state-point MD method of the registry (ktc/md/md_methods.hpp) as a ktc-md-transport
+// A state-point MD method of the registry (ktc/methods.hpp) as a ktc-md-transport
 // subcommand, all from its entry (ktc/md/state_point_method.hpp): the subcommand's name (the
 // method's, '_' written '-') and summary, the shared state options with the method's defaults, the
 // method's options, --target-error when it has a target, the engine options when LAMMPS runs it,
@@ -75,15 +75,15 @@ Subcommand add_state_point_command(CLI::App& cli, const ktc::StatePointMethod<O,
   return {sub, [c, sub] { return run_state_point_command(*c, *sub); }};
 }
 
-/// The run of one state point `k` with the chosen engine (`lo` when LAMMPS; its work directory
-/// per point when points run in parallel).
+/// The run of state point `k` of `points` with the chosen engine (`lo` when LAMMPS; with several
+/// points each in its own work directory, point<k>).
 template <class O, class R>
 R run_point(const StatePointCommand<O, R>& c, O opt, const ktc::Potential& pot, const ktc::LammpsOptions* lo, std::size_t k,
-            const std::atomic<bool>* stop) {
+            std::size_t points, const std::atomic<bool>* stop) {
   if (!lo) return c.method.run(pot, opt);
   ktc::LammpsOptions lk = *lo;
   lk.cancel = stop;
-  if (!c.method.threads && !lk.workdir.empty()) lk.workdir += "/point" + std::to_string(k);
+  if (points > 1 && !lk.workdir.empty()) lk.workdir += "/point" + std::to_string(k);  // each point keeps its files
   return c.method.lammps(pot, opt, lk);
 }
 
@@ -97,7 +97,12 @@ int run_state_point_command(StatePointCommand<O, R>& c, const CLI::App& sub) {
   const std::vector<StatePoint> points = state_points(o, sub, units);
   ktc::LammpsOptions lo;
   const bool lammps = c.method.lammps && use_lammps(o, lo);
-  if (!lammps) check_points(points, [&](const StatePoint& sp) { c.method.validate(c.at(sp, 0), pot); });
+  // Every point's refusals before the first run: the library's validator; in LAMMPS the state's
+  // time step (the same integrator), the rest being LAMMPS' own.
+  check_points(points, [&](const StatePoint& sp) {
+    if (lammps) ktc::validate_time_step("ktc-md-transport", c.at(sp, 0).*c.method.state, pot);
+    else c.method.validate(c.at(sp, 0), pot);
+  });
   ktc::app::Table t = c.table(pot);
   c.side.open();
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));
@@ -108,7 +113,7 @@ int run_state_point_command(StatePointCommand<O, R>& c, const CLI::App& sub) {
     O opt = c.at(points[k], k);
     if (c.method.target) attach_progress(c.target, progress, counter, opt.*c.method.state, opt.*c.method.target);
     else (opt.*c.method.state).progress = counter.hook();
-    results[k] = run_point(c, std::move(opt), pot, lammps ? &lo : nullptr, k, stop);
+    results[k] = run_point(c, std::move(opt), pot, lammps ? &lo : nullptr, k, points.size(), stop);
   };
   if (c.method.threads) {
     for (std::size_t k = 0; k < points.size(); ++k) one(k, nullptr);

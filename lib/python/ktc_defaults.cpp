@@ -13,7 +13,6 @@
 #include <ktc/md/eos.hpp>
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_method.hpp>
-#include <ktc/md/md_methods.hpp>
 #include <ktc/methods.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/lammps/lammps.hpp>

@@ -11,7 +11,7 @@
 #include <ktc/md/eos_method.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
 #include <ktc/md/green_kubo_method.hpp>
-#include <ktc/md/md_methods.hpp>
+#include <ktc/methods.hpp>
 #include <ktc/md/sllod.hpp>
 #include <ktc/md/sllod_method.hpp>
 #include <ktc/mixture/mixture_spec.hpp>
@@ -40,7 +40,7 @@ py::dict md_eos(const ktc::Potential& p, const Array& rho, const Array& T, const
 }
 
 
-/// A state-point method of the registry (ktc/md/md_methods.hpp) at each (ρ, T): its options from
+/// A state-point method of the registry (ktc/methods.hpp) at each (ρ, T): its options from
 /// the keywords (ktcpy::apply_method_options), the state, target and engine from MdSettings, its
 /// columns as arrays. State points run in parallel on `threads` unless the method takes the threads
 /// itself (Green–Kubo's runs); element i's seeds are ktc::state_point_seed(seed, i, streams).
@@ -55,11 +55,20 @@ py::dict state_point_method(const ktc::StatePointMethod<O, R>& m, const ktc::Pot
   ktcpy::apply_method_options(m.description, opt, base);
   if (m.target) base.*m.target = o.target;
   const std::uint64_t streams = m.streams ? m.streams(base) : 1;
+  auto at = [&](std::size_t i) {
+    O x = base;
+    x.*m.state = o.at(d[i], t[i], i, streams);
+    if (m.threads) x.*m.threads = threads;
+    return x;
+  };
+  if (!o.use_lammps()) {  // every element's refusals before the first run, in one message
+    std::vector<std::function<void()>> checks;
+    for (std::size_t i = 0; i < d.size(); ++i) checks.emplace_back([&, i] { m.validate(at(i), p); });
+    ktc::check_all(checks);
+  }
   return to_dict(for_each_run(d.size(), m.threads ? 1 : threads, m.description.column_names(),
                               [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
-    O x = base;
-    x.*m.state = o.at(d[i], t[i], i, static_cast<int>(streams));
-    if (m.threads) x.*m.threads = threads;
+    const O x = at(i);
     ktc::LammpsOptions lo = o.lammps;
     lo.cancel = &stop;
     const R r = o.use_lammps() ? m.lammps(p, x, lo) : m.run(p, x);
@@ -85,7 +94,7 @@ py::dict green_kubo_binary(const ktc::Mixture& mix, const Array& rho, const Arra
   for (const ktc::NamedValue& n : ktc::binary_columns(ktc::BinaryGreenKuboResult{}, A, B)) names.push_back(n.name);
   return to_dict(for_each_element(d.size(), 1, names, [&](std::size_t i, Columns& c) {
     ktc::GreenKuboOptions g = base;
-    g.state = o.at(d[i], t[i], i, base.runs);
+    g.state = o.at(d[i], t[i], i, static_cast<std::uint64_t>(base.runs));
     g.threads = threads;
     const ktc::BinaryGreenKuboResult r = ktc::green_kubo_binary(table, counts, g);
     for (const ktc::NamedValue& n : ktc::binary_columns(r, A, B)) c.at(n.name)[i] = n.value;

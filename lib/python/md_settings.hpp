@@ -68,10 +68,10 @@ struct MdSettings {
   }
   bool use_lammps() const { return engine == "lammps"; }
   /// The state of element i: its density and temperature, its seed ktc::state_point_seed(seed, i,
-  /// streams) (ktc/core/seeds.hpp; `streams` = Green–Kubo's runs), as the apps' row i.
-  ktc::MdState at(double rho, double T, std::size_t i, int streams = 1) const {
+  /// streams) (ktc/core/seeds.hpp; `streams`: the method's seeds per state point), as the apps' row i.
+  ktc::MdState at(double rho, double T, std::size_t i, std::uint64_t streams = 1) const {
     ktc::MdState s = base;
-    s.density = rho, s.temperature = T, s.seed = ktc::state_point_seed(base.seed, i, static_cast<std::uint64_t>(streams));
+    s.density = rho, s.temperature = T, s.seed = ktc::state_point_seed(base.seed, i, streams);
     return s;
   }
 };

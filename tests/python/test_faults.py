@@ -227,7 +227,7 @@ BAD = {
 }
 
 
-# The registry's other state-point methods (ktc/md/md_methods.hpp): a base call and bad values from
+# The registry's other state-point methods (ktc/methods.hpp): a base call and bad values from
 # their descriptions (a short run; each option's bad values by its kind), so that a new method is
 # covered without an entry here.
 _KIND_BAD = {"count": positive_int, "whole": lambda: INT_TYPES + [bad(-1, V)], "positive": positive_real,

@@ -72,7 +72,6 @@
 #include <ktc/md/green_kubo.hpp>
 #include <ktc/md/green_kubo_binary.hpp>
 #include <ktc/md/green_kubo_method.hpp>
-#include <ktc/md/md_methods.hpp>
 #include <ktc/md/state_point_method.hpp>
 #include <ktc/md/heat_flow.hpp>
 #include <ktc/md/heat_flow_method.hpp>

@@ -1,16 +1,31 @@
 #pragma once
 /// \file methods.hpp
-/// Every method described once (ktc/core/method.hpp), for the front ends that list them
-/// (ktc._ktc.methods(), docs/method_reference.md): the state-point MD methods of the registry
-/// (ktc/md/md_methods.hpp, whose subcommands and Python functions are generated), and the
-/// described methods whose subcommands and functions are written by hand but read their options
-/// and columns from the description.
+/// Every method described once (ktc/core/method.hpp), at the top of the stack (it includes md/,
+/// dense/ and bird/). The registry of state-point MD methods (ktc/md/state_point_method.hpp):
+/// ktc-md-transport has a subcommand, Python a function (ktc.NAME) and the docs an option table
+/// for each entry, all generated from it — a new method is one more line in
+/// for_each_state_point_method (docs/extending.md, "A new MD method"). And the described methods
+/// whose subcommands and Python functions are written by hand but read their options and columns
+/// from the description (for_each_described_method). Both are listed by ktc._ktc.methods() and
+/// docs/method_reference.md.
 #include <ktc/bird/bird_method.hpp>
+#include <ktc/dense/enskog_md.hpp>
 #include <ktc/md/eos_method.hpp>
-#include <ktc/md/md_methods.hpp>
+#include <ktc/md/green_kubo_method.hpp>
+#include <ktc/md/heat_flow_method.hpp>
 #include <ktc/md/sllod_method.hpp>
+#include <ktc/md/transverse_current.hpp>
 
 namespace ktc {
+
+/// Calls f(entry) for every state-point MD method, in the order the front ends list them.
+template <class F>
+void for_each_state_point_method(F&& f) {
+  f(green_kubo_method());
+  f(heat_flow_method());
+  f(enskog_md_method());
+  f(transverse_current_method());
+}
 
 /// Calls f(description) for every described method that is not in the state-point registry.
 template <class F>

@@ -14,7 +14,8 @@ __all__ = ['enskog_mixture_transport', 'enskog_ratios', 'equivalent_hard_body', 
 
 # ---- stochastic methods: one independent run per element (seed + element index) ------------
 # Element i runs on the seed ktc::state_point_seed(seed, i, streams) of the library (ktc/core/seeds.hpp):
-# seed + i, times the runs for green_kubo and green_kubo_binary — the apps' row i, digit for digit.
+# seed + i·streams (a method's seeds per state point: Green–Kubo's runs, Enskog's 2, else 1) — the
+# apps' row i, digit for digit.
 
 def _md_options(N, steps, dt, equilibration, seed, m, k_B, skin, elongation, **extra):
     """The MD settings for the compiled layer (already converted by _checked); equilibration None:
@@ -70,7 +71,7 @@ def sllod_shear(pot, rho, T, rate, N=_S["N"], steps=_S["steps"], dt=_S["dt"], eq
     return Result(_ktc.sllod_shear(pot, d, t, g, o, threads), shape, "sllod_shear")
 
 
-# ---- the registry's state-point MD methods (ktc/md/md_methods.hpp), generated -----------------
+# ---- the registry's state-point MD methods (ktc/methods.hpp), generated -----------------
 
 _OPTION_KINDS = {"int": _int, "long": _long, "double": _real, "bool": _flag, "uint64": _seed}
 _METHODS = _ktc.methods()

@@ -26,7 +26,7 @@ void apply_hard_body(R& r, int dim, const SonineValue& e0, const SonineValue& k0
   r.kappa = k0.value * h.ratios.kappa, r.kappa_error = err(hi.ratios.kappa, lo.ratios.kappa, k0.value, k0.error, h.ratios.kappa);
   r.D = r.D0 * h.ratios.D, r.D_error = err(hi.ratios.D, lo.ratios.D, r.D0, d0.error / r.density, h.ratios.D);
   r.sigma = h.sigma, r.packing = h.packing, r.chi = h.chi;
-  if (h.status != Status::ok) r.run.status = worst(r.run.status, h.status), r.run.reason = "no equivalent hard body";
+  if (worst(r.run.status, h.status) != r.run.status) r.run.status = h.status, r.run.reason = "no equivalent hard body";
 }
 
 }  // namespace
@@ -58,7 +58,7 @@ EnskogMdResult enskog_md(const Potential& p, const O& o) {
   r.density = o.state.density, r.particles = o.state.particles;
   CollisionOptions copt;
   copt.rel_tol = o.rel_tol, copt.mass = o.state.mass, copt.boltzmann = o.state.boltzmann;
-  const SonineTransportResult st = sonine_transport(p, o.state.temperature, max_sonine_order, 1e-6, copt);
+  const SonineTransportResult st = sonine_transport(p, o.state.temperature, max_sonine_order, SonineOrderOptions{}.order_tol, copt);
   const SonineValue e0 = sonine_value(st.eta), k0 = sonine_value(st.kappa), d0 = sonine_value(st.nD);
   r.eta0 = e0.value, r.kappa0 = k0.value, r.D0 = d0.value / r.density;
   RunInfo runs[2];
@@ -66,9 +66,9 @@ EnskogMdResult enskog_md(const Potential& p, const O& o) {
   r.run = combine({runs[0], runs[1]});
   r.thermal_pressure_ratio = ratio, r.thermal_pressure_error = ratio_error;
   if (r.run.status == Status::ok) apply_hard_body(r, p.dim(), e0, k0, d0, ratio, ratio_error);
-  if (r.run.status == Status::ok && st.status != Status::ok) r.run.status = st.status, r.run.reason = "dilute Chapman-Enskog values";
-  if (r.run.status == Status::ok && !(e0.converged && k0.converged && d0.converged))
-    r.run.status = Status::inaccurate, r.run.reason = "an unconverged dilute Chapman-Enskog value";
+  // The dilute values' status and convergence count whatever the runs did (the worst, with its reason).
+  const Status dilute = worst(st.status, e0.converged && k0.converged && d0.converged ? Status::ok : Status::inaccurate);
+  if (worst(r.run.status, dilute) != r.run.status) r.run.status = dilute, r.run.reason = "the dilute Chapman-Enskog values";
   return r;
 }
 

@@ -10,7 +10,7 @@ using R = HeatFlowResult;
 
 std::vector<MethodOption<O>> heat_flow_options() {
   return {
-      {"slabs", "layers across x (even, >= 12)", OptionKind::count, field(&O::slabs)},
+      {"slabs", "layers across x, even and >= 12", OptionKind::count, field(&O::slabs)},
       {"swap_every", "steps between velocity exchanges", OptionKind::count, field(&O::swap_every)},
       {"blocks", "coarsest blocking level of the errors", OptionKind::count, field(&O::blocks)},
   };

@@ -137,8 +137,20 @@ void require_runs_memory(const char* fn, double bytes_each, long runs) {
 }
 
 void validate_run(const char* fn, const MdState& s, const Potential& p, Integrator integrator) {
-  validate(fn, s);  // the time step and the memory are judged against a valid state
-  check_all({[&] { validate_time_step(fn, s, p); }, [&] { validate_memory(fn, s, p, integrator); }});
+  validate(fn, s);  // the time step, the box and the memory are judged against a valid state
+  check_all({[&] { validate_time_step(fn, s, p); }, [&] { validate_box(fn, s, p); },
+             [&] { validate_memory(fn, s, p, integrator); }});
+}
+
+void validate_box(const char* fn, const MdState& s, const Potential& p) {
+  if (!std::isfinite(p.range()) || p.core() > 0) return;  // PairEngine says why (no finite range, a hard core)
+  double L[3];
+  box_sides(s, p.dim(), L);
+  for (int d = 0; d < p.dim(); ++d)
+    if (!(L[d] >= 2 * p.range()))
+      throw InvalidArgument(fn, "box", format_value(L[d]),
+                            "must be at least two ranges wide (" + format_value(2 * p.range()) +
+                                "): more particles, a lower density or a shorter range");
 }
 
 void validate_memory(const char* fn, const MdState& s, const Potential& p, Integrator integrator) {

@@ -21,7 +21,9 @@ struct EnskogMdOptions {
   double rel_tol = 1e-8;  ///< relative tolerance of the dilute Chapman–Enskog values' collision integrals
 };
 
-/// NaN where not measured (a run that did not finish, no hard body).
+/// NaN where not measured (a run that did not finish: no thermal pressure, no hard body). With no
+/// equivalent hard body (a thermal-pressure ratio at or below 1: status degenerate) the hard body is
+/// the point (sigma 0, chi 1) and eta, kappa, D are the dilute values.
 struct EnskogMdResult {
   double density = 0;
   long particles = 0;
@@ -30,8 +32,8 @@ struct EnskogMdResult {
   double eta0 = not_measured, kappa0 = not_measured, D0 = not_measured;  ///< the dilute (converged) values
   double sigma = not_measured, packing = not_measured, chi = not_measured;  ///< the equivalent hard body
   double thermal_pressure_ratio = not_measured, thermal_pressure_error = not_measured;
-  /// The two EOS runs combined; its status the worst of theirs, the hard body's, the dilute
-  /// values' (not converged: inaccurate), with the reason.
+  /// The two EOS runs combined; its status the worst of theirs, the hard body's and the dilute
+  /// values' (one not converged: inaccurate), with the reason of the worst.
   RunInfo run;
 };
 

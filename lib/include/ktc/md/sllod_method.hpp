@@ -2,7 +2,7 @@
 /// \file md/sllod_method.hpp
 /// SLLOD described once (ktc/core/method.hpp): the option ktc-md-transport shear and
 /// ktc.sllod_shear take beyond the state point, the rate and the thermostat, and the columns of one
-/// run's result. Not a state-point method (ktc/md/md_methods.hpp): a row per (state point, rate),
+/// run's result. Not a state-point method (ktc/methods.hpp): a row per (state point, rate),
 /// and the zero-rate fit's rows.
 #include <ktc/core/method.hpp>
 #include <ktc/md/sllod.hpp>

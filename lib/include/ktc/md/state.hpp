@@ -145,7 +145,12 @@ void require_runs_memory(const char* function, double bytes_each, long runs);
 void validate_memory(const char* function, const MdState& s, const Potential& p, Integrator integrator = Integrator::verlet);
 
 /// Everything checked before an MD run of `p` starts: validate(), the time step
-/// (validate_time_step) and the memory (validate_memory), each an InvalidArgument.
+/// (validate_time_step), the box (validate_box) and the memory (validate_memory), each an
+/// InvalidArgument.
 void validate_run(const char* function, const MdState& s, const Potential& p, Integrator integrator = Integrator::verlet);
+/// The box (box_sides) at least two ranges of p wide along every axis (PairEngine's rule, so that
+/// every state point of a set is refused before the first run); nothing for a potential without a
+/// finite range or with a hard core (PairEngine refuses those). Part of validate_run.
+void validate_box(const char* function, const MdState& s, const Potential& p);
 
 }  // namespace ktc

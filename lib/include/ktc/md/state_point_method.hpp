@@ -4,7 +4,7 @@
 /// (ktc/core/method.hpp: options, columns), the call, the library's validator, and what the front
 /// ends need to know about it beyond that — where its options struct keeps the state, the thread
 /// count and the target-error request, and which engine runs it in LAMMPS. The apps' subcommand and
-/// Python's function of every method in ktc::for_each_state_point_method (ktc/md/md_methods.hpp)
+/// Python's function of every method in ktc::for_each_state_point_method (ktc/methods.hpp)
 /// follow from this entry; a new method adds its entry there and nothing in the front ends.
 #include <ktc/core/method.hpp>
 #include <ktc/md/state.hpp>
