@@ -30,6 +30,11 @@ def default_text(o):
     return f"{d:g}" if isinstance(d, float) else str(d)
 
 
+def text(help_text):
+    """A help text in a Markdown table: | escaped, and < > (which doxygen takes for tags)."""
+    return help_text.replace("|", "\\|").replace("<", "\\<").replace(">", "\\>")
+
+
 def method_section(name, m):
     lines = [f"## {name}", "", f"{m['summary'][0].upper()}{m['summary'][1:]}.", ""]
     if m["state_point"]:
@@ -42,11 +47,11 @@ def method_section(name, m):
     lines += ["", "| Python keyword | app option | kind | default | what |", "|---|---|---|---|---|"]
     for o in m["options"]:
         time = " (a time: with --units si, times τ)" if o["time"] else ""
-        lines.append(f"| `{o['key']}` | {app_option(o)} | {o['kind']} | {default_text(o)} | {o['help']}{time} |")
+        lines.append(f"| `{o['key']}` | {app_option(o)} | {o['kind']} | {default_text(o)} | {text(o['help'])}{time} |")
     lines += ["", "| column | kind | what |", "|---|---|---|"]
     for c in m["columns"]:
         words = f" ({', '.join(c['words'])})" if c["words"] else ""
-        lines.append(f"| `{c['name']}` | {c['kind']} | {c['help']}{words} |")
+        lines.append(f"| `{c['name']}` | {c['kind']} | {text(c['help'])}{words} |")
     return "\n".join(lines) + "\n"
 
 
