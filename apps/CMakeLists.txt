@@ -10,6 +10,10 @@ add_library(ktc_app_support STATIC support/app_support.cpp support/app_run.cpp s
 target_include_directories(ktc_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ktc_app_support PUBLIC ktc::ktc CLI11::CLI11 fmt::fmt)
 ktc_set_warnings(ktc_app_support)
+# The support library and ktc-md-transport are split by concern into several files, each of which
+# instantiates CLI11 (13-22 s a file under the sanitizers): compiled as one unity file each, the
+# split costs no build time.
+set_target_properties(ktc_app_support PROPERTIES UNITY_BUILD ON)
 
 add_executable(ktc-scatter ktc_scatter.cpp)
 target_link_libraries(ktc-scatter PRIVATE ktc_app_support)
@@ -42,6 +46,7 @@ add_executable(ktc-md-transport ktc_md_transport.cpp md_transport/md_options.cpp
 target_include_directories(ktc-md-transport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/md_transport)
 target_link_libraries(ktc-md-transport PRIVATE ktc_app_support)
 ktc_set_warnings(ktc-md-transport)
+set_target_properties(ktc-md-transport PROPERTIES UNITY_BUILD ON)
 install(TARGETS ktc-md-transport RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(ktc-mixture ktc_mixture.cpp ktc_mixture_enskog.cpp)
