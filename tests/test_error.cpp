@@ -1,4 +1,5 @@
 #include <ktc/core/error.hpp>
+#include <ktc/core/method.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -91,4 +92,31 @@ TEST_CASE("check_all: every refusal of a request in one message, the first's fun
     CHECK(e.function() == "f");
     CHECK(e.argument() == "dt");
   }
+}
+
+TEST_CASE("spelled: a front end names the options fields of every refusal its own way", "[error]") {
+  auto bad = [](const char* arg) { return [arg] { ktc::require_positive("g", arg, -1.0); }; };
+  try {
+    ktc::check_all({bad("opt.t_max"), bad("opt.state.steps"), bad("opt.rel_tol"), bad("T")});
+    FAIL("no exception");
+  } catch (const ktc::InvalidArgument& e) {
+    const ktc::InvalidArgument python = e.spelled(ktc::option_key);
+    CHECK(std::string(python.what()) ==
+          "g: invalid argument t_max = -1 (must be finite and > 0); invalid argument steps = -1 (must be finite and > 0); "
+          "invalid argument rtol = -1 (must be finite and > 0); invalid argument T = -1 (must be finite and > 0)");
+    CHECK(python.refusals().size() == 4);
+    CHECK(python.argument() == "t_max");
+    CHECK(e.argument() == "opt.t_max");  // the original is unchanged
+  }
+}
+
+TEST_CASE("option_key: an options field's front-end key; other arguments as they are", "[error]") {
+  CHECK(ktc::option_key("opt.t_max") == "t_max");
+  CHECK(ktc::option_key("state.dt") == "dt");
+  CHECK(ktc::option_key("opt.state.particles") == "N");
+  CHECK(ktc::option_key("opt.target.error") == "target_error");
+  CHECK(ktc::option_key("opt.order_tol") == "tol");
+  CHECK(ktc::option_key("state.temperature") == "T");
+  CHECK(ktc::option_key("T") == "T");
+  CHECK(ktc::option_key("rel_tol") == "rel_tol");  // not a field path: a function's own argument
 }

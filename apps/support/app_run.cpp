@@ -1,6 +1,7 @@
 #include "app_support.hpp"
 #include "run_state.hpp"
 #include "columns.hpp"
+#include "method_options.hpp"
 #include "suggest_options.hpp"
 #include "threads.hpp"
 
@@ -13,6 +14,7 @@
 
 #include <ktc/core/error.hpp>
 #include <ktc/core/interrupt.hpp>
+#include <ktc/core/method.hpp>
 #include <ktc/core/parallel.hpp>
 #include <ktc/core/suggest.hpp>
 #include <ktc/version.hpp>
@@ -55,6 +57,12 @@ void Outcome::add(Status s, const std::string& why) {
 std::string Outcome::warning(const std::string& what) const { return reason.empty() ? what : what + ": " + reason; }
 
 namespace {
+/// An InvalidArgument's argument as the apps name it: an options field as its --key.
+std::string app_spelling(const std::string& argument) {
+  const std::string key = ktc::option_key(argument);
+  return key == argument ? argument : option_name(key);
+}
+
 /// A message on one line, whatever text of the user's it quotes (the exit-status convention).
 std::string one_line(std::string m) {
   std::replace(m.begin(), m.end(), '\n', ' ');
@@ -107,8 +115,8 @@ int run(const std::string& prog, CLI::App& cli, int argc, char** argv, const std
   } catch (const BadInput& e) {
     std::cerr << prog << ": error: " << one_line(e.what()) << "\n";
     return exit_bad_input;
-  } catch (const ktc::InvalidArgument& e) {
-    std::cerr << prog << ": error: " << one_line(e.what()) << "\n";
+  } catch (const ktc::InvalidArgument& e) {  // an options field named as this app's option
+    std::cerr << prog << ": error: " << one_line(e.spelled(app_spelling).what()) << "\n";
     return exit_bad_input;
   } catch (const ktc::Interrupted& e) {
     clear_progress_line();

@@ -266,6 +266,15 @@ void bind_errors(py::module_& m) {
   // Translators are tried last-registered first: the base class goes first.
   py::register_exception<ktc::Error>(m, "Error", PyExc_RuntimeError);
   py::register_exception<ktc::InvalidArgument>(m, "InvalidArgument", PyExc_ValueError);
+  // ... whose message names an options field by its keyword ("opt.t_max" → "t_max"; ktc::option_key).
+  static PyObject* const invalid_argument = py::object(m.attr("InvalidArgument")).release().ptr();  // lives as long as the module
+  py::register_exception_translator([](std::exception_ptr e) {
+    try {
+      if (e) std::rethrow_exception(e);
+    } catch (const ktc::InvalidArgument& x) {
+      PyErr_SetString(invalid_argument, x.spelled(ktc::option_key).what());
+    }
+  });
   // Stopped by a request (Ctrl-C seen by `interruptible`, or any other): KeyboardInterrupt.
   py::register_exception_translator([](std::exception_ptr e) {
     try {

@@ -11,18 +11,22 @@
 
 namespace ktc {
 
+std::string InvalidArgument::Refusal::text() const {
+  return function + ": invalid argument " + argument + " = " + value + " (" + why + ")";
+}
+
 InvalidArgument::InvalidArgument(const std::string& function, const std::string& argument,
                                  const std::string& value, const std::string& why)
-    : InvalidArgument({function + ": invalid argument " + argument + " = " + value + " (" + why + ")"}, function, argument) {}
+    : InvalidArgument(std::vector<Refusal>{{function, argument, value, why}}) {}
 
 namespace {
-/// Every single refusal of `all`, each once, in order.
-std::vector<std::string> distinct_refusals(const std::vector<InvalidArgument>& all) {
+/// Every single refusal of `all`, each once (by its text), in order.
+std::vector<InvalidArgument::Refusal> distinct(const std::vector<InvalidArgument::Refusal>& all) {
   if (all.empty()) throw std::logic_error("InvalidArgument: no refusal to join");
-  std::vector<std::string> out;
-  for (const InvalidArgument& e : all)
-    for (const std::string& r : e.refusals())
-      if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
+  std::vector<InvalidArgument::Refusal> out;
+  std::vector<std::string> seen;
+  for (const InvalidArgument::Refusal& r : all)
+    if (std::find(seen.begin(), seen.end(), r.text()) == seen.end()) seen.push_back(r.text()), out.push_back(r);
   return out;
 }
 
@@ -34,14 +38,31 @@ std::string joined(const std::vector<std::string>& refusals, const std::string& 
     m += m.empty() ? r : "; " + (r.compare(0, own.size(), own) == 0 ? r.substr(own.size()) : r);
   return m;
 }
+
+std::vector<std::string> texts(const std::vector<InvalidArgument::Refusal>& parts) {
+  std::vector<std::string> out;
+  for (const InvalidArgument::Refusal& r : parts) out.push_back(r.text());
+  return out;
+}
 }  // namespace
 
-InvalidArgument::InvalidArgument(const std::vector<std::string>& refusals, const std::string& function,
-                                 const std::string& argument)
-    : Error(joined(refusals, function)), function_(function), argument_(argument), refusals_(refusals) {}
+InvalidArgument::InvalidArgument(std::vector<Refusal> parts)
+    : Error(joined(texts(distinct(parts)), distinct(parts).front().function)),
+      parts_(distinct(parts)),
+      refusals_(texts(parts_)) {}
 
 InvalidArgument::InvalidArgument(const std::vector<InvalidArgument>& all)
-    : InvalidArgument(distinct_refusals(all), all.at(0).function(), all.at(0).argument()) {}
+    : InvalidArgument([&all] {
+        std::vector<Refusal> parts;
+        for (const InvalidArgument& e : all) parts.insert(parts.end(), e.parts_.begin(), e.parts_.end());
+        return parts;
+      }()) {}
+
+InvalidArgument InvalidArgument::spelled(const std::function<std::string(const std::string&)>& spell) const {
+  std::vector<Refusal> parts = parts_;
+  for (Refusal& r : parts) r.argument = spell(r.argument);
+  return InvalidArgument(std::move(parts));
+}
 
 void check_all(const std::vector<std::function<void()>>& checks) {
   std::vector<InvalidArgument> refused;

@@ -1,5 +1,8 @@
-// The spellings of ktc/core/method.hpp's option kinds (the fault suite's kind names).
+// The spellings of ktc/core/method.hpp's option kinds (the fault suite's kind names), and the
+// front ends' keys of options fields.
 #include <ktc/core/method.hpp>
+
+#include <map>
 
 namespace ktc {
 
@@ -14,6 +17,28 @@ const char* to_string(OptionKind k) noexcept {
     case OptionKind::flag: return "flag";
   }
   return "?";
+}
+
+namespace {
+
+/// Removes `prefix` from the front of `text`: false (and `text` as it was) when it does not start with it.
+bool strip(std::string& text, const std::string& prefix) {
+  if (text.compare(0, prefix.size(), prefix) != 0) return false;
+  text.erase(0, prefix.size());
+  return true;
+}
+
+}  // namespace
+
+std::string option_key(const std::string& argument) {
+  static const std::map<std::string, std::string> renamed{
+      {"rel_tol", "rtol"}, {"order_tol", "tol"}, {"mass", "m"}, {"boltzmann", "k_B"}, {"particles", "N"},
+      {"temperature", "T"}, {"density", "rho"}, {"target.error", "target_error"}, {"target.max_steps", "max_steps"}};
+  std::string path = argument;
+  const bool in_options = strip(path, "opt.") || strip(path, "options.");
+  if (!(strip(path, "state.") || in_options)) return argument;
+  const auto it = renamed.find(path);
+  return it != renamed.end() ? it->second : path;
 }
 
 }  // namespace ktc

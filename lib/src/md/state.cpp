@@ -122,7 +122,7 @@ double md_memory_estimate(const MdState& s, const Potential& p, Integrator integ
 
 void require_md_memory(const char* fn, double bytes, long particles) {
   if (bytes > max_md_memory)
-    throw InvalidArgument(fn, "particles", std::to_string(particles),
+    throw InvalidArgument(fn, "state.particles", std::to_string(particles),
                           "the run would need about " + format_value(std::round(bytes / 1e6)) + " MB, more than the " +
                               format_value(std::round(max_md_memory / 1e6)) + " MB limit");
 }

@@ -21,21 +21,28 @@ class Error : public std::runtime_error {
 /// Bad input: names the function, the argument and its value.
 class InvalidArgument : public Error {
  public:
+  /// One refusal's parts: the message is "function: invalid argument argument = value (why)".
+  struct Refusal {
+    std::string function, argument, value, why;
+    std::string text() const;
+  };
   InvalidArgument(const std::string& function, const std::string& argument, const std::string& value,
                   const std::string& why);
   /// Several refusals as one (check_all): the first's function and argument, and every refusal
   /// they hold, each once in order, joined by "; " (a later one of the same function without its
   /// name again). At least one.
   explicit InvalidArgument(const std::vector<InvalidArgument>& refusals);
-  const std::string& function() const noexcept { return function_; }
-  const std::string& argument() const noexcept { return argument_; }
+  const std::string& function() const noexcept { return parts_.front().function; }
+  const std::string& argument() const noexcept { return parts_.front().argument; }
   /// The single refusals this one holds (itself alone unless it joins several), each a whole message.
   const std::vector<std::string>& refusals() const noexcept { return refusals_; }
+  /// The same refusals with each argument as `spell` writes it: a front end names an options
+  /// field ("opt.t_max") by its own spelling ("--t-max", "t_max"; ktc::option_key).
+  InvalidArgument spelled(const std::function<std::string(const std::string&)>& spell) const;
 
  private:
-  InvalidArgument(const std::vector<std::string>& refusals, const std::string& function, const std::string& argument);
-  std::string function_;
-  std::string argument_;
+  explicit InvalidArgument(std::vector<Refusal> parts);
+  std::vector<Refusal> parts_;
   std::vector<std::string> refusals_;
 };
 

@@ -20,6 +20,14 @@
 
 namespace ktc {
 
+/// The front ends' key of the options field an InvalidArgument names (its argument): the path
+/// without its struct ("opt.t_max" → "t_max", "opt.state.steps" and "state.steps" → "steps",
+/// "opt.target.error" → "target_error"), the fields whose key differs by their key ("rel_tol" →
+/// "rtol", "order_tol" → "tol", "mass" → "m", "boltzmann" → "k_B", "particles" → "N",
+/// "temperature" → "T", "density" → "rho"); an argument that is not a field path ("T", "pot") as
+/// it is. The apps write the key --key ('_' as '-'), Python key= (docs/design.md, "Names").
+std::string option_key(const std::string& argument);
+
 /// What an option's value is: how the apps parse it, Python converts it and the fault suite
 /// generates its bad values.
 enum class OptionKind {
