@@ -13,14 +13,8 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PAGE = os.path.join(ROOT, "docs", "method_reference.md")
 
-def option_name(key):
-    return "--" + key.replace("_", "-")
-
-
 def app_option(o):
-    if o["kind"] != "flag":
-        return f"`{option_name(o['key'])}`"
-    return f"`--no-{o['key'].replace('_', '-')}`" if o["default"] else f"`{option_name(o['key'])}`"
+    return f"`{o['app_option']}`"  # the library's spelling (ktc::app_option_name)
 
 
 def default_text(o):

@@ -60,7 +60,7 @@ namespace {
 /// An InvalidArgument's argument as the apps name it: an options field as its --key.
 std::string app_spelling(const std::string& argument) {
   const std::string key = ktc::option_key(argument);
-  return key == argument ? argument : option_name(key);
+  return key == argument ? argument : ktc::app_option_name(key);
 }
 
 /// A message on one line, whatever text of the user's it quotes (the exit-status convention).

@@ -13,9 +13,6 @@
 
 namespace ktc::app {
 
-/// "--t-max" for the key "t_max".
-std::string option_name(const std::string& key);
-
 /// `value` as --help shows a default.
 template <class T>
 std::string default_text(const T& value) {
@@ -37,7 +34,7 @@ void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
           auto& target = ref(opts);
           const std::string help = o.help + " (default " + default_text(target) + (o.time ? si_default_help("tau") : "") + ")";
           if constexpr (std::is_same_v<std::decay_t<decltype(target)>, bool>) add_flag_option(sub, o.key, o.help, target);
-          else option(sub, option_name(o.key), target, help);
+          else option(sub, ktc::app_option_name(o.key), target, help);
         },
         o.ref);
   }

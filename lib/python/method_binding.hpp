@@ -39,7 +39,7 @@ void add_method_defaults(const ktc::Method<O, R>& m, py::dict& d) {
     std::visit([&](const auto& ref) { d[o.key.c_str()] = ref(defaults); }, o.ref);
 }
 
-/// `m` as data: {"summary", "options": [{"key", "kind", "type", "default", "help", "time"}], "columns": [{"name", "help", "kind", "words"}]}.
+/// `m` as data: {"summary", "options": [{"key", "kind", "type", "default", "app_option", "help", "time"}], "columns": [{"name", "help", "kind", "words"}]}.
 template <class O, class R>
 py::dict method_description(const ktc::Method<O, R>& m) {
   O defaults;
@@ -50,6 +50,7 @@ py::dict method_description(const ktc::Method<O, R>& m) {
     std::visit([&](const auto& ref) {
       using T = std::decay_t<decltype(ref(defaults))>;
       e["default"] = ref(defaults);
+      e["app_option"] = ktc::app_option_name(o.key, std::is_same_v<T, bool> && static_cast<bool>(ref(defaults)));
       e["type"] = std::is_same_v<T, bool> ? "bool" : std::is_same_v<T, int> ? "int" : std::is_same_v<T, long> ? "long"
                   : std::is_same_v<T, double> ? "double" : "uint64";
     }, o.ref);

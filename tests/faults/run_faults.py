@@ -247,7 +247,7 @@ def method_specs(python_path):
     for name, m in ktc._ktc.methods().items():
         if not m["state_point"]:
             continue
-        options = {"--" + o["key"].replace("_", "-"): FAULT_KIND[o["kind"]] for o in m["options"] if o["kind"] in FAULT_KIND}
+        options = {o["app_option"]: FAULT_KIND[o["kind"]] for o in m["options"] if o["kind"] in FAULT_KIND}
         out.append((f"methods[{m['subcommand']}]", {"app": "ktc-md-transport", "subcommand": [m["subcommand"]],
                                                     "base": METHOD_BASE, "options": options}))
     return out

@@ -27,9 +27,9 @@ def test_green_kubo_python_follows_the_description():
 def test_green_kubo_app_follows_the_description():
     m = _ktc.methods()["green_kubo"]
     out = subprocess.run([os.path.join(APPS, "ktc-md-transport"), "green-kubo", "--help"], capture_output=True, text=True).stdout
-    for o in m["options"]:  # a flag on by default is --no-KEY
-        prefix = "--no-" if o["kind"] == "flag" and o["default"] else "--"
-        assert prefix + o["key"].replace("_", "-") in out, o["key"]
+    for o in m["options"]:  # the library's spelling: --key, a flag on by default --no-key
+        assert o["app_option"] == ("--no-" if o["kind"] == "flag" and o["default"] else "--") + o["key"].replace("_", "-")
+        assert o["app_option"] in out, o["key"]
     csv = subprocess.run([os.path.join(APPS, "ktc-md-transport"), "green-kubo", "--N", "64", "--steps", "400", "--t-max", "0.2",
                           "--runs", "1", "--blocks", "2", "--format", "csv"], capture_output=True, text=True).stdout
     header = [line for line in csv.splitlines() if not line.startswith("#")][0].split(",")

@@ -2,6 +2,7 @@
 // front ends' keys of options fields.
 #include <ktc/core/method.hpp>
 
+#include <algorithm>
 #include <map>
 
 namespace ktc {
@@ -29,6 +30,12 @@ bool strip(std::string& text, const std::string& prefix) {
 }
 
 }  // namespace
+
+std::string app_option_name(const std::string& key, bool flag_on_by_default) {
+  std::string name = (flag_on_by_default ? "--no-" : "--") + key;
+  std::replace(name.begin(), name.end(), '_', '-');
+  return name;
+}
 
 std::string option_key(const std::string& argument) {
   static const std::map<std::string, std::string> renamed{

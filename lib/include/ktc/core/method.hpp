@@ -28,6 +28,11 @@ namespace ktc {
 /// it is. The apps write the key --key ('_' as '-'), Python key= (docs/design.md, "Names").
 std::string option_key(const std::string& argument);
 
+/// The apps' option for the key `key`: "--t-max" for "t_max"; for a flag that is on by default,
+/// the option that turns it off, "--no-key". Decided here once: the apps register their options
+/// with it, ktc._ktc.methods() lists it, the docs and the fault suite read it from there.
+std::string app_option_name(const std::string& key, bool flag_on_by_default = false);
+
 /// What an option's value is: how the apps parse it, Python converts it and the fault suite
 /// generates its bad values.
 enum class OptionKind {
