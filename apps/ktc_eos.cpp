@@ -167,7 +167,8 @@ ktc::EosOptions row_options(const EosCli& o, const ktc::app::CommonOptions& co, 
 }
 
 /// The row of one run: the simulation's columns, then the paper's and the virial series if asked.
-/// The row's status is the worst of its values' (the series' own is virial_status).
+/// Each value with its own status: the run's in status, the series' in virial_status; the row counts as
+/// the worse of the two (the exit status and the warning).
 ktc::app::ComputedRow eos_row(const ktc::Potential& pot, const EosCli& o, const ktc::app::CommonOptions& co,
                               const StatePoint& sp, bool with_paper, const ktc::EosResult& r) {
   ktc::VirialState vs;
@@ -178,16 +179,12 @@ ktc::app::ComputedRow eos_row(const ktc::Potential& pot, const EosCli& o, const 
     vs = ktc::virial_state(ktc::second_virial(pot, r.run.temperature, vo), ktc::third_virial(pot, r.run.temperature, vo),
                            sp.rho, co.boltzmann());
   }
-  const ktc::Status status = ktc::worst(r.run.status, vs.status);
   std::vector<ktc::app::Cell> row{sp.rho};
   for (ktc::app::Cell& c : ktc::app::method_cells(ktc::eos_method(), r)) row.push_back(std::move(c));
-  const std::vector<std::string> names = ktc::eos_method().column_names();
-  row[1 + static_cast<std::size_t>(std::find(names.begin(), names.end(), "status") - names.begin())] =
-      std::string(ktc::to_string(status));  // the row's: the worst of its values'
   if (with_paper) row.insert(row.end(), {sp.paper_pot, sp.paper_kin, sp.paper_pv});
   if (o.virial)
     row.insert(row.end(), {vs.PV_pot_2, vs.PV_pot_3, vs.PV_pot_3_error, std::string(ktc::to_string(vs.status))});
-  return {row, status};
+  return {row, ktc::worst(r.run.status, vs.status)};
 }
 
 /// The header and columns of the table.
