@@ -97,12 +97,7 @@ int run_state_point_command(StatePointCommand<O, R>& c, const CLI::App& sub) {
   const std::vector<StatePoint> points = state_points(o, sub, units);
   ktc::LammpsOptions lo;
   const bool lammps = c.method.lammps && use_lammps(o, lo);
-  // Every point's refusals before the first run: the library's validator; in LAMMPS the state's
-  // time step (the same integrator), the rest being LAMMPS' own.
-  check_points(points, [&](const StatePoint& sp) {
-    if (lammps) ktc::validate_time_step("ktc-md-transport", c.at(sp, 0).*c.method.state, pot);
-    else c.method.validate(c.at(sp, 0), pot);
-  });
+  check_points(points, [&](const StatePoint& sp) { ktc::validate_state_point(c.method, c.at(sp, 0), pot, lammps); });
   ktc::app::Table t = c.table(pot);
   c.side.open();
   ktc::app::Progress progress("ktc-md-transport", static_cast<long>(points.size()), ktc::app::progress_wanted(o.co.quiet));

@@ -61,11 +61,9 @@ py::dict state_point_method(const ktc::StatePointMethod<O, R>& m, const ktc::Pot
     if (m.threads) x.*m.threads = threads;
     return x;
   };
-  if (!o.use_lammps()) {  // every element's refusals before the first run, in one message
-    std::vector<std::function<void()>> checks;
-    for (std::size_t i = 0; i < d.size(); ++i) checks.emplace_back([&, i] { m.validate(at(i), p); });
-    ktc::check_all(checks);
-  }
+  std::vector<std::function<void()>> checks;  // every element's refusals before the first run, in one message
+  for (std::size_t i = 0; i < d.size(); ++i) checks.emplace_back([&, i] { ktc::validate_state_point(m, at(i), p, o.use_lammps()); });
+  ktc::check_all(checks);
   return to_dict(for_each_run(d.size(), m.threads ? 1 : threads, m.description.column_names(),
                               [&](std::size_t i, Columns& c, const std::atomic<bool>& stop) {
     const O x = at(i);

@@ -42,6 +42,15 @@ struct StatePointMethod {
   const char* subcommand = nullptr;
 };
 
+/// The refusals of one state point before any run (the front ends check every point before the
+/// first): with the native engine the method's validator; with LAMMPS the state's time step (the
+/// same integrator there), the rest being LAMMPS's own to judge.
+template <class O, class R>
+void validate_state_point(const StatePointMethod<O, R>& m, const O& o, const Potential& p, bool lammps) {
+  if (lammps) validate_time_step(m.description.name.c_str(), o.*m.state, p);
+  else m.validate(o, p);
+}
+
 /// The apps' subcommand of `m`: its `subcommand`, else its name with '_' written '-'.
 template <class O, class R>
 std::string subcommand_name(const StatePointMethod<O, R>& m) {
