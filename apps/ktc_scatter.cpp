@@ -1,8 +1,10 @@
 // ktc-scatter: the deflection angle χ(E, b) with its error estimate, one row per (E, b).
-// Columns (docs/design.md): E,b,r0,chi,chi_error, then status,evaluations, and with --fig2 or
-// --small-angle the extra columns E2_sin2_chi and chi_small_angle.
+// Columns: E,b, then those of ktc::deflection_method() (r0,chi,chi_error,status,evaluations), and
+// with --fig2 or --small-angle the extra columns E2_sin2_chi and chi_small_angle.
 #include "app_support.hpp"
+#include "method_options.hpp"
 
+#include <ktc/dilute/dilute_methods.hpp>
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/dilute/scattering.hpp>
 
@@ -26,6 +28,7 @@ void add_options(CLI::App& cli, ScatterOptions& o) {
   ktc::app::option(cli, "--E", o.e_list, "energies: a,b,c | start:stop:n | log:start:stop:n");
   ktc::app::option(cli, "--b", o.b_list, "impact parameters, same forms as --E");
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
+  // The description's abs_tol, spelled --tol here (as ever).
   ktc::app::option(cli, "--tol", o.tol,
                    "absolute error target on chi (radians; default " + ktc::app::help_value(o.tol) + ")");
   cli.add_flag("--fig2", o.fig2,
@@ -45,7 +48,9 @@ ktc::app::Table deflection_table(const ktc::Potential& pot, const ScatterOptions
   ktc::app::record_tolerance("chi abs_tol", o.tol);
   ktc::app::Table t;
   t.keys = {"E", "b"};
-  t.columns = {"E", "b", "r0", "chi", "chi_error", "status", "evaluations"};
+  const auto& method = ktc::deflection_method();
+  t.columns = {"E", "b"};
+  for (const std::string& c : method.column_names()) t.columns.push_back(c);
   if (o.fig2) t.columns.push_back("E2_sin2_chi");
   if (o.small_angle) t.columns.push_back("chi_small_angle");
   t.meta = {{"potential", pot.spec()}};
@@ -54,7 +59,8 @@ ktc::app::Table deflection_table(const ktc::Potential& pot, const ScatterOptions
     for (double b : bs) {
       const ktc::DeflectionResult d = ktc::deflection(pot, E, b, opt);
       all_ok = all_ok && d.status == ktc::Status::ok;
-      std::vector<ktc::app::Cell> row{E, b, d.r0, d.chi, d.error, std::string(ktc::to_string(d.status)), d.evaluations};
+      std::vector<ktc::app::Cell> row{E, b};
+      for (ktc::app::Cell& c : ktc::app::method_cells(method, d)) row.push_back(std::move(c));
       if (o.fig2) row.emplace_back(E * E * std::sin(d.chi) * std::sin(d.chi));
       if (o.small_angle) row.emplace_back(ktc::small_angle_deflection(pot, E, b, opt).chi);
       t.rows.push_back(std::move(row));

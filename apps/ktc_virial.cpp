@@ -1,14 +1,18 @@
 // ktc-virial: second and third virial coefficients B2(T), B3(T) with error estimates, and with
 // --rho the potential parts of PV/N and E/N from the two- and three-term virial series.
-// Columns (docs/design.md): T,B2,B2_error,B3,B3_error, then dB2_dT,dB3_dT,status,evaluations; with --rho one
-// row per (T, rho) and the extra columns rho,PV_pot_2,PV_pot_3,PV_pot_3_error,E_pot_2,E_pot_3,E_pot_3_error.
+// Columns: T, those of ktc::virial_method() (B2,B2_error,B3,B3_error,dB2_dT,dB3_dT,status), then
+// evaluations; with --rho one row per (T, rho), its status the series', and the extra columns
+// rho,PV_pot_2,PV_pot_3,PV_pot_3_error,E_pot_2,E_pot_3,E_pot_3_error.
 #include "app_support.hpp"
+#include "method_options.hpp"
 #include "temperatures.hpp"
 
 #include <ktc/core/parallel.hpp>
+#include <ktc/dilute/dilute_methods.hpp>
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/dilute/virial.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -26,8 +30,9 @@ struct VirialCli {
 };
 
 void add_options(CLI::App& cli, ktc::app::CommonOptions& co, VirialCli& o) {
-  co.rtol = ktc::VirialOptions{}.rel_tol;
-  ktc::app::add_common_options(cli, co, "relative error target (default " + ktc::app::help_value(co.rtol) + ")",
+  const ktc::MethodOption<ktc::VirialOptions>& rtol = *ktc::virial_method().option("rtol");
+  co.rtol = ktc::option_value(rtol, ktc::VirialOptions{});
+  ktc::app::add_common_options(cli, co, rtol.help + " (default " + ktc::app::help_value(co.rtol) + ")",
                                "particle mass (accepted for uniformity; B2, B3 do not depend on it)");
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
@@ -54,47 +59,56 @@ std::vector<double> densities(const CLI::App& cli, const VirialCli& o) {
 }
 
 /// B2 and B3 at every temperature, in parallel, on one work budget for the run.
-struct Coefficients {
-  std::vector<ktc::VirialCoefficient> b2, b3;
-};
-
-Coefficients coefficients(const ktc::Potential& pot, const std::vector<double>& Ts, const ktc::app::CommonOptions& co) {
+std::vector<ktc::VirialResult> coefficients(const ktc::Potential& pot, const std::vector<double>& Ts,
+                                            const ktc::app::CommonOptions& co) {
   ktc::VirialOptions opt;
   opt.rel_tol = co.rtol;
   opt.boltzmann = co.boltzmann();
   ktc::WorkBudget budget(co.max_evaluations);  // the run's, shared by every temperature
   opt.budget = &budget;
-  Coefficients c{std::vector<ktc::VirialCoefficient>(Ts.size()), std::vector<ktc::VirialCoefficient>(Ts.size())};
+  std::vector<ktc::VirialResult> c(Ts.size());
   ktc::app::Progress progress("ktc-virial", static_cast<long>(Ts.size()), ktc::app::progress_wanted(co.quiet));
   ktc::parallel_for(Ts.size(), co.threads, [&](std::size_t i) {
-    c.b2[i] = ktc::second_virial(pot, Ts[i], opt);
-    c.b3[i] = ktc::third_virial(pot, Ts[i], opt);
+    c[i] = ktc::virial_coefficients(pot, Ts[i], opt);
     progress.row_done();
   });
   return c;
 }
 
+/// The row of one temperature: T, the description's columns with `status` (the coefficients', or
+/// with --rho the series'), then the work.
+std::vector<ktc::app::Cell> coefficient_row(const ktc::VirialResult& r, ktc::Status status) {
+  const auto& method = ktc::virial_method();
+  std::vector<ktc::app::Cell> row{r.T};
+  for (ktc::app::Cell& c : ktc::app::method_cells(method, r)) row.push_back(std::move(c));
+  const std::vector<std::string> names = method.column_names();
+  row[1 + static_cast<std::size_t>(std::find(names.begin(), names.end(), "status") - names.begin())] =
+      std::string(ktc::to_string(status));
+  row.emplace_back(r.B2.evaluations + r.B3.evaluations);
+  return row;
+}
+
 /// The table: one row per T, or per (T, rho) with the virial series.
-int virial_mode(const ktc::Potential& pot, const std::vector<double>& Ts, const std::vector<double>& rhos,
-                const Coefficients& c, const ktc::app::CommonOptions& co, ktc::app::Format fmt) {
+int virial_mode(const ktc::Potential& pot, const std::vector<double>& rhos,
+                const std::vector<ktc::VirialResult>& c, const ktc::app::CommonOptions& co, ktc::app::Format fmt) {
   ktc::app::Table t;
   t.meta = {{"potential", pot.spec()}, {"units", ktc::app::units_description(co, pot.dim())}};
-  t.columns = {"T", "B2", "B2_error", "B3", "B3_error", "dB2_dT", "dB3_dT", "status", "evaluations"};
+  t.columns = {"T"};
+  for (const std::string& col : ktc::virial_method().column_names()) t.columns.push_back(col);
+  t.columns.emplace_back("evaluations");
   if (!rhos.empty())
     for (const char* col : {"rho", "PV_pot_2", "PV_pot_3", "PV_pot_3_error", "E_pot_2", "E_pot_3", "E_pot_3_error"})
       t.columns.emplace_back(col);
   bool ok = true;
-  for (std::size_t i = 0; i < Ts.size(); ++i) {
-    const ktc::VirialCoefficient &b2 = c.b2[i], &b3 = c.b3[i];
-    auto base = [&](ktc::Status st) {  // the row's status: the coefficients', or with --rho the series'
-      ok = ok && st == ktc::Status::ok;
-      return std::vector<ktc::app::Cell>{Ts[i], b2.value, b2.error, b3.value, b3.error, b2.dT, b3.dT,
-                                         std::string(ktc::to_string(st)), b2.evaluations + b3.evaluations};
-    };
-    if (rhos.empty()) t.rows.push_back(base(ktc::worst(b2.status, b3.status)));
+  for (const ktc::VirialResult& r : c) {
+    if (rhos.empty()) {
+      ok = ok && r.status == ktc::Status::ok;
+      t.rows.push_back(coefficient_row(r, r.status));
+    }
     for (double rho : rhos) {
-      const ktc::VirialState s = ktc::virial_state(b2, b3, rho, co.boltzmann());
-      auto row = base(s.status);
+      const ktc::VirialState s = ktc::virial_state(r.B2, r.B3, rho, co.boltzmann());
+      ok = ok && s.status == ktc::Status::ok;
+      auto row = coefficient_row(r, s.status);
       for (double v : {rho, s.PV_pot_2, s.PV_pot_3, s.PV_pot_3_error, s.E_pot_2, s.E_pot_3, s.E_pot_3_error})
         row.emplace_back(v);
       t.rows.push_back(std::move(row));
@@ -118,7 +132,7 @@ int main(int argc, char** argv) {
     const auto Ts =
         ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), ktc::app::parse_list(kPaperTemperatures, "--T"));
     const std::vector<double> rhos = densities(cli, o);
-    const Coefficients c = coefficients(pot, Ts, co);
-    return virial_mode(pot, Ts, rhos, c, co, fmt);
+    const std::vector<ktc::VirialResult> c = coefficients(pot, Ts, co);
+    return virial_mode(pot, rhos, c, co, fmt);
   });
 }

@@ -1,24 +1,29 @@
 // ktc-viscosity: Chapman–Enskog viscosity η(T) and heat conductivity κ(T) of a dilute gas at Sonine
 // order N (default 1, the paper's), with error estimates, by quadrature over the collision cross
-// sections; one row per temperature. Columns (docs/design.md): T,eta,eta_error,kappa,kappa_error,eta_fit,
-// eta_over_fit, then nD,nD_error,status,cross_sections,chi_evaluations,evaluations,eta_order,
-// kappa_order,nD_order. Several temperatures share one cross-section table (its work is reported in every
+// sections; one row per temperature. Columns: those of ktc::transport_method() (T,eta,eta_error,kappa,
+// kappa_error,nD,nD_error,status,evaluations,eta_order,kappa_order,nD_order,eta_status,kappa_status,
+// nD_status) with the paper's eta_fit,eta_over_fit after kappa_error (Lucy 2D) and the table's work
+// cross_sections,chi_evaluations before evaluations. Several temperatures share one cross-section table (its work is reported in every
 // row); one temperature uses the direct path. --order converged picks, per coefficient, the order
 // from which successive values agree to --order-tol. --sequence prints every order with the
 // Boltzmann, BGK and Fokker–Planck ratios (m/k)κ/η; --limits prints the cold and hot limit
 // coefficients; --refit fits the two-term formula.
 #include "app_support.hpp"
+#include "method_options.hpp"
 #include "temperatures.hpp"
 
 #include <ktc/dilute/chapman_enskog.hpp>
+#include <ktc/dilute/dilute_methods.hpp>
 #include <ktc/potential/potential_registry.hpp>
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/dilute/sonine_transport.hpp>
 #include <ktc/sph/viscosity_fit.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 namespace {
 
@@ -50,8 +55,18 @@ struct ViscosityOptions {
   ktc::SonineOrderOptions sonine;
 };
 
+/// The common options, --rtol and --m with the defaults and help of transport's rtol and m.
+void add_described_common_options(CLI::App& cli, ktc::app::CommonOptions& co) {
+  const auto& method = ktc::transport_method();
+  const ktc::TransportOptions defaults;
+  co.rtol = ktc::option_value(*method.option("rtol"), defaults);
+  co.mass = ktc::option_value(*method.option("m"), defaults);
+  ktc::app::add_common_options(cli, co, method.option("rtol")->help + " (default " + ktc::app::help_value(co.rtol) + ")",
+                               method.option("m")->help + " (default " + ktc::app::help_value(co.mass) + "; k = 1)");
+}
+
 void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ViscosityOptions& o) {
-  ktc::app::add_common_options(cli, co, "relative error target on eta and kappa (default 1e-10)", "particle mass (default 1; k = 1)");
+  add_described_common_options(cli, co);
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
   ktc::app::add_temperature_options(
@@ -155,25 +170,39 @@ int refit_mode(const ktc::Potential& pot, const std::vector<double>& Ts, const s
                           "the fit or some eta did not reach the tolerance");
 }
 
+/// Where the description's column `name` is among its columns.
+std::ptrdiff_t transport_column(const char* name) {
+  const std::vector<std::string> names = ktc::transport_method().column_names();
+  return std::find(names.begin(), names.end(), name) - names.begin();
+}
+
+/// The default table's columns: the description's, with the app's own inserted — the work of the
+/// cross-section table before evaluations (Python's result has never carried it), the paper's fit
+/// after kappa_error when it applies.
+std::vector<std::string> order_columns(bool with_fit) {
+  std::vector<std::string> names = ktc::transport_method().column_names();
+  names.insert(names.begin() + transport_column("evaluations"), {"cross_sections", "chi_evaluations"});
+  if (with_fit) names.insert(names.begin() + transport_column("nD"), {"eta_fit", "eta_over_fit"});
+  return names;
+}
+
+/// The row of `r` under order_columns (`fit`: the paper's eta_fit, when it applies).
+std::vector<ktc::app::Cell> order_row(const ktc::SonineOrderResult& r, std::optional<double> fit) {
+  std::vector<ktc::app::Cell> row = ktc::app::method_cells(ktc::transport_method(), r);
+  row.insert(row.begin() + transport_column("evaluations"), {r.cross_sections, r.chi_evaluations});
+  if (fit) row.insert(row.begin() + transport_column("nD"), {*fit, r.eta.value / *fit});
+  return row;
+}
+
 /// The default table: η, κ, nD at the requested order (1, N or converged), one row per T.
 int order_table(const ktc::Potential& pot, const std::vector<ktc::SonineOrderResult>& res, const ViscosityOptions& o,
                 const ktc::app::CommonOptions& co, ktc::app::Table& t, ktc::app::Format fmt) {
   const bool with_fit = has_paper_fit(pot, co);
-  t.columns = {"T", "eta", "eta_error", "kappa", "kappa_error", "nD", "nD_error",
-               "status", "cross_sections", "chi_evaluations", "evaluations", "eta_order", "kappa_order", "nD_order",
-               "eta_status", "kappa_status", "nD_status"};
-  if (with_fit) t.columns.insert(t.columns.begin() + 5, {"eta_fit", "eta_over_fit"});
+  t.columns = order_columns(with_fit);
   bool ok = true;
   for (const auto& r : res) {
     ok = ok && r.status == ktc::Status::ok;
-    std::vector<ktc::app::Cell> row{r.T, r.eta.value, r.eta.error, r.kappa.value, r.kappa.error, r.nD.value,
-                                    r.nD.error, std::string(ktc::to_string(r.status)), r.cross_sections, r.chi_evaluations,
-                                    r.evaluations, static_cast<long>(r.eta.order), static_cast<long>(r.kappa.order),
-                                    static_cast<long>(r.nD.order), std::string(ktc::to_string(r.eta.status)),
-                                    std::string(ktc::to_string(r.kappa.status)), std::string(ktc::to_string(r.nD.status))};
-    const double fit = with_fit ? paper_fit(pot, r.T, co.mass) : 0.0;
-    if (with_fit) row.insert(row.begin() + 5, {fit, r.eta.value / fit});
-    t.rows.push_back(std::move(row));
+    t.rows.push_back(order_row(r, with_fit ? std::optional<double>(paper_fit(pot, r.T, co.mass)) : std::nullopt));
   }
   if (o.sonine.order == 1) return ktc::app::finish("ktc-viscosity", t, fmt, ok);
   return ktc::app::finish("ktc-viscosity", t, fmt, ok,

@@ -24,6 +24,7 @@ target_sources(ktc PRIVATE
   src/dilute/cross_section.cpp
   src/dilute/cross_section_cache.cpp
   src/dilute/cross_section_table.cpp
+  src/dilute/dilute_methods.cpp
   src/dilute/mixture_brackets.cpp
   src/dilute/scattering.cpp
   src/dilute/sonine.cpp

@@ -81,14 +81,22 @@ void add_md_defaults(py::dict& d) {
   d["sllod_shear"] = s;
 }
 
+/// d[m.name]: the defaults of the described method m's options.
+template <class O, class R>
+void add_described_defaults(py::dict& d, const ktc::Method<O, R>& m) {
+  py::dict e;
+  ktcpy::add_method_defaults(m, e);
+  d[m.name.c_str()] = e;
+}
+
 /// Adds the dilute-gas entries to `d`.
 void add_dilute_defaults(py::dict& d) {
-  d["deflection"] = py::dict("abs_tol"_a = ktc::ScatteringOptions{}.abs_tol);
-  d["cross_section"] = py::dict("rtol"_a = ktc::CrossSectionOptions{}.rel_tol);
-  d["omega"] = collision_defaults();
-  py::dict transport = collision_defaults();
+  add_described_defaults(d, ktc::deflection_method());
+  add_described_defaults(d, ktc::cross_section_method());
+  add_described_defaults(d, ktc::omega_method());
   const ktc::SonineOrderOptions order;
-  transport["order"] = order.order, transport["tol"] = order.order_tol;
+  py::dict transport("order"_a = order.order);  // not a plain number (1 … 11, or converged): not described
+  ktcpy::add_method_defaults(ktc::transport_method(), transport);
   d["transport"] = transport;
   py::dict mixture = collision_defaults();
   mixture.attr("pop")("m");  // the species carry their masses
@@ -98,8 +106,7 @@ void add_dilute_defaults(py::dict& d) {
   // Enskog's hard-body mixture: the Sonine order and convergence test as the dilute mixture's.
   d["enskog_mixture_transport"] =
       py::dict("order"_a = order.order, "tol"_a = order.order_tol, "k_B"_a = ktc::CollisionOptions{}.boltzmann);
-  const ktc::VirialOptions v;
-  d["virial"] = py::dict("rtol"_a = v.rel_tol, "k_B"_a = v.boltzmann, "max_evaluations"_a = v.max_evaluations);
+  add_described_defaults(d, ktc::virial_method());
   d["bird_equilibrium"] = bird_defaults(ktc::BirdOptions{});
   const ktc::BirdShearOptions shear;
   py::dict bs = bird_defaults(shear.bird);

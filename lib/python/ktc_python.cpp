@@ -11,6 +11,7 @@
 #include <ktc/dilute/cross_section_cache.hpp>
 #include <ktc/potential/unit_scales.hpp>
 #include <ktc/dilute/cross_section.hpp>
+#include <ktc/dilute/dilute_methods.hpp>
 #include <ktc/dense/enskog.hpp>
 #include <ktc/dense/enskog_mixture.hpp>
 #include <ktc/core/error.hpp>
@@ -63,90 +64,65 @@ namespace {
 using namespace ktcpy;
 
 
+/// The n elements' results element(i) (on for_each_element's threads) as the columns of `method`:
+/// each column's values are its getter's (ktcpy::column_code).
+template <class O, class R, class F>
+py::dict described_elements(const ktc::Method<O, R>& method, std::size_t n, int threads, F&& element) {
+  return to_dict(for_each_element(n, threads, method.column_names(), [&](std::size_t i, Columns& c) {
+    const R r = element(i);
+    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
+  }));
+}
+
+/// χ(E, b): the columns of ktc::deflection_method().
 py::dict deflection(const ktc::Potential& p, const Array& E, const Array& b, double abs_tol, int threads) {
   const std::vector<double> e = to_vector(E), bb = to_vector(b);
   if (e.size() != bb.size()) throw ktc::InvalidArgument("deflection", "b", std::to_string(bb.size()), "must match E");
   ktc::ScatteringOptions o;
   o.abs_tol = abs_tol;
-  return to_dict(for_each_element(e.size(), threads, {"chi", "chi_error", "r0", "status", "evaluations"},
-                                  [&](std::size_t i, Columns& c) {
-                                    const ktc::DeflectionResult d = ktc::deflection(p, e[i], bb[i], o);
-                                    c.at("chi")[i] = d.chi, c.at("chi_error")[i] = d.error, c.at("r0")[i] = d.r0;
-                                    c.at("status")[i] = status_code(d.status);
-                                    c.at("evaluations")[i] = static_cast<double>(d.evaluations);
-                                  }));
+  return described_elements(ktc::deflection_method(), e.size(), threads, [&](std::size_t i) { return ktc::deflection(p, e[i], bb[i], o); });
 }
 
+/// Q^(l)(E): the columns of ktc::cross_section_method().
 py::dict cross_section(const ktc::Potential& p, const Array& E, int l, double rtol, int threads) {
   const std::vector<double> e = to_vector(E);
   ktc::CrossSectionOptions o;
   o.rel_tol = rtol;
-  return to_dict(for_each_element(e.size(), threads, {"Q", "Q_error", "status"}, [&](std::size_t i, Columns& c) {
-    const ktc::CrossSectionResult q = ktc::cross_sections(p, e[i], l, o);
-    c.at("Q")[i] = q.Q[static_cast<std::size_t>(l)], c.at("Q_error")[i] = q.error[static_cast<std::size_t>(l)];
-    c.at("status")[i] = status_code(q.status);
-  }));
+  return described_elements(ktc::cross_section_method(), e.size(), threads, [&](std::size_t i) { return ktc::cross_section(p, e[i], l, o); });
 }
 
+/// Ω^(l,s)(T): the columns of ktc::omega_method().
 py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, double rtol, double mass, double boltzmann,
                long max_evaluations, int threads) {
   const std::vector<double> t = to_vector(T);
   const ktc::CollisionOptions o = collision_options(rtol, mass, boltzmann, max_evaluations);
-  const double sigma = ktc::reference_diameter(p);
-  return to_dict(for_each_element(t.size(), threads, {"omega", "omega_error", "omega_star", "status"}, [&](std::size_t i, Columns& c) {
-    const ktc::CollisionIntegralResult om = ktc::collision_integrals(p, t[i], l, s, o, {{l, s}});
-    const double hard = ktc::hard_sphere_omega(p.dim(), l, s, t[i], sigma, mass, boltzmann);
-    c.at("omega")[i] = om.omega(l, s), c.at("omega_error")[i] = om.omega_error(l, s), c.at("omega_star")[i] = om.omega(l, s) / hard;
-    c.at("status")[i] = status_code(om.status);
-  }));
+  return described_elements(ktc::omega_method(), t.size(), threads, [&](std::size_t i) { return ktc::collision_integral(p, t[i], l, s, o); });
 }
 
-Columns transport_columns(std::size_t n) {
-  return columns(n, {"T", "eta", "eta_error", "kappa", "kappa_error", "nD", "nD_error", "status", "eta_order", "kappa_order", "nD_order",
-                     "evaluations", "eta_status", "kappa_status", "nD_status"});
-}
-
-/// η, κ and n·D at the requested order through the library's transport_at_order, as ktc-viscosity
-/// (order 1: first_order_transport, the app's default path, so the digits are its).
-Columns ordered_transport(const ktc::Potential& p, const std::vector<double>& t, int order, double tol,
-                          const ktc::CollisionOptions& o) {
-  const ktc::SonineOrderOptions so = order_options(order, tol);
-  std::vector<ktc::SonineOrderResult> r;
-  if (!t.empty()) r = interruptible([&] { return ktc::transport_at_order(p, t, so, o); });
-  Columns c = transport_columns(t.size());
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    c.at("T")[i] = r[i].T, c.at("eta")[i] = r[i].eta.value, c.at("eta_error")[i] = r[i].eta.error;
-    c.at("kappa")[i] = r[i].kappa.value, c.at("kappa_error")[i] = r[i].kappa.error;
-    c.at("nD")[i] = r[i].nD.value, c.at("nD_error")[i] = r[i].nD.error, c.at("status")[i] = status_code(r[i].status);
-    c.at("eta_order")[i] = r[i].eta.order, c.at("kappa_order")[i] = r[i].kappa.order, c.at("nD_order")[i] = r[i].nD.order;
-    c.at("evaluations")[i] = static_cast<double>(r[i].evaluations);
-    c.at("eta_status")[i] = status_code(r[i].eta.status), c.at("kappa_status")[i] = status_code(r[i].kappa.status);
-    c.at("nD_status")[i] = status_code(r[i].nD.status);
-  }
-  return c;
-}
-
-/// η, κ and n·D at `order` (0: converged) at every T; many temperatures share one
-/// cross-section table, one T takes the direct path (as ktc-viscosity).
+/// η, κ and n·D at `order` (0: converged) at every T through the library's transport_at_order, as
+/// ktc-viscosity: many temperatures share one cross-section table, one T takes the direct path
+/// (order 1: first_order_transport, the app's default path, so the digits are its). The columns of
+/// ktc::transport_method().
 py::dict transport(const ktc::Potential& p, const Array& T, int order, double rtol, double tol, double mass, double boltzmann,
                    long max_evaluations, int threads) {
   const std::vector<double> t = to_vector(T);
   const ktc::CollisionOptions o = collision_options(rtol, mass, boltzmann, max_evaluations, threads);
   ktc::require_positive("sonine_transport", "tol", tol);  // its check, also at order 1 (unused there), as ktc-viscosity --order-tol
-  return to_dict(ordered_transport(p, t, order, tol, o));
+  const auto& method = ktc::transport_method();
+  std::vector<ktc::SonineOrderResult> r;
+  if (!t.empty()) r = interruptible([&] { return ktc::transport_at_order(p, t, order_options(order, tol), o); });
+  Columns c = columns(t.size(), method.column_names());
+  for (std::size_t i = 0; i < r.size(); ++i)
+    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r[i]);
+  return to_dict(c);
 }
 
+/// B2(T), B3(T): the columns of ktc::virial_method().
 py::dict virial(const ktc::Potential& p, const Array& T, double rtol, double boltzmann, long max_evaluations, int threads) {
   const std::vector<double> t = to_vector(T);
   ktc::VirialOptions o;
   o.rel_tol = rtol, o.boltzmann = boltzmann, o.max_evaluations = max_evaluations;
-  return to_dict(for_each_element(t.size(), threads, {"B2", "B2_error", "B3", "B3_error", "dB2_dT", "dB3_dT", "status"},
-                                  [&](std::size_t i, Columns& c) {
-                                    const ktc::VirialCoefficient b2 = ktc::second_virial(p, t[i], o), b3 = ktc::third_virial(p, t[i], o);
-                                    c.at("B2")[i] = b2.value, c.at("B2_error")[i] = b2.error, c.at("B3")[i] = b3.value, c.at("B3_error")[i] = b3.error;
-                                    c.at("dB2_dT")[i] = b2.dT, c.at("dB3_dT")[i] = b3.dT;
-                                    c.at("status")[i] = status_code(ktc::worst(b2.status, b3.status));
-                                  }));
+  return described_elements(ktc::virial_method(), t.size(), threads, [&](std::size_t i) { return ktc::virial_coefficients(p, t[i], o); });
 }
 
 

@@ -10,6 +10,7 @@
 /// docs/method_reference.md.
 #include <ktc/bird/bird_method.hpp>
 #include <ktc/dense/enskog_md.hpp>
+#include <ktc/dilute/dilute_methods.hpp>
 #include <ktc/md/eos_method.hpp>
 #include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow_method.hpp>
@@ -34,6 +35,11 @@ void for_each_described_method(F&& f) {
   f(eos_method());
   f(bird_equilibrium_method());
   f(bird_shear_method());
+  f(deflection_method());
+  f(cross_section_method());
+  f(omega_method());
+  f(transport_method());
+  f(virial_method());
 }
 
 }  // namespace ktc

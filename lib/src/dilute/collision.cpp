@@ -46,6 +46,15 @@ double hard_sphere_omega(int dim, int l, int s, double T, double sigma, double m
          hard_sphere_cross_section(dim, l, sigma);
 }
 
+OmegaResult collision_integral(const Potential& p, double T, int l, int s, const CollisionOptions& opt) {
+  const CollisionIntegralResult c = collision_integrals(p, T, l, s, opt, {{l, s}});
+  const double hard = hard_sphere_omega(p.dim(), l, s, T, reference_diameter(p), opt.mass, opt.boltzmann);
+  OmegaResult r;
+  r.l = l, r.s = s, r.T = T, r.omega = c.omega(l, s), r.omega_error = c.omega_error(l, s), r.omega_star = r.omega / hard;
+  r.evaluations = c.evaluations, r.status = c.status;
+  return r;
+}
+
 namespace {
 
 /// x_max = γ_max²: the Gaussian tail e^{−γ²} γ^{2s+D} past it is below 1e-3 rel_tol of every

@@ -256,4 +256,10 @@ CrossSectionResult cross_sections(const Potential& p, double E, int lmax, const 
   return CrossSectionIntegral(p, E, lmax, opt).run();
 }
 
+CrossSectionValueResult cross_section(const Potential& p, double E, int l, const CrossSectionOptions& opt) {
+  const CrossSectionResult q = cross_sections(p, E, l, opt);
+  const auto i = static_cast<std::size_t>(l);
+  return {l, E, q.Q[i], q.error[i], q.chi_evaluations, q.evaluations, q.status};
+}
+
 }  // namespace ktc

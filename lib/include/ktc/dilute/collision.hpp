@@ -118,6 +118,20 @@ double collision_energy_max(double T, int smax, int dim, double rel_tol, double 
 /// Ω_hard^(l,s) for hard disks (dim 2) or hard spheres (dim 3) of diameter σ, in closed form.
 double hard_sphere_omega(int dim, int l, int s, double T, double sigma, double mass = 1, double boltzmann = 1);
 
+/// One Ω^(l,s)(T) and its reduced Ω* (ktc.omega's element; ktc::omega_method() describes it).
+struct OmegaResult {
+  int l = 1, s = 1;
+  double T = 0;
+  double omega = 0, omega_error = 0;
+  double omega_star = 0;  ///< Ω / Ω_hard of the potential's reference diameter, at opt.mass, opt.boltzmann
+  long evaluations = 0;   ///< potential evaluations
+  Status status = Status::ok;
+};
+
+/// Ω^(l,s)(T) alone: collision_integrals(p, T, l, s, opt, {{l, s}}) (the refinement driven by this
+/// pair only), reduced by hard_sphere_omega of reference_diameter(p). Throws as those do.
+OmegaResult collision_integral(const Potential& p, double T, int l, int s, const CollisionOptions& opt = {});
+
 /// The reference diameter used for reduced quantities: the range h of a kernel, σ of hard
 /// spheres, inverse-power and Lennard-Jones potentials, the range of a finite-range user potential.
 /// Throws InvalidArgument for an infinite-range user potential.

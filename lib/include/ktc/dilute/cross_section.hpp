@@ -53,6 +53,15 @@ struct CrossSectionResult {
   Status status = Status::ok;
 };
 
+/// One Q^(l)(E) with its error (ktc.cross_section's element; ktc::cross_section_method() describes it).
+struct CrossSectionValueResult {
+  int l = 0;
+  double energy = 0;
+  double Q = 0, error = 0;
+  long chi_evaluations = 0, evaluations = 0;  ///< as CrossSectionResult's (the work of Q^(1) … Q^(l))
+  Status status = Status::ok;
+};
+
 /// The orbiting geometry of an attractive potential at energy E.
 struct Orbits {
   std::vector<double> b_orbit;  ///< impact parameters of exact orbiting (χ → −∞), ascending
@@ -66,6 +75,9 @@ Orbits orbits(const Potential& p, double E);
 /// Q^(l)(E), l = 1 … lmax. Throws InvalidArgument for E ≤ 0 or NaN, lmax outside
 /// [1, max_cross_section_order], or bad options.
 CrossSectionResult cross_sections(const Potential& p, double E, int lmax = 2, const CrossSectionOptions& opt = {});
+
+/// Q^(l)(E) alone: the element l of cross_sections(p, E, l, opt). Throws as it does.
+CrossSectionValueResult cross_section(const Potential& p, double E, int l, const CrossSectionOptions& opt = {});
 
 /// Energies where Q^(l)(E) is not smooth: φ(0) of a soft core, and the orbiting onsets (the
 /// values F_max > 0 of the potential's `orbit_maxima`). Ascending.

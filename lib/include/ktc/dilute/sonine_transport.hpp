@@ -108,6 +108,12 @@ struct SonineOrderOptions {
   double order_tol = 1e-6;
 };
 
+/// The options of transport_at_order together (ktc.transport's; ktc::transport_method() describes them).
+struct TransportOptions {
+  SonineOrderOptions sonine;
+  CollisionOptions collision;
+};
+
 /// η, κ and nD at the requested order, each with its error, the order it was taken at and its own
 /// status (SonineValue: the chain's judged against that value's error at CollisionOptions::rel_tol,
 /// max_iterations when order 0 found no converged order for it — its value is then the highest

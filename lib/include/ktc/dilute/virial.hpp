@@ -51,6 +51,20 @@ VirialCoefficient second_virial(const Potential& p, double T, const VirialOption
 /// B3(T). Throws InvalidArgument for T ≤ 0, NaN or bad options.
 VirialCoefficient third_virial(const Potential& p, double T, const VirialOptions& opt = {});
 
+/// B2 and B3 at one temperature (ktc.virial's element; ktc::virial_method() describes it).
+struct VirialResult {
+  double T = 0;
+  VirialCoefficient B2, B3;
+  Status status = Status::ok;  ///< the worse of B2's and B3's
+};
+
+/// B2(T) and B3(T) with the same options (second_virial, third_virial). Throws as they do.
+inline VirialResult virial_coefficients(const Potential& p, double T, const VirialOptions& opt = {}) {
+  VirialResult r{T, second_virial(p, T, opt), third_virial(p, T, opt)};
+  r.status = worst(r.B2.status, r.B3.status);
+  return r;
+}
+
 /// Potential parts of the virial equation of state at number density ρ.
 struct VirialState {
   double rho = 0, T = 0;
