@@ -37,7 +37,6 @@
 #include "binding_support.hpp"
 #include "interruptible.hpp"
 #include "method_binding.hpp"
-#include "tolerances.hpp"
 
 #include <pybind11/numpy.h>
 #include <ktc/core/si_units.hpp>
@@ -74,55 +73,62 @@ py::dict described_elements(const ktc::Method<O, R>& method, std::size_t n, int 
   }));
 }
 
-/// χ(E, b): the columns of ktc::deflection_method().
-py::dict deflection(const ktc::Potential& p, const Array& E, const Array& b, double abs_tol, int threads) {
+/// χ(E, b): ktc::deflection_method()'s options from `opt`, its columns.
+py::dict deflection(const ktc::Potential& p, const Array& E, const Array& b, const py::dict& opt, int threads) {
   const std::vector<double> e = to_vector(E), bb = to_vector(b);
   if (e.size() != bb.size()) throw ktc::InvalidArgument("deflection", "b", std::to_string(bb.size()), "must match E");
+  const auto& method = ktc::deflection_method();
   ktc::ScatteringOptions o;
-  o.abs_tol = abs_tol;
-  return described_elements(ktc::deflection_method(), e.size(), threads, [&](std::size_t i) { return ktc::deflection(p, e[i], bb[i], o); });
+  apply_method_options(method, opt, o);
+  return described_elements(method, e.size(), threads, [&](std::size_t i) { return ktc::deflection(p, e[i], bb[i], o); });
 }
 
-/// Q^(l)(E): the columns of ktc::cross_section_method().
-py::dict cross_section(const ktc::Potential& p, const Array& E, int l, double rtol, int threads) {
+/// Q^(l)(E): ktc::cross_section_method()'s options from `opt`, its columns.
+py::dict cross_section(const ktc::Potential& p, const Array& E, int l, const py::dict& opt, int threads) {
   const std::vector<double> e = to_vector(E);
+  const auto& method = ktc::cross_section_method();
   ktc::CrossSectionOptions o;
-  o.rel_tol = rtol;
-  return described_elements(ktc::cross_section_method(), e.size(), threads, [&](std::size_t i) { return ktc::cross_section(p, e[i], l, o); });
+  apply_method_options(method, opt, o);
+  return described_elements(method, e.size(), threads, [&](std::size_t i) { return ktc::cross_section(p, e[i], l, o); });
 }
 
-/// Ω^(l,s)(T): the columns of ktc::omega_method().
-py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, double rtol, double mass, double boltzmann,
-               long max_evaluations, int threads) {
+/// Ω^(l,s)(T): ktc::omega_method()'s options from `opt`, its columns.
+py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, const py::dict& opt, int threads) {
   const std::vector<double> t = to_vector(T);
-  const ktc::CollisionOptions o = collision_options(rtol, mass, boltzmann, max_evaluations);
-  return described_elements(ktc::omega_method(), t.size(), threads, [&](std::size_t i) { return ktc::collision_integral(p, t[i], l, s, o); });
+  const auto& method = ktc::omega_method();
+  ktc::CollisionOptions o;
+  apply_method_options(method, opt, o);
+  return described_elements(method, t.size(), threads, [&](std::size_t i) { return ktc::collision_integral(p, t[i], l, s, o); });
 }
 
 /// η, κ and n·D at `order` (0: converged) at every T through the library's transport_at_order, as
-/// ktc-viscosity: many temperatures share one cross-section table, one T takes the direct path
-/// (order 1: first_order_transport, the app's default path, so the digits are its). The columns of
-/// ktc::transport_method().
-py::dict transport(const ktc::Potential& p, const Array& T, int order, double rtol, double tol, double mass, double boltzmann,
-                   long max_evaluations, int threads) {
+/// ktc-viscosity: many temperatures share one cross-section table (on `threads`), one T takes the
+/// direct path (order 1: first_order_transport, the app's default path, so the digits are its).
+/// ktc::transport_method()'s options from `opt`, its columns.
+py::dict transport(const ktc::Potential& p, const Array& T, int order, const py::dict& opt, int threads) {
   const std::vector<double> t = to_vector(T);
-  const ktc::CollisionOptions o = collision_options(rtol, mass, boltzmann, max_evaluations, threads);
-  ktc::require_positive("sonine_transport", "tol", tol);  // its check, also at order 1 (unused there), as ktc-viscosity --order-tol
   const auto& method = ktc::transport_method();
+  ktc::TransportOptions o;
+  o.sonine.order = order;
+  apply_method_options(method, opt, o);
+  o.collision.threads = threads;
+  // its check, also at order 1 (unused there), as ktc-viscosity --order-tol
+  ktc::require_positive("sonine_transport", "tol", o.sonine.order_tol);
   std::vector<ktc::SonineOrderResult> r;
-  if (!t.empty()) r = interruptible([&] { return ktc::transport_at_order(p, t, order_options(order, tol), o); });
+  if (!t.empty()) r = interruptible([&] { return ktc::transport_at_order(p, t, o.sonine, o.collision); });
   Columns c = columns(t.size(), method.column_names());
   for (std::size_t i = 0; i < r.size(); ++i)
     for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r[i]);
   return to_dict(c);
 }
 
-/// B2(T), B3(T): the columns of ktc::virial_method().
-py::dict virial(const ktc::Potential& p, const Array& T, double rtol, double boltzmann, long max_evaluations, int threads) {
+/// B2(T), B3(T): ktc::virial_method()'s options from `opt`, its columns.
+py::dict virial(const ktc::Potential& p, const Array& T, const py::dict& opt, int threads) {
   const std::vector<double> t = to_vector(T);
+  const auto& method = ktc::virial_method();
   ktc::VirialOptions o;
-  o.rel_tol = rtol, o.boltzmann = boltzmann, o.max_evaluations = max_evaluations;
-  return described_elements(ktc::virial_method(), t.size(), threads, [&](std::size_t i) { return ktc::virial_coefficients(p, t[i], o); });
+  apply_method_options(method, opt, o);
+  return described_elements(method, t.size(), threads, [&](std::size_t i) { return ktc::virial_coefficients(p, t[i], o); });
 }
 
 
@@ -274,14 +280,12 @@ void bind_errors(py::module_& m) {
 
 /// The dilute gas: scattering, Chapman–Enskog, virials, the paper's formula and its refit, Bird.
 void bind_dilute(py::module_& m) {
-  m.def("deflection", &deflection, py::arg("pot"), py::arg("E"), py::arg("b"), py::arg("abs_tol"), py::arg("threads"));
-  m.def("cross_section", &cross_section, py::arg("pot"), py::arg("E"), py::arg("l"), py::arg("rtol"), py::arg("threads"));
-  m.def("omega", &omega, py::arg("pot"), py::arg("T"), py::arg("l"), py::arg("s"), py::arg("rtol"), py::arg("mass"),
-        py::arg("boltzmann"), py::arg("max_evaluations"), py::arg("threads"));
-  m.def("transport", &transport, py::arg("pot"), py::arg("T"), py::arg("order"), py::arg("rtol"), py::arg("tol"),
-        py::arg("mass"), py::arg("boltzmann"), py::arg("max_evaluations"), py::arg("threads"));
-  m.def("virial", &virial, py::arg("pot"), py::arg("T"), py::arg("rtol"), py::arg("boltzmann"), py::arg("max_evaluations"),
-        py::arg("threads"));
+  // Each takes its description's options as a dict by key (ktc/dilute/dilute_methods.hpp).
+  m.def("deflection", &deflection, py::arg("pot"), py::arg("E"), py::arg("b"), py::arg("options"), py::arg("threads"));
+  m.def("cross_section", &cross_section, py::arg("pot"), py::arg("E"), py::arg("l"), py::arg("options"), py::arg("threads"));
+  m.def("omega", &omega, py::arg("pot"), py::arg("T"), py::arg("l"), py::arg("s"), py::arg("options"), py::arg("threads"));
+  m.def("transport", &transport, py::arg("pot"), py::arg("T"), py::arg("order"), py::arg("options"), py::arg("threads"));
+  m.def("virial", &virial, py::arg("pot"), py::arg("T"), py::arg("options"), py::arg("threads"));
   m.def("interpolation_formula", [](const Array& T, double h, double mass) {
     return elementwise(T, [&](double t) { return ktc::eta_interpolation(t, h, ktc::paper_fit_a, ktc::paper_fit_c, mass); });
   }, py::arg("T"), py::arg("h") = 1.0, py::arg("m") = 1.0);

@@ -16,7 +16,7 @@ std::vector<MethodOption<O>> collision_option_list(CollisionOptions& (*of)(O&), 
   using Real = std::function<double&(O&)>;
   return {
       {"rtol", rtol_help, OptionKind::positive, Real([of](O& o) -> double& { return of(o).rel_tol; })},
-      {"m", "particle mass (the reduced mass is m/2)", OptionKind::positive,
+      {"m", "particle mass", OptionKind::positive,
        Real([of](O& o) -> double& { return of(o).mass; })},
       {"k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
        Real([of](O& o) -> double& { return of(o).boltzmann; })},
