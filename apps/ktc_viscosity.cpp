@@ -4,10 +4,10 @@
 // kappa_error,nD,nD_error,status,evaluations,eta_order,kappa_order,nD_order,eta_status,kappa_status,
 // nD_status) with the paper's eta_fit,eta_over_fit after kappa_error (Lucy 2D) and the table's work
 // cross_sections,chi_evaluations before evaluations. Several temperatures share one cross-section
-// table (its work is reported in every row); one temperature uses the direct path. --order converged picks, per coefficient, the order
-// from which successive values agree to --order-tol. --sequence prints every order with the
-// Boltzmann, BGK and Fokker–Planck ratios (m/k)κ/η; --limits prints the cold and hot limit
-// coefficients; --refit fits the two-term formula.
+// table (its work is reported in every row); one temperature uses the direct path. --order
+// converged picks, per coefficient, the order from which successive values agree to --order-tol.
+// --sequence prints every order with the Boltzmann, BGK and Fokker–Planck ratios (m/k)κ/η;
+// --limits prints the cold and hot limit coefficients; --refit fits the two-term formula.
 #include "app_support.hpp"
 #include "method_options.hpp"
 #include "temperatures.hpp"

@@ -111,7 +111,8 @@ TEST_CASE("dilute methods: deflection's and cross_section's columns read their r
   check_columns(cross_section_method(), q, {{"Q", q.Q}, {"Q_error", q.error}, {"status", status(q.status)}});
 }
 
-TEST_CASE("dilute methods: omega's columns read collision_integral, which is collision_integrals' (l, s)", "[method][dilute]") {
+TEST_CASE("dilute methods: omega's columns read collision_integral, collision_integrals' (l, s)",
+          "[method][dilute]") {
   const Potential& lucy = lucy_2d();
   CollisionOptions o;
   o.rel_tol = 1e-8;

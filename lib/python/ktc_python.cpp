@@ -80,7 +80,8 @@ py::dict deflection(const ktc::Potential& p, const Array& E, const Array& b, con
   const auto& method = ktc::deflection_method();
   ktc::ScatteringOptions o;
   apply_method_options(method, opt, o);
-  return described_elements(method, e.size(), threads, [&](std::size_t i) { return ktc::deflection(p, e[i], bb[i], o); });
+  return described_elements(method, e.size(), threads,
+                            [&](std::size_t i) { return ktc::deflection(p, e[i], bb[i], o); });
 }
 
 /// Q^(l)(E): ktc::cross_section_method()'s options from `opt`, its columns.
@@ -89,7 +90,8 @@ py::dict cross_section(const ktc::Potential& p, const Array& E, int l, const py:
   const auto& method = ktc::cross_section_method();
   ktc::CrossSectionOptions o;
   apply_method_options(method, opt, o);
-  return described_elements(method, e.size(), threads, [&](std::size_t i) { return ktc::cross_section(p, e[i], l, o); });
+  return described_elements(method, e.size(), threads,
+                            [&](std::size_t i) { return ktc::cross_section(p, e[i], l, o); });
 }
 
 /// Ω^(l,s)(T): ktc::omega_method()'s options from `opt`, its columns.
@@ -98,7 +100,8 @@ py::dict omega(const ktc::Potential& p, const Array& T, int l, int s, const py::
   const auto& method = ktc::omega_method();
   ktc::CollisionOptions o;
   apply_method_options(method, opt, o);
-  return described_elements(method, t.size(), threads, [&](std::size_t i) { return ktc::collision_integral(p, t[i], l, s, o); });
+  return described_elements(method, t.size(), threads,
+                            [&](std::size_t i) { return ktc::collision_integral(p, t[i], l, s, o); });
 }
 
 /// η, κ and n·D at `order` (0: converged) at every T through the library's transport_at_order, as
@@ -128,7 +131,8 @@ py::dict virial(const ktc::Potential& p, const Array& T, const py::dict& opt, in
   const auto& method = ktc::virial_method();
   ktc::VirialOptions o;
   apply_method_options(method, opt, o);
-  return described_elements(method, t.size(), threads, [&](std::size_t i) { return ktc::virial_coefficients(p, t[i], o); });
+  return described_elements(method, t.size(), threads,
+                            [&](std::size_t i) { return ktc::virial_coefficients(p, t[i], o); });
 }
 
 
@@ -282,8 +286,10 @@ void bind_errors(py::module_& m) {
 void bind_dilute(py::module_& m) {
   // Each takes its description's options as a dict by key (ktc/dilute/dilute_methods.hpp).
   m.def("deflection", &deflection, py::arg("pot"), py::arg("E"), py::arg("b"), py::arg("options"), py::arg("threads"));
-  m.def("cross_section", &cross_section, py::arg("pot"), py::arg("E"), py::arg("l"), py::arg("options"), py::arg("threads"));
-  m.def("omega", &omega, py::arg("pot"), py::arg("T"), py::arg("l"), py::arg("s"), py::arg("options"), py::arg("threads"));
+  m.def("cross_section", &cross_section, py::arg("pot"), py::arg("E"), py::arg("l"), py::arg("options"),
+        py::arg("threads"));
+  m.def("omega", &omega, py::arg("pot"), py::arg("T"), py::arg("l"), py::arg("s"), py::arg("options"),
+        py::arg("threads"));
   m.def("transport", &transport, py::arg("pot"), py::arg("T"), py::arg("order"), py::arg("options"), py::arg("threads"));
   m.def("virial", &virial, py::arg("pot"), py::arg("T"), py::arg("options"), py::arg("threads"));
   m.def("interpolation_formula", [](const Array& T, double h, double mass) {
