@@ -28,9 +28,7 @@ void add_options(CLI::App& cli, ScatterOptions& o) {
   ktc::app::option(cli, "--E", o.e_list, "energies: a,b,c | start:stop:n | log:start:stop:n");
   ktc::app::option(cli, "--b", o.b_list, "impact parameters, same forms as --E");
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
-  // The description's abs_tol, spelled --tol here (as ever).
-  ktc::app::option(cli, "--tol", o.tol,
-                   "absolute error target on chi (radians; default " + ktc::app::help_value(o.tol) + ")");
+  ktc::app::add_described_option(cli, ktc::deflection_method(), "abs_tol", o.tol);  // --tol
   cli.add_flag("--fig2", o.fig2,
                "data of Hoover & Hess Fig. 2: E = 2.5,5,10,20, b = 0:1:51, with column E2_sin2_chi");
   cli.add_flag("--small-angle", o.small_angle, "add the small-angle limit chi_small_angle");

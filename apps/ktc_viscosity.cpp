@@ -80,9 +80,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ViscosityOptions& o
                      ", or 0 / converged: per coefficient, the order from which successive values agree to "
                      "--order-tol (searched up to --max-order; eta_error then includes the last step)");
   ktc::app::option(cli, "--max-order", o.sonine.max_order, "highest order for --order converged and --sequence (default " + std::to_string(ktc::max_sonine_order) + ")");
-  ktc::app::option(cli, "--order-tol", o.sonine.order_tol,
-                   "relative agreement of successive orders for 'converged' (default " +
-                       ktc::format_value(o.sonine.order_tol) + ")");
+  ktc::app::add_described_option(cli, ktc::transport_method(), "tol", o.sonine.order_tol);  // --order-tol
   cli.add_flag("--sequence", o.sequence,
                "print eta and kappa at every order 1 … --max-order, their ratios to first order, the condition "
                "numbers of the bracket matrices, and (m/k) kappa/eta next to the BGK and Fokker-Planck values");

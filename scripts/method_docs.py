@@ -37,8 +37,7 @@ def method_section(name, m):
                   f"- LAMMPS engine (`--engine lammps`, `engine=\"lammps\"`): {'yes' if m['lammps'] else 'no'}"]
     else:
         lines += [f"- Python: `ktc.{name}`; its app: docs/apps.md and docs/md_transport.md (written by hand: it takes "
-                  "the options below as `--key` unless their help names the app's own spelling, and prints the columns "
-                  "below among its own)"]
+                  "the options below as their app option says, and prints the columns below among its own)"]
     lines += ["", "| Python keyword | app option | kind | default | what |", "|---|---|---|---|---|"]
     for o in m["options"]:
         time = " (a time: with --units si, times τ)" if o["time"] else ""

@@ -41,7 +41,7 @@ struct StatePointCommand {
   /// The time options' defaults (not given on the command line) in the run's time unit.
   void time_in_units(const CLI::App& sub, const ktc::app::DefaultUnits& u) {
     for (const ktc::MethodOption<O>& opt : method.description.options) {
-      const std::string name = ktc::app_option_name(opt.key);
+      const std::string& name = opt.app_option;
       if (!opt.time || sub.count(name)) continue;
       if (const auto* ref = std::get_if<std::function<double&(O&)>>(&opt.ref)) (*ref)(options) = ktc::app::in_units((*ref)(options), u.time, name);
     }

@@ -7,6 +7,7 @@
 
 #include <ktc/core/method.hpp>
 
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -21,9 +22,9 @@ std::string default_text(const T& value) {
   else return std::to_string(value);
 }
 
-/// A flag option: --key turns `target` on when it is off by default; --no-key turns it off when it
-/// is on by default (the help says what it skips).
-void add_flag_option(CLI::App& sub, const std::string& key, const std::string& help, bool& target);
+/// A flag option `name` (MethodOption::app_option): --key turns `target` on when it is off by
+/// default; --no-key turns it off when it is on by default (the help says what it skips).
+void add_flag_option(CLI::App& sub, const std::string& name, const std::string& help, bool& target);
 
 /// Every option of `m` on `sub`, bound to the fields of `opts` (whose values are the defaults shown).
 template <class O, class R>
@@ -33,11 +34,20 @@ void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
         [&](const auto& ref) {
           auto& target = ref(opts);
           const std::string help = o.help + " (default " + default_text(target) + (o.time ? si_default_help("tau") : "") + ")";
-          if constexpr (std::is_same_v<std::decay_t<decltype(target)>, bool>) add_flag_option(sub, o.key, o.help, target);
-          else option(sub, ktc::app_option_name(o.key), target, help);
+          if constexpr (std::is_same_v<std::decay_t<decltype(target)>, bool>) add_flag_option(sub, o.app_option, o.help, target);
+          else option(sub, o.app_option, target, help);
         },
         o.ref);
   }
+}
+
+/// The option `key` of `m` on `cli` as the apps spell it (MethodOption::app_option), bound to the
+/// app's own `target` (whose value is the default shown), with the description's help.
+template <class O, class R, class T>
+CLI::Option* add_described_option(CLI::App& cli, const ktc::Method<O, R>& m, const std::string& key, T& target) {
+  const ktc::MethodOption<O>* o = m.option(key);
+  if (!o) throw std::logic_error(m.name + " describes no option " + key);
+  return option(cli, o->app_option, target, o->help + " (default " + default_text(target) + ")");
 }
 
 /// The cells of `r` in `m`'s columns: numbers and counts as they are, statuses and words as text.

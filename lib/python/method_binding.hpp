@@ -50,7 +50,7 @@ py::dict method_description(const ktc::Method<O, R>& m) {
     std::visit([&](const auto& ref) {
       using T = std::decay_t<decltype(ref(defaults))>;
       e["default"] = ref(defaults);
-      e["app_option"] = ktc::app_option_name(o.key, std::is_same_v<T, bool> && static_cast<bool>(ref(defaults)));
+      e["app_option"] = o.app_option;
       e["type"] = std::is_same_v<T, bool> ? "bool" : std::is_same_v<T, int> ? "int" : std::is_same_v<T, long> ? "long"
                   : std::is_same_v<T, double> ? "double" : "uint64";
     }, o.ref);

@@ -18,8 +18,9 @@ std::vector<MethodOption<O>> collision_option_list(CollisionOptions& (*of)(O&), 
       {"rtol", rtol_help, OptionKind::positive, Real([of](O& o) -> double& { return of(o).rel_tol; })},
       {"m", "particle mass", OptionKind::positive,
        Real([of](O& o) -> double& { return of(o).mass; })},
-      {"k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
-       Real([of](O& o) -> double& { return of(o).boltzmann; })},
+      MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
+                      Real([of](O& o) -> double& { return of(o).boltzmann; }))
+          .spelled_in_apps("--units"),
       {"max_evaluations", budget_help, OptionKind::whole,
        std::function<long&(O&)>([of](O& o) -> long& { return of(o).max_evaluations; })},
   };
@@ -90,8 +91,9 @@ const Method<ScatteringOptions, DeflectionResult>& deflection_method() {
   using O = ScatteringOptions;
   static const Method<O, DeflectionResult> m{"deflection",
                                              "the classical deflection angle chi(E, b) with its error",
-                                             {{"abs_tol", "absolute error target on chi (radians; ktc-scatter --tol)",
-                                               OptionKind::positive, field(&O::abs_tol)}},
+                                             {MethodOption<O>("abs_tol", "absolute error target on chi (radians)",
+                                                              OptionKind::positive, field(&O::abs_tol))
+                                                  .spelled_in_apps("--tol")},
                                              deflection_columns()};
   return m;
 }
@@ -126,9 +128,10 @@ const Method<TransportOptions, SonineOrderResult>& transport_method() {
         collision_option_list<O>(
             +[](O& o) -> CollisionOptions& { return o.collision; }, "relative error target on eta, kappa and nD"),
         transport_columns()};
-    d.options.emplace(d.options.begin() + 1, "tol",
-                      "relative agreement of successive orders for order converged (ktc-viscosity --order-tol)",
-                      OptionKind::positive, field(&O::sonine, &SonineOrderOptions::order_tol));
+    d.options.insert(d.options.begin() + 1,
+                     MethodOption<O>("tol", "relative agreement of successive orders for order converged",
+                                     OptionKind::positive, field(&O::sonine, &SonineOrderOptions::order_tol))
+                         .spelled_in_apps("--order-tol"));
     return d;
   }();
   return m;
@@ -141,7 +144,9 @@ const Method<VirialOptions, VirialResult>& virial_method() {
       "the second and third virial coefficients B2(T), B3(T) and their T-derivatives",
       {{"rtol", "relative error target (B3: relative to max(|B3|, 1e-3 B2^2))", OptionKind::positive,
         field(&O::rel_tol)},
-       {"k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive, field(&O::boltzmann)},
+       MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
+                       field(&O::boltzmann))
+           .spelled_in_apps("--units"),
        {"max_evaluations", "work budget of each B2 or B3 in Mayer-function evaluations (<= 0: unlimited)",
         OptionKind::whole, field(&O::max_evaluations)}},
       virial_columns()};

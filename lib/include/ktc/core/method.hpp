@@ -56,12 +56,28 @@ using OptionRef = std::variant<std::function<double&(O&)>, std::function<int&(O&
 template <class O>
 struct MethodOption {
   MethodOption(std::string key_, std::string help_, OptionKind kind_, OptionRef<O> ref_, bool time_ = false)
-      : key(std::move(key_)), help(std::move(help_)), kind(kind_), ref(std::move(ref_)), time(time_) {}
+      : key(std::move(key_)), help(std::move(help_)), kind(kind_), ref(std::move(ref_)), time(time_),
+        app_option(app_option_name(key, kind == OptionKind::flag && on_by_default(ref))) {}
+  /// This option with the apps' spelling `spelling` where an app spells it its own way
+  /// (deflection's abs_tol is ktc-scatter's --tol; k_B is set by --units).
+  MethodOption spelled_in_apps(std::string spelling) && {
+    app_option = std::move(spelling);
+    return std::move(*this);
+  }
   std::string key;  ///< Python keyword; the apps' --key with '_' as '-'
   std::string help;
   OptionKind kind;
   OptionRef<O> ref;
   bool time;  ///< a time (in the potential's time scale τ; its SI default is scaled by τ)
+  /// The apps' option: app_option_name(key) (a flag on by default: its --no-key) unless spelled_in_apps.
+  std::string app_option;
+
+ private:
+  static bool on_by_default(const OptionRef<O>& r) {
+    O defaults;
+    const auto* flag = std::get_if<std::function<bool&(O&)>>(&r);
+    return flag && (*flag)(defaults);
+  }
 };
 
 /// The field `member` of O (or `member` of the struct O::*outer).
