@@ -6,9 +6,11 @@
 // report is printed as a table (to stderr when the file goes to stdout).
 #include "app_support.hpp"
 #include "columns.hpp"
+#include "method_options.hpp"
 #include "temperatures.hpp"
 
 #include <ktc/export/export.hpp>
+#include <ktc/export/export_method.hpp>
 #include <ktc/mixture/mixture_spec.hpp>
 #include <ktc/potential/potential_registry.hpp>
 #include <ktc/dilute/sonine.hpp>
@@ -24,8 +26,7 @@ struct ExportAppOptions {
               order_text = ktc::default_export_order == 0 ? "converged" : std::to_string(ktc::default_export_order);
   std::vector<std::string> species, pairs;  ///< a mixture (ktc-mixture's --species, --pair, --rule)
   std::string rule = "none";
-  ktc::SonineOrderOptions sonine;
-  ktc::ExportOptions exp;
+  ktc::ExportMethodOptions method;  ///< the description's options (ktc::export_method())
   bool list = false;
 };
 
@@ -39,10 +40,25 @@ std::string format_list() {
   return s;
 }
 
+/// The report's columns, the description's (--columns chooses among them; checked before anything is computed).
+std::vector<std::string> report_columns() { return ktc::export_method().column_names(); }
+
+std::string report_column_list() {
+  std::string text;
+  for (const std::string& c : report_columns()) text += (text.empty() ? "" : ",") + c;
+  return text;
+}
+
 void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o) {
   cli.add_option("format", o.format_name, "the format to write (see Formats below)")->type_name("FORMAT");
   cli.add_flag("--list", o.list, "print the formats and exit");
-  ktc::app::add_common_options(cli, co, "relative error target on the computed values (default 1e-10)", "particle mass (default 1; SI: kg)");
+  const auto& m = ktc::export_method();
+  auto common_help = [&](const char* key) {  // the description's help and default for a common option
+    const ktc::MethodOption<ktc::ExportMethodOptions>& opt = *m.option(key);
+    return opt.help + " (default " + ktc::app::help_value(ktc::option_value(opt, o.method)) + ")";
+  };
+  co.rtol = o.method.collision.rel_tol, co.mass = o.method.collision.mass;
+  ktc::app::add_common_options(cli, co, common_help("rtol"), common_help("m"));
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
   ktc::app::add_temperature_options(cli, o.temps, "the temperatures fitted (the error is measured there and at the geometric midpoints between them): a,b,c | start:stop:n | log:start:stop:n (required; at least 2)");
@@ -50,16 +66,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
   ktc::app::option(cli, "--order", o.order_text,
                    "Sonine order of eta, kappa, D: converged (default: per coefficient, successive orders agree to --order-tol) or 1 … " +
                        std::to_string(ktc::max_sonine_order));
-  ktc::app::option(
-      cli, "--order-tol", o.sonine.order_tol,
-      "agreement of successive orders for converged (default " + ktc::app::help_value(o.sonine.order_tol) + ")");
-  ktc::app::option(cli, "--fit-tol", o.exp.rel_tol,
-                   "the largest relative error a fit may have against ktc's values (default " +
-                       ktc::app::help_value(ktc::default_fit_tolerance) +
-                       "); a fit above it is refused and nothing is written");
-  ktc::app::option(cli, "--coefficients", o.exp.coefficients, "terms of the polynomial fits, at most what the consumer reads (default: the format's, --list)");
-  ktc::app::option(cli, "--T-ref", o.exp.T_ref, "SPARTA's reference temperature (default: the geometric mean of the range)");
-  ktc::app::option(cli, "--name", o.exp.name, "the species' name in the files (default ktc; a mixture's are its own)");
+  ktc::app::add_method_options(cli, m, o.method);  // --order-tol, --fit-tol, --coefficients, --T-ref, --name
   cli.add_option("--species", o.species, "a mixture's species NAME=POTENTIAL[;m=MASS] (repeat; instead of --potential/--m; cantera)")
       ->type_name("SPEC");
   cli.add_option("--pair", o.pairs, "a mixture's unlike potential NAME-NAME=POTENTIAL (as ktc-mixture)")->type_name("SPEC");
@@ -67,17 +74,10 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
   ktc::app::option(cli, "--output", o.output, "write the file(s) here (PATH, PATH.species, ...) instead of stdout, each via a temporary renamed into place (-: stdout)");
   ktc::app::option(cli, "--format", o.report_format, "the fit report: table | csv | json");
   cli.footer(format_list() + "\n" + ktc::potential_help() +
-             "\nReport columns: quantity,form,coefficients,max_rel_error,T_at_max_error,T_min,T_max,points,checked,tolerance\n"
+             "\nReport columns: " + report_column_list() + "\n"
              "(points: the temperatures fitted; checked: those and the geometric midpoints between them, where the error is measured too).\n"
              "Exit status: 0 written, 2 bad input or a fit above --fit-tol (nothing written), 3 values did not reach their "
              "tolerance (nothing written), 4 a write failed.");
-}
-
-/// The report's columns (--columns chooses among them; checked before anything is computed).
-const std::vector<std::string>& report_columns() {
-  static const std::vector<std::string> c{"quantity", "form", "coefficients", "max_rel_error", "T_at_max_error",
-                                          "T_min", "T_max", "points", "checked", "tolerance"};
-  return c;
 }
 
 ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const ExportAppOptions& o,
@@ -91,10 +91,7 @@ ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const 
   t.meta = {{"format", e.format}, {"potential", what}, {"order", o.order_text},
             {"units", ktc::app::units_description(co, d.dim)}};
   t.columns = report_columns();
-  for (const auto& f : e.fits)
-    t.rows.push_back({f.quantity, std::string(ktc::to_string(f.fit.form)), static_cast<long>(f.fit.coefficients.size()),
-                      f.fit.max_rel_error, f.fit.T_at_max_error, f.fit.T_min, f.fit.T_max,
-                      static_cast<long>(f.fit.points), static_cast<long>(f.fit.checked_points), o.exp.rel_tol});
+  for (const auto& f : e.fits) t.rows.push_back(ktc::app::method_cells(ktc::export_method(), ktc::ExportReportRow{&f, o.method.fit.rel_tol}));
   return t;
 }
 
@@ -158,8 +155,8 @@ int mixture_export(const ktc::ExportFormatInfo& format, const CLI::App& cli, con
   ktc::require_mixture_form(format);
   const ktc::Mixture mix = ktc::parse_mixture(o.species, o.pairs, o.rule, co.dim ? co.dim : ktc::default_mixture_dim);
   ktc::app::check_species_scales(mix, co);
-  ktc::check_export_request(format, o.exp, mix.dim(), co.units == "si", Ts.size());
-  const ktc::MixtureTransportData data = ktc::compute_mixture_transport_data(mix, Ts, o.sonine, opt, co.units == "si");
+  ktc::check_export_request(format, o.method.fit, mix.dim(), co.units == "si", Ts.size());
+  const ktc::MixtureTransportData data = ktc::compute_mixture_transport_data(mix, Ts, o.method.sonine, opt, co.units == "si");
   for (std::size_t i = 0; i < data.species.size(); ++i)
     if (const std::string why = ktc::unconverged_values(data.species[i], format); !why.empty())
       return unconverged(data.species[i], data.names[i] + ": " + why, co, fmt);
@@ -172,7 +169,7 @@ int mixture_export(const ktc::ExportFormatInfo& format, const CLI::App& cli, con
     t.rows.push_back({data.species.front().transport.at(k).T, std::string(ktc::to_string(data.pair_status[k]))});
   }
   if (!ok) return ktc::app::finish("ktc-export", t, fmt, false, "the pairs' diffusion did not reach its tolerance: nothing is written");
-  const ktc::Export e = ktc::export_mixture(format.name, data, o.exp);
+  const ktc::Export e = ktc::export_mixture(format.name, data, o.method.fit);
   return write_or_print(e, data.species.front(), o, co, fmt);
 }
 
@@ -196,21 +193,21 @@ int main(int argc, char** argv) {
     ktc::app::check_columns(report_columns());
     if (cli.count("--columns") && o.output.empty())
       throw ktc::app::BadInput("--columns chooses the report's columns, which is printed with --output (without it the file goes to stdout)");
-    o.sonine.order = ktc::app::parse_sonine_order(o.order_text, ktc::max_sonine_order);
+    o.method.sonine.order = ktc::app::parse_sonine_order(o.order_text, ktc::max_sonine_order);
     const auto Ts = energies ? ktc::app::parse_list(o.e_list, "--E") : ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), {});
     ktc::CollisionOptions opt;
     opt.rel_tol = co.rtol, opt.mass = co.mass, opt.boltzmann = co.boltzmann(), opt.max_evaluations = co.max_evaluations;
     opt.threads = co.threads;
     ktc::WorkBudget budget(co.max_evaluations);
     opt.budget = &budget;
-    o.exp.command = command_line(argc, argv);
+    o.method.fit.command = command_line(argc, argv);
     if (!o.species.empty()) return mixture_export(format, cli, co, o, Ts, opt, fmt);
     if (!o.pairs.empty() || cli.count("--rule")) throw ktc::app::BadInput("--pair and --rule need --species (a mixture)");
-    ktc::check_export_request(format, o.exp, pot.dim(), co.units == "si", Ts.size());  // before anything is computed
+    ktc::check_export_request(format, o.method.fit, pot.dim(), co.units == "si", Ts.size());  // before anything is computed
     const ktc::TransportData data =
-        ktc::compute_transport_data(pot, Ts, format.needs, o.sonine, opt, co.units == "si", format.checked_between);
+        ktc::compute_transport_data(pot, Ts, format.needs, o.method.sonine, opt, co.units == "si", format.checked_between);
     if (const std::string why = ktc::unconverged_values(data, format); !why.empty()) return unconverged(data, why, co, fmt);
-    const ktc::Export e = ktc::export_transport(format.name, data, o.exp);
+    const ktc::Export e = ktc::export_transport(format.name, data, o.method.fit);
     return write_or_print(e, data, o, co, fmt);
   });
 }

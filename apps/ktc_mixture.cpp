@@ -7,9 +7,12 @@
 #include "app_support.hpp"
 #include "columns.hpp"
 #include "ktc_mixture_enskog.hpp"
+#include "method_options.hpp"
 #include "temperatures.hpp"
 #include "threads.hpp"
 
+#include <ktc/dense/enskog_mixture_method.hpp>
+#include <ktc/mixture/mixture_method.hpp>
 #include <ktc/mixture/mixture_spec.hpp>
 #include <ktc/mixture/mixture_transport.hpp>
 #include <ktc/core/parallel.hpp>
@@ -30,17 +33,24 @@ std::string default_temperature_text() {
   return text;
 }
 
+/// A description's column names (templates: x_NAME, nD_A_B, ...), for --help.
+template <class M>
+std::string column_list(const M& m) {
+  std::string text;
+  for (const std::string& name : m.column_names()) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
 struct MixtureAppOptions {
   std::vector<std::string> species, pairs, compositions;
   std::string rule = "none", format = "table", order_text = "1";
   ktc::app::TemperatureOptions temps;
   int dim = ktc::default_mixture_dim, threads = 1;
-  double rtol = 1e-10;
   std::optional<double> pressure;  ///< --p: D_A_B beside nD_A_B
   bool sequence = false;
   bool enskog = false;      ///< --enskog: the hard-body mixture at --density
   std::string density_list;  ///< --density: total number densities (with --enskog)
-  ktc::SonineOrderOptions sonine;
+  ktc::MixtureTransportOptions method;  ///< the description's options (ktc::mixture_transport_method())
 };
 
 void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& o) {
@@ -56,11 +66,9 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
   ktc::app::option(cli, "--order", o.order_text,
                    "Sonine order N: 1 (default) … " + std::to_string(ktc::max_mixture_order) +
                        ", or 0 / converged (per value, searched up to --max-order; the error then includes the last step)");
-  ktc::app::option(cli, "--max-order", o.sonine.max_order, "highest order for converged and --sequence (default " + std::to_string(ktc::max_mixture_order) + ")");
-  ktc::app::option(cli, "--order-tol", o.sonine.order_tol,
-                   "relative agreement of successive orders for converged (default " +
-                       ktc::app::help_value(o.sonine.order_tol) + ")");
-  ktc::app::option(cli, "--rtol", o.rtol, "relative error target on every collision integral (default 1e-10)");
+  // --max-order, --order-tol, --rtol: the description's (--enskog takes the same; its Python
+  // function's tol and order are ktc::enskog_mixture_method()'s, of the same defaults).
+  ktc::app::add_method_options(cli, ktc::mixture_transport_method(), o.method);
   ktc::app::option(cli, "--p", o.pressure,
                    "pressure: adds D_A_B = nD_A_B/n beside each nD_A_B, n = p/(k_B T) (SI: p in Pa, N/m in 2D; D in m^2/s)")
       ->type_name("PRESSURE");
@@ -71,16 +79,13 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
   cli.add_flag("--sequence", o.sequence, "print every order 1 … --max-order (not with --order)");
   cli.add_flag("--enskog", o.enskog,
                "Enskog's dense eta and kappa of hard disks/spheres (species hard-disk:sigma=... or hard-sphere:sigma=...) "
-               "at --density; columns T, n, x_NAME, eta, kappa (with _error), eta_maxwellian, kappa_maxwellian, K_eta_A, "
-               "K_kappa_A, chi_A_B, Dratio_A_B (D_AB/D_AB^0 = 1/chi_AB), status, eta_order, kappa_order");
+               "at --density; columns T, n, x_NAME, " + column_list(ktc::enskog_mixture_method()));
   ktc::app::option(cli, "--density", o.density_list, "with --enskog: total number densities n = N/V (list)")->type_name("LIST");
   cli.add_flag("--quiet", co.quiet, "no progress line");
   cli.footer(ktc::potential_help() +
-             "\nColumns: T, x_NAME per species, eta, kappa (no diffusion fluxes), kappa_prime (no diffusion forces), "
-             "nD_A_B (n x Maxwell-Stefan D_AB; with --p also D_A_B, D_AB at that pressure), fick_A_B (n x Fick D_AB, "
-             "Hirschfelder-Curtiss-Bird, mass-average frame), DT_A (thermal diffusion coefficient), kT_A (thermal diffusion "
-             "ratio), alphaT_A_B (two species: the thermal diffusion factor of A, the first, relative to B), each with "
-             "_error; status, orders used, work. --columns a,b,c prints only those (T, x_ and status always).\n"
+             "\nColumns: T, " + column_list(ktc::mixture_transport_method()) +
+             " (NAME a species, A_B a pair; D_A_B with --p; alphaT_A_B for two species). --columns a,b,c prints only "
+             "those (T, x_ and status always).\n" +
              "Sign convention: " + std::string(ktc::thermal_diffusion_convention) + ".\n"
              "Order N: eta and diffusion use Sonine polynomials p = 0..N-1, kappa p = 1..N, kappa_prime, DT, kT p = 0..N.\n"
              "Exit status: 0 ok, 2 bad input, 3 a value did not reach the tolerance or did not converge in order (see status).");
@@ -160,14 +165,14 @@ std::vector<std::string> key_columns(const ktc::Mixture& mix, bool sequence) {
 /// Every (T, composition), at the requested order or (--sequence) at every order.
 int table(const ktc::Mixture& mix, const std::vector<double>& Ts, const std::vector<std::vector<double>>& xs,
           const MixtureAppOptions& o, const ktc::CollisionOptions& opt, ktc::app::Table& t, ktc::app::Format fmt) {
-  const int top = o.sequence || o.sonine.order == 0 ? o.sonine.max_order : o.sonine.order;
+  const int top = o.sequence || o.method.sonine.order == 0 ? o.method.sonine.max_order : o.method.sonine.order;
   const std::vector<ktc::MixtureOmega> om = ktc::mixture_collision_integrals(mix, Ts, top, opt);
   bool ok = true;
   for (const ktc::MixtureOmega& w : om)
     for (const auto& x : xs) {
-      const ktc::MixtureTransportResult r = ktc::mixture_transport(w, x, top, o.sonine.order_tol, opt.boltzmann);
+      const ktc::MixtureTransportResult r = ktc::mixture_transport(w, x, top, o.method.sonine.order_tol, opt.boltzmann);
       for (int N = o.sequence ? 1 : top; N <= top; ++N) {
-        const ktc::MixtureCoefficientsResult v = ktc::mixture_values(r, o.sequence ? N : o.sonine.order, opt.rel_tol);
+        const ktc::MixtureCoefficientsResult v = ktc::mixture_values(r, o.sequence ? N : o.method.sonine.order, opt.rel_tol);
         ok = ok && v.status == ktc::Status::ok;
         const std::vector<ktc::NamedValue> named = ktc::mixture_columns(mix, v, column_options(o, opt.boltzmann));
         if (t.columns.empty()) t.columns = columns(named, mix.size(), o.sequence);
@@ -179,13 +184,14 @@ int table(const ktc::Mixture& mix, const std::vector<double>& Ts, const std::vec
 }
 
 void resolve(MixtureAppOptions& o) {
-  o.sonine.order = ktc::app::parse_sonine_order(o.order_text, ktc::max_mixture_order);
-  if (o.sonine.max_order < 1 || o.sonine.max_order > ktc::max_mixture_order)
-    throw ktc::app::BadInput("--max-order: " + std::to_string(o.sonine.max_order) + " is outside 1 … " +
+  o.method.sonine.order = ktc::app::parse_sonine_order(o.order_text, ktc::max_mixture_order);
+  if (o.method.sonine.max_order < 1 || o.method.sonine.max_order > ktc::max_mixture_order)
+    throw ktc::app::BadInput("--max-order: " + std::to_string(o.method.sonine.max_order) + " is outside 1 … " +
                              std::to_string(ktc::max_mixture_order));
-  if (!(o.sonine.order_tol > 0))
-    throw ktc::app::BadInput("--order-tol: " + ktc::format_value(o.sonine.order_tol) + " must be positive");
-  if (!(o.rtol > 0) || o.rtol >= 1) throw ktc::app::BadInput("--rtol: " + ktc::format_value(o.rtol) + " must be in (0, 1)");
+  if (!(o.method.sonine.order_tol > 0))
+    throw ktc::app::BadInput("--order-tol: " + ktc::format_value(o.method.sonine.order_tol) + " must be positive");
+  const double rtol = o.method.collision.rel_tol;
+  if (!(rtol > 0) || rtol >= 1) throw ktc::app::BadInput("--rtol: " + ktc::format_value(rtol) + " must be in (0, 1)");
   ktc::validate_threads("--threads", o.threads);
   if (o.dim != 2 && o.dim != 3) throw ktc::app::BadInput("--dim: " + std::to_string(o.dim) + " must be 2 or 3");
   if (o.pressure) ktc::validate_pressure("--p", *o.pressure);
@@ -200,9 +206,9 @@ void header(ktc::app::Table& t, const ktc::Mixture& mix, const MixtureAppOptions
     for (int j = i + 1; j < mix.size(); ++j)
       t.meta.emplace_back("pair " + mix.species(i).name + "-" + mix.species(j).name,
                           mix.pair(i, j).spec() + (mix.by_rule(i, j) ? std::string(" (") + ktc::to_string(mix.rule()) + ")" : ""));
-  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.order_tol) +
-                                                         ", up to " + std::to_string(o.sonine.max_order) + ")"
-                                                   : std::to_string(o.sonine.order));
+  t.meta.emplace_back("order", o.method.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.method.sonine.order_tol) +
+                                                         ", up to " + std::to_string(o.method.sonine.max_order) + ")"
+                                                   : std::to_string(o.method.sonine.order));
   t.meta.emplace_back("units", ktc::app::units_description(co, mix.dim()) + "; DT in kg/(m s) (3D), kg/s (2D)");
   if (o.pressure) t.meta.emplace_back("pressure", ktc::format_value(*o.pressure) + " (D_A_B = nD_A_B/n, n = p/(k_B T))");
   t.meta.emplace_back("convention", ktc::thermal_diffusion_convention);
@@ -219,7 +225,7 @@ int enskog(const MixtureAppOptions& o, const ktc::app::CommonOptions& co, const 
   r.T = ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), kDefaultTemperatures);
   r.density = ktc::app::parse_list(o.density_list, "--density");
   r.compositions = compositions(o, static_cast<int>(r.species.size()));
-  r.order = o.sonine.order, r.max_order = o.sonine.max_order, r.order_tol = o.sonine.order_tol, r.sequence = o.sequence;
+  r.order = o.method.sonine.order, r.max_order = o.method.sonine.max_order, r.order_tol = o.method.sonine.order_tol, r.sequence = o.sequence;
   r.boltzmann = co.boltzmann();
   const auto fmt = ktc::app::parse_format(o.format);
   ktc::app::check_columns(ktc::app::enskog_mixture_column_names(r));
@@ -227,9 +233,9 @@ int enskog(const MixtureAppOptions& o, const ktc::app::CommonOptions& co, const 
   for (const ktc::MixtureSpecies& s : r.species)
     t.meta.emplace_back("species " + s.name, s.potential.spec() + "; m=" + ktc::format_value(s.mass));
   t.meta.emplace_back("method", "Enskog (revised), hard-body mixture");
-  t.meta.emplace_back("order", o.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.sonine.order_tol) +
-                                                         ", up to " + std::to_string(o.sonine.max_order) + ")"
-                                                   : std::to_string(o.sonine.order));
+  t.meta.emplace_back("order", o.method.sonine.order == 0 ? "converged (tolerance " + ktc::format_value(o.method.sonine.order_tol) +
+                                                         ", up to " + std::to_string(o.method.sonine.max_order) + ")"
+                                                   : std::to_string(o.method.sonine.order));
   t.meta.emplace_back("units", ktc::app::units_description(co, r.dim) + (co.units == "si" ? "; n in 1/m^3 (3D), 1/m^2 (2D)" : ""));
   const bool ok = ktc::app::enskog_mixture_rows(r, t);
   return ktc::app::finish("ktc-mixture", t, fmt, ok, "some rows did not converge in order or are degenerate (see the status column)");
@@ -260,7 +266,7 @@ int main(int argc, char** argv) {
     t.keys = key_columns(mix, o.sequence);
     header(t, mix, o, co);
     ktc::CollisionOptions opt;
-    opt.rel_tol = o.rtol, opt.max_evaluations = co.max_evaluations, opt.boltzmann = co.boltzmann();
+    opt.rel_tol = o.method.collision.rel_tol, opt.max_evaluations = co.max_evaluations, opt.boltzmann = co.boltzmann();
     opt.threads = o.threads;
     ktc::WorkBudget budget(co.max_evaluations);
     ktc::app::Progress progress("ktc-mixture", 0, ktc::app::progress_wanted(co.quiet));

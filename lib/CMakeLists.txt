@@ -5,6 +5,7 @@ target_sources(ktc PRIVATE
   src/core/error.cpp
   src/core/json.cpp
   src/core/method.cpp
+  src/core/method_columns.cpp
   src/core/si_units.cpp
   src/core/suggest.cpp
 )
@@ -33,6 +34,7 @@ target_sources(ktc PRIVATE
 # mixture/: mixtures: brackets, specs, transport
 target_sources(ktc PRIVATE
   src/mixture/mixture.cpp
+  src/mixture/mixture_method.cpp
   src/mixture/mixture_spec.cpp
   src/mixture/mixture_sonine_solves.cpp
   src/mixture/mixture_transport.cpp
@@ -51,6 +53,7 @@ target_sources(ktc PRIVATE
   src/dense/enskog_md.cpp
   src/dense/enskog_mixture.cpp
   src/dense/enskog_mixture_columns.cpp
+  src/dense/enskog_mixture_method.cpp
   src/dense/enskog_mixture_transport.cpp
 )
 # md/: molecular dynamics
@@ -94,6 +97,7 @@ target_sources(ktc PRIVATE
   src/export/cantera.cpp
   src/export/common.cpp
   src/export/export.cpp
+  src/export/export_method.cpp
   src/export/mixture_data.cpp
   src/export/mutationpp.cpp
   src/export/openfoam.cpp

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The methods described once in the library (ktc._ktc.methods(); ktc/methods.hpp) as the page that
 follows from them: docs/method_reference.md (each method's app subcommand, Python function, options
-and columns). (The fault suite reads the option kinds itself: tests/faults/run_faults.py --methods.)
+and columns; a column per species or pair as its template, x_NAME, nD_A_B). (The fault suite reads the option kinds itself: tests/faults/run_faults.py --methods.)
 
     scripts/method_docs.py [--python build/python]          # rewrite it
     scripts/method_docs.py --check [--python build/python]  # ctest method_docs: exit 1 when stale
@@ -18,9 +18,17 @@ def option_name(key):
 
 
 def app_option(o):
+    if o.get("flag"):  # another name than --key, or one of the apps' common options
+        return f"`{o['flag']}`" + (" (common)" if o.get("common") else "")
     if o["kind"] != "flag":
         return f"`{option_name(o['key'])}`"
     return f"`--no-{o['key'].replace('_', '-')}`" if o["default"] else f"`{option_name(o['key'])}`"
+
+
+# A templated column (ktc/core/method.hpp, ColumnSpan): which names its NAME or A_B stands for.
+SPAN = {"one": "", "species": "; one per species NAME", "pairs": "; one per unlike pair A_B (A before B)",
+        "ordered_pairs": "; one per ordered unlike pair A_B", "all_pairs": "; one per pair A_B, A ≤ B (A_A: like pairs)",
+        "binary": "; two species only: A the first, B the second"}
 
 
 def default_text(o):
@@ -44,6 +52,8 @@ def method_section(name, m):
     else:
         lines += [f"- Python: `ktc.{name}`; its app: docs/apps.md and docs/md_transport.md (a subcommand written by hand, "
                   "its options below and its columns read from the description)"]
+        if any(c.get("span", "one") != "one" for c in m["columns"]):
+            lines += ["- columns per species or pair: NAME, A_B in a column's name stand for the species' names"]
     lines += ["", "| Python keyword | app option | kind | default | what |", "|---|---|---|---|---|"]
     for o in m["options"]:
         time = " (a time: with --units si, times τ)" if o["time"] else ""
@@ -51,7 +61,8 @@ def method_section(name, m):
     lines += ["", "| column | kind | what |", "|---|---|---|"]
     for c in m["columns"]:
         words = f" ({', '.join(c['words'])})" if c["words"] else ""
-        lines.append(f"| `{c['name']}` | {c['kind']} | {text(c['help'])}{words} |")
+        span = SPAN.get(c.get("span", "one"), "")
+        lines.append(f"| `{c['name']}` | {c['kind']} | {text(c['help'])}{words}{span} |")
     return "\n".join(lines) + "\n"
 
 

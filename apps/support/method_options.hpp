@@ -20,6 +20,7 @@ std::string option_name(const std::string& key);
 template <class T>
 std::string default_text(const T& value) {
   if constexpr (std::is_same_v<T, bool>) return value ? "on" : "off";
+  else if constexpr (std::is_same_v<T, std::string>) return value;
   else if constexpr (std::is_floating_point_v<T>) return help_value(value);
   else return std::to_string(value);
 }
@@ -28,16 +29,18 @@ std::string default_text(const T& value) {
 /// is on by default (the help says what it skips).
 void add_flag_option(CLI::App& sub, const std::string& key, const std::string& help, bool& target);
 
-/// Every option of `m` on `sub`, bound to the fields of `opts` (whose values are the defaults shown).
+/// Every option of `m` on `sub` (as its flag, or --key; not the apps' common options, which each
+/// app adds once), bound to the fields of `opts` (whose values are the defaults shown).
 template <class O, class R>
 void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
   for (const ktc::MethodOption<O>& o : m.options) {
+    if (o.common) continue;
     std::visit(
         [&](const auto& ref) {
           auto& target = ref(opts);
           const std::string help = o.help + " (default " + default_text(target) + (o.time ? si_default_help("tau") : "") + ")";
           if constexpr (std::is_same_v<std::decay_t<decltype(target)>, bool>) add_flag_option(sub, o.key, o.help, target);
-          else option(sub, option_name(o.key), target, help);
+          else option(sub, o.flag.empty() ? option_name(o.key) : o.flag, target, help);
         },
         o.ref);
   }

@@ -38,6 +38,15 @@ py::dict bird_defaults(const ktc::BirdOptions& o) {
                   "k_B"_a = o.boltzmann, "rtol"_a = ktc::ChiTableOptions{}.abs_tol);
 }
 
+/// ktc.mixture_transport's: its description's (ktc::mixture_transport_method()) and the order, written
+/// by hand (0 or "converged" is not an OptionKind; ktc/mixture/mixture_method.hpp).
+py::dict mixture_defaults() {
+  py::dict d;
+  ktcpy::add_method_defaults(ktc::mixture_transport_method(), d);
+  d["order"] = ktc::MixtureTransportOptions{}.sonine.order;
+  return d;
+}
+
 /// Every MD function's state keywords (equilibration None: default_equilibration(steps)).
 py::dict md_state_defaults(const ktc::MdState& s) {
   return py::dict("N"_a = s.particles, "steps"_a = s.steps, "dt"_a = s.dt, "seed"_a = s.seed, "m"_a = s.mass,
@@ -90,14 +99,11 @@ void add_dilute_defaults(py::dict& d) {
   const ktc::SonineOrderOptions order;
   transport["order"] = order.order, transport["tol"] = order.order_tol;
   d["transport"] = transport;
-  py::dict mixture = collision_defaults();
-  mixture.attr("pop")("m");  // the species carry their masses
-  mixture["order"] = order.order, mixture["tol"] = order.order_tol, mixture["max_order"] = order.max_order;
-  d["mixture_transport"] = mixture;
+  d["mixture_transport"] = mixture_defaults();
   d["mixture"] = py::dict("dim"_a = ktc::default_mixture_dim);
-  // Enskog's hard-body mixture: the Sonine order and convergence test as the dilute mixture's.
-  d["enskog_mixture_transport"] =
-      py::dict("order"_a = order.order, "tol"_a = order.order_tol, "k_B"_a = ktc::CollisionOptions{}.boltzmann);
+  py::dict enskog_mixture;  // Enskog's hard-body mixture: its description's (order a count there)
+  ktcpy::add_method_defaults(ktc::enskog_mixture_method(), enskog_mixture);
+  d["enskog_mixture_transport"] = enskog_mixture;
   const ktc::VirialOptions v;
   d["virial"] = py::dict("rtol"_a = v.rel_tol, "k_B"_a = v.boltzmann, "max_evaluations"_a = v.max_evaluations);
   d["bird_equilibrium"] = bird_defaults(ktc::BirdOptions{});
@@ -105,11 +111,9 @@ void add_dilute_defaults(py::dict& d) {
   py::dict bs = bird_defaults(shear.bird);
   bs["step"] = shear.step;
   d["bird_shear"] = bs;
-  py::dict exp = collision_defaults();
-  exp.attr("pop")("k_B");  // units="si" or "reduced" decides it
-  const ktc::ExportOptions eo;
-  exp["order"] = ktc::default_export_order, exp["tol"] = order.order_tol, exp["fit_tol"] = eo.rel_tol;
-  exp["coefficients"] = eo.coefficients, exp["T_ref"] = eo.T_ref, exp["name"] = eo.name;
+  py::dict exp;  // the description's (k_B: units="si" or "reduced" decides it), and the order written by hand
+  ktcpy::add_method_defaults(ktc::export_method(), exp);
+  exp["order"] = ktc::ExportMethodOptions{}.sonine.order;
   d["export"] = exp;
 }
 

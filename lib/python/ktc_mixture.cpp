@@ -2,8 +2,9 @@
 // Chapman–Enskog transport (ktc/mixture/mixture_transport.hpp) over temperatures × compositions, as flat
 // columns named by ktc::mixture_columns (ktc-mixture's names); shapes are the Python layer's.
 #include "interruptible.hpp"
-#include "tolerances.hpp"
+#include "method_binding.hpp"
 
+#include <ktc/mixture/mixture_method.hpp>
 #include <ktc/mixture/mixture_spec.hpp>
 #include <ktc/mixture/mixture_transport.hpp>
 #include <ktc/core/parallel.hpp>
@@ -21,15 +22,19 @@ namespace py = pybind11;
 
 namespace {
 
-/// Rows T-major: row t·C + c for temperature t and composition c.
+/// Rows T-major: row t·C + c for temperature t and composition c. The options (max_order, tol, rtol,
+/// k_B, max_evaluations) are ktc::mixture_transport_method()'s, read from `options`; `order` is
+/// written by hand (0: converged; the description's file comment says why).
 py::dict mixture_transport(const ktc::Mixture& mix, const std::vector<double>& T, const std::vector<std::vector<double>>& x,
-                           int order, int max_order, double tol, double rtol, double boltzmann, long max_evaluations,
-                           int threads, std::optional<double> p) {
-  const ktc::SonineOrderOptions so = ktcpy::order_options(order, tol, max_order);
-  const ktc::CollisionOptions o = ktcpy::collision_options(rtol, 1.0, boltzmann, max_evaluations, threads);
+                           int order, const py::dict& options, int threads, std::optional<double> p) {
+  ktc::MixtureTransportOptions m;
+  ktcpy::apply_method_options(ktc::mixture_transport_method(), options, m);
+  m.sonine.order = order, m.collision.threads = threads;
+  const ktc::SonineOrderOptions& so = m.sonine;
+  const ktc::CollisionOptions& o = m.collision;
   ktc::validate_threads("mixture_transport", threads);
   ktc::MixtureColumnOptions columns;
-  columns.boltzmann = boltzmann;
+  columns.boltzmann = o.boltzmann;
   if (p) ktc::validate_pressure("ktc.mixture_transport", *p), columns.pressure = *p;
   const std::vector<ktc::MixtureCoefficientsResult> r =
       ktcpy::interruptible([&] { return ktc::mixture_transport(mix, T, x, so, o); });
@@ -104,6 +109,6 @@ void bind_mixture(py::module_& m) {
         py::arg("names"), py::arg("masses"), py::arg("potentials"), py::arg("unlike"), py::arg("rule"));
   m.def("mixing_rules", &ktc::mixing_rule_names);
   m.def("mixture_transport", &mixture_transport, py::arg("mixture"), py::arg("T"), py::arg("x"), py::arg("order"),
-        py::arg("max_order"), py::arg("tol"), py::arg("rtol"), py::arg("k_B"), py::arg("max_evaluations"), py::arg("threads"), py::arg("p"));
+        py::arg("options"), py::arg("threads"), py::arg("p"));
   m.attr("thermal_diffusion_convention") = ktc::thermal_diffusion_convention;
 }

@@ -39,7 +39,8 @@ void add_method_defaults(const ktc::Method<O, R>& m, py::dict& d) {
     std::visit([&](const auto& ref) { d[o.key.c_str()] = ref(defaults); }, o.ref);
 }
 
-/// `m` as data: {"summary", "options": [{"key", "kind", "type", "default", "help", "time"}], "columns": [{"name", "help", "kind", "words"}]}.
+/// `m` as data: {"summary", "options": [{"key", "kind", "type", "default", "help", "time", "flag", "common"}],
+/// "columns": [{"name", "help", "kind", "words", "span"}]} (flag: the apps' option when not --key).
 template <class O, class R>
 py::dict method_description(const ktc::Method<O, R>& m) {
   O defaults;
@@ -47,17 +48,18 @@ py::dict method_description(const ktc::Method<O, R>& m) {
   for (const ktc::MethodOption<O>& o : m.options) {
     py::dict e;
     e["key"] = o.key, e["kind"] = ktc::to_string(o.kind), e["help"] = o.help, e["time"] = o.time;
+    e["flag"] = o.flag, e["common"] = o.common;
     std::visit([&](const auto& ref) {
       using T = std::decay_t<decltype(ref(defaults))>;
       e["default"] = ref(defaults);
       e["type"] = std::is_same_v<T, bool> ? "bool" : std::is_same_v<T, int> ? "int" : std::is_same_v<T, long> ? "long"
-                  : std::is_same_v<T, double> ? "double" : "uint64";
+                  : std::is_same_v<T, double> ? "double" : std::is_same_v<T, std::string> ? "text" : "uint64";
     }, o.ref);
     options.append(e);
   }
   for (const ktc::MethodColumn<R>& c : m.columns) {
     py::dict e;
-    e["name"] = c.name, e["help"] = c.help, e["words"] = c.words;
+    e["name"] = c.name, e["help"] = c.help, e["words"] = c.words, e["span"] = ktc::to_string(c.span);
     e["kind"] = std::visit([](auto get) -> const char* {
       using V = decltype(get(std::declval<const R&>()));
       if constexpr (std::is_same_v<V, ktc::Status>) return "status";

@@ -234,7 +234,7 @@ _KIND_BAD = {"count": positive_int, "whole": lambda: INT_TYPES + [bad(-1, V)], "
              "nonnegative": nonnegative_real, "real": lambda: REAL_TYPES + NONFINITE, "seed": lambda: SEED,
              "flag": lambda: [bad(1, T_), bad("yes", T_), bad(None, T_)]}
 for _name, _m in ktc._ktc.methods().items():
-    if _name in BASE:
+    if _name in BASE or not _m["state_point"]:  # the described methods not in the registry have their entries above
         continue
     BASE[_name] = dict(pot=LUCY, rho=4.0, T=1.0, N=64, steps=400, dt=0.01, equilibration=None,
                        elongation=ktc._ktc.defaults()[_name]["elongation"], seed=1, m=1.0, k_B=1.0, skin=0.3, threads=1)

@@ -12,6 +12,7 @@
 #include <ktc/core/interrupt.hpp>
 #include <ktc/core/json.hpp>
 #include <ktc/core/method.hpp>
+#include <ktc/core/method_columns.hpp>
 #include <ktc/core/named_value.hpp>
 #include <ktc/core/parallel.hpp>
 #include <ktc/core/quadrature.hpp>
@@ -49,6 +50,7 @@
 // mixture/
 #include <ktc/mixture/mixture.hpp>
 #include <ktc/mixture/mixture_spec.hpp>
+#include <ktc/mixture/mixture_method.hpp>
 #include <ktc/mixture/mixture_transport.hpp>
 
 // bird/
@@ -61,6 +63,7 @@
 #include <ktc/dense/enskog_md.hpp>
 #include <ktc/dense/enskog_mixture.hpp>
 #include <ktc/dense/enskog_mixture_columns.hpp>
+#include <ktc/dense/enskog_mixture_method.hpp>
 
 // md/
 #include <ktc/md/correlator.hpp>
@@ -86,6 +89,7 @@
 
 // export/
 #include <ktc/export/export.hpp>
+#include <ktc/export/export_method.hpp>
 #include <ktc/export/transport_fit.hpp>
 
 // sph/

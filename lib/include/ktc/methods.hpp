@@ -1,7 +1,7 @@
 #pragma once
 /// \file methods.hpp
 /// Every method described once (ktc/core/method.hpp), at the top of the stack (it includes md/,
-/// dense/ and bird/). The registry of state-point MD methods (ktc/md/state_point_method.hpp):
+/// dense/, bird/, mixture/ and export/). The registry of state-point MD methods (ktc/md/state_point_method.hpp):
 /// ktc-md-transport has a subcommand, Python a function (ktc.NAME) and the docs an option table
 /// for each entry, all generated from it — a new method is one more line in
 /// for_each_state_point_method (docs/extending.md, "A new MD method"). And the described methods
@@ -10,11 +10,14 @@
 /// docs/method_reference.md.
 #include <ktc/bird/bird_method.hpp>
 #include <ktc/dense/enskog_md.hpp>
+#include <ktc/dense/enskog_mixture_method.hpp>
+#include <ktc/export/export_method.hpp>
 #include <ktc/md/eos_method.hpp>
 #include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow_method.hpp>
 #include <ktc/md/sllod_method.hpp>
 #include <ktc/md/transverse_current.hpp>
+#include <ktc/mixture/mixture_method.hpp>
 
 namespace ktc {
 
@@ -34,6 +37,9 @@ void for_each_described_method(F&& f) {
   f(eos_method());
   f(bird_equilibrium_method());
   f(bird_shear_method());
+  f(mixture_transport_method());
+  f(enskog_mixture_method());
+  f(export_method());
 }
 
 }  // namespace ktc

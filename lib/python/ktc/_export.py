@@ -33,15 +33,15 @@ def export(format, pot, T, units="reduced", m=_X["m"], order=_X["order"], rtol=_
     :func:`mixture` (for ``cantera``): every species' fits and the unlike pairs' binary diffusion
     at the first approximation; its species carry their masses (``m`` and ``name`` do not apply)."""
     shape, (t,) = _broadcast("export", T=T)
+    options = dict(rtol=rtol, max_evaluations=max_evaluations, tol=tol, fit_tol=fit_tol, coefficients=coefficients)
     if isinstance(pot, _ktc.Mixture):
         for key, value, default in (("m", m, _X["m"]), ("name", name, _X["name"]), ("T_ref", T_ref, _X["T_ref"])):
             if value != default:
                 raise InvalidArgument(_ktc.invalid_argument_message("ktc.export", key, _shown(value),
                                                                     "does not apply to a mixture (its species carry theirs)"))
-        return _ktc.export_mixture(format, pot, list(t), order, tol, rtol, max_evaluations, fit_tol, coefficients,
-                                   output or "", units == "si", threads)
-    return _ktc.export(format, pot, list(t), order, tol, rtol, m, max_evaluations, fit_tol, coefficients, T_ref, name,
-                       output or "", units == "si", threads)
+        return _ktc.export_mixture(format, pot, list(t), order, options, output or "", units == "si", threads)
+    options.update(m=m, T_ref=T_ref, name=name)  # the keys of the library's description (ktc::export_method())
+    return _ktc.export(format, pot, list(t), order, options, output or "", units == "si", threads)
 
 
 # ---- the cache of cross-section tables (ktc/dilute/cross_section_cache.hpp) ----------------------------

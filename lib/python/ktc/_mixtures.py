@@ -56,8 +56,8 @@ def mixture_transport(mix, T, x, order=_D["mixture_transport"]["order"], max_ord
     xs = _np.atleast_2d(x)
     if xs.ndim != 2:
         raise InvalidArgument(_ktc.invalid_argument_message("ktc.mixture_transport", "x", _shown(x), "must be 1-D or 2-D"))
-    cols = _ktc.mixture_transport(mix, t.ravel().tolist(), xs.tolist(), order, max_order, tol, rtol, k_B, max_evaluations,
-                                  threads, p)
+    options = dict(max_order=max_order, tol=tol, rtol=rtol, k_B=k_B, max_evaluations=max_evaluations)  # the description's keys
+    cols = _ktc.mixture_transport(mix, t.ravel().tolist(), xs.tolist(), order, options, threads, p)
     shape = _np.shape(T) + ((xs.shape[0],) if _np.ndim(x) == 2 else ())
     return Result(cols, shape if shape else (1,), "mixture_transport")
 

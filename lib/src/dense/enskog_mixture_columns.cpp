@@ -1,6 +1,9 @@
-// Enskog's hard-body mixture as named values: see ktc/dense/enskog_mixture_columns.hpp.
+// Enskog's hard-body mixture as named values (its description's columns, enskog_mixture_method.cpp):
+// see ktc/dense/enskog_mixture_columns.hpp.
 #include <ktc/dense/enskog_mixture_columns.hpp>
 
+#include <ktc/core/method_columns.hpp>
+#include <ktc/dense/enskog_mixture_method.hpp>
 #include <ktc/dilute/sonine_transport.hpp>
 
 #include <cmath>
@@ -38,21 +41,10 @@ EnskogMixtureColumns enskog_mixture_columns(const HardMixtureTransportResult& r,
   const SonineValue eta = sonine_value(r.eta, order), kappa = sonine_value(r.kappa, order);
   EnskogMixtureColumns row;
   row.status = worst(r.status, worst(eta.status, kappa.status));
-  std::vector<NamedValue>& out = row.values;
-  out = {{"eta", eta.value},
-                              {"eta_error", eta.error},
-                              {"kappa", kappa.value},
-                              {"kappa_error", kappa.error},
-                              {"eta_maxwellian", r.eta_maxwellian},
-                              {"kappa_maxwellian", r.kappa_maxwellian}};
-  for (std::size_t i = 0; i < S; ++i) out.push_back({"K_eta_" + names[i], r.K_eta[i]});
-  for (std::size_t i = 0; i < S; ++i) out.push_back({"K_kappa_" + names[i], r.K_kappa[i]});
-  for (std::size_t i = 0; i < S; ++i)
-    for (std::size_t j = i; j < S; ++j) out.push_back({"chi_" + names[i] + "_" + names[j], r.chi[i * S + j]});
-  for (std::size_t i = 0; i < S; ++i)
-    for (std::size_t j = i; j < S; ++j) out.push_back({"Dratio_" + names[i] + "_" + names[j], r.diffusion_ratio[i * S + j]});
-  out.push_back({"eta_order", static_cast<double>(eta.order), true});
-  out.push_back({"kappa_order", static_cast<double>(kappa.order), true});
+  const int species = static_cast<int>(S);
+  row.values = named_values(enskog_mixture_method().columns, names, [&](int i, int j) {
+    return EnskogMixtureCell{&r, eta, kappa, row.status, i, j, species};
+  });
   return row;
 }
 

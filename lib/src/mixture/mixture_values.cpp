@@ -1,6 +1,7 @@
 // A mixture's collision integrals and transport over a list of temperatures
 // (ktc/mixture/mixture_transport.hpp): the unit-mass Ω of each pair potential scaled to each pair,
-// the values at an order and their columns, and the diffusion coefficients at a pressure.
+// the values at an order, and the diffusion coefficients at a pressure (their columns:
+// mixture_method.cpp).
 #include <ktc/mixture/mixture_transport.hpp>
 
 #include "mixture/mixture_sonine_solves.hpp"
@@ -122,47 +123,5 @@ double diffusion_at_pressure(double nD, double T, double pressure, double boltzm
 }
 
 void validate_pressure(const char* function, double pressure) { require_positive(function, "p", pressure); }
-
-std::vector<NamedValue> mixture_columns(const Mixture& mix, const MixtureCoefficientsResult& v,
-                                        const MixtureColumnOptions& o) {
-  const int S = mix.size();
-  auto name = [&](int i) { return mix.species(i).name; };
-  const auto at = [S](int i, int j) { return static_cast<std::size_t>(i * S + j); };
-  std::vector<NamedValue> out;
-  for (int i = 0; i < S; ++i) out.push_back({"x_" + name(i), v.x.at(static_cast<std::size_t>(i))});
-  auto both = [&out](const std::string& n, const SonineValue& s) {
-    out.push_back({n, s.value});
-    out.push_back({n + "_error", s.error});
-  };
-  both("eta", v.eta), both("kappa", v.kappa), both("kappa_prime", v.kappa_prime);
-  for (int i = 0; i < S; ++i)
-    for (int j = i + 1; j < S; ++j) {
-      const std::string pair = name(i) + "_" + name(j);
-      const SonineValue& nD = v.binary_diffusion[at(i, j)];
-      both("nD_" + pair, nD);
-      if (o.pressure > 0) {
-        const double per = diffusion_at_pressure(1, v.T, o.pressure, o.boltzmann);  // 1/n
-        both("D_" + pair, {nD.value * per, nD.error * per, nD.order, nD.converged, nD.status});
-      }
-    }
-  for (int i = 0; i < S; ++i)
-    for (int j = 0; j < S; ++j)
-      if (i != j) both("fick_" + name(i) + "_" + name(j), v.fick_diffusion[at(i, j)]);
-  for (int i = 0; i < S; ++i) both("DT_" + name(i), v.thermal_diffusion[static_cast<std::size_t>(i)]);
-  for (int i = 0; i < S; ++i) both("kT_" + name(i), v.thermal_diffusion_ratio[static_cast<std::size_t>(i)]);
-  if (S == 2) {
-    const double x12 = v.x[0] * v.x[1];
-    const SonineValue& k = v.thermal_diffusion_ratio[0];
-    both("alphaT_" + name(0) + "_" + name(1), {k.value / x12, k.error / x12, k.order, k.converged, k.status});
-  }
-  const int nd_order = S > 1 ? v.binary_diffusion[at(0, 1)].order : 0;
-  out.push_back({"eta_order", static_cast<double>(v.eta.order), true});
-  out.push_back({"kappa_order", static_cast<double>(v.kappa.order), true});
-  out.push_back({"nD_order", static_cast<double>(nd_order), true});
-  out.push_back({"kT_order", static_cast<double>(v.thermal_diffusion_ratio[0].order), true});
-  out.push_back({"cross_sections", static_cast<double>(v.cross_sections), true});
-  out.push_back({"evaluations", static_cast<double>(v.evaluations), true});
-  return out;
-}
 
 }  // namespace ktc

@@ -7,13 +7,17 @@
 /// docs/extending.md, "A new MD method"). Typed: a reference is a function of the options struct,
 /// a getter a function of the result, both checked by the compiler; no macro layer.
 ///
-/// Naming: an option's key is its Python keyword and, with '_' written '-', the apps' --key; a
-/// column's name is the apps' header word and the Python result's key.
+/// Naming: an option's key is its Python keyword and, with '_' written '-', the apps' --key (unless
+/// the option names its app flag: MethodOption::flag); a column's name is the apps' header word and
+/// the Python result's key — for a column per species or pair (MethodColumn::span) a template
+/// whose NAME (species) or A_B (pairs) the species' names replace (ktc/core/method_columns.hpp).
 #include <ktc/core/error.hpp>
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -30,6 +34,7 @@ enum class OptionKind {
   whole,  ///< a whole number ≥ 0
   seed,   ///< an unsigned 64-bit integer
   flag,   ///< on or off
+  text,   ///< a word or name (e.g. the species' name in an export's files)
 };
 const char* to_string(OptionKind k) noexcept;
 
@@ -37,18 +42,32 @@ const char* to_string(OptionKind k) noexcept;
 /// GreenKuboOptions::state.dt, are as easy as direct ones).
 template <class O>
 using OptionRef = std::variant<std::function<double&(O&)>, std::function<int&(O&)>, std::function<long&(O&)>,
-                               std::function<std::uint64_t&(O&)>, std::function<bool&(O&)>>;
+                               std::function<std::uint64_t&(O&)>, std::function<bool&(O&)>,
+                               std::function<std::string&(O&)>>;
 
 /// One option of a method over the options struct O.
 template <class O>
 struct MethodOption {
   MethodOption(std::string key_, std::string help_, OptionKind kind_, OptionRef<O> ref_, bool time_ = false)
       : key(std::move(key_)), help(std::move(help_)), kind(kind_), ref(std::move(ref_)), time(time_) {}
-  std::string key;  ///< Python keyword; the apps' --key with '_' as '-'
+  /// The apps take it as `flag_` rather than --key (e.g. --order-tol for Python's tol).
+  MethodOption& app_flag(std::string flag_) {
+    flag = std::move(flag_);
+    return *this;
+  }
+  /// The apps take it among their common options, as `flag_` (e.g. --units for k_B,
+  /// --max-evaluations): add_method_options leaves it to them.
+  MethodOption& common_flag(std::string flag_) {
+    flag = std::move(flag_), common = true;
+    return *this;
+  }
+  std::string key;  ///< Python keyword; the apps' --key with '_' as '-' unless `flag` says otherwise
   std::string help;
   OptionKind kind;
   OptionRef<O> ref;
-  bool time;  ///< a time (in the potential's time scale τ; its SI default is scaled by τ)
+  bool time;           ///< a time (in the potential's time scale τ; its SI default is scaled by τ)
+  std::string flag;    ///< the apps' option when it is not --key ("" : --key)
+  bool common = false;  ///< one of the apps' common options (`flag`), not added per method
 };
 
 /// The field `member` of O (or `member` of the struct O::*outer).
@@ -68,15 +87,47 @@ OptionRef<O> field(S O::*outer, T S::*member) {
 template <class R>
 using ColumnGetter = std::variant<double (*)(const R&), long (*)(const R&), Status (*)(const R&), const char* (*)(const R&)>;
 
-/// One column of a method's result R.
+/// Which columns one description stands for: one, or one per species or pair of a mixture (its name a
+/// template: NAME the species', A_B the pair's names; ktc/core/method_columns.hpp expands them).
+enum class ColumnSpan {
+  one,
+  species,        ///< NAME: every species
+  pairs,          ///< A_B: every unlike pair, A before B
+  ordered_pairs,  ///< A_B: every ordered unlike pair (A_B and B_A)
+  all_pairs,      ///< A_B: every pair A ≤ B, the like pairs A_A included
+  binary,         ///< A_B: the first and second species, of a two-species mixture only
+};
+const char* to_string(ColumnSpan s) noexcept;
+
+/// One column of a method's result R (for a templated column, R is what its getter reads at one
+/// species or pair: the caller's view of the result there).
 template <class R>
 struct MethodColumn {
   MethodColumn(std::string name_, std::string help_, ColumnGetter<R> get_, std::vector<std::string> words_ = {})
       : name(std::move(name_)), help(std::move(help_)), get(get_), words(std::move(words_)) {}
+  /// One column per species or pair (`name` a template).
+  MethodColumn& per(ColumnSpan s) {
+    span = s;
+    return *this;
+  }
+  /// Expanded in the same loop over the species or pairs as the column before it (a value's
+  /// `_error` beside it: nD_A_B, nD_A_B_error, … for each pair in turn).
+  MethodColumn& beside_previous() {
+    beside = true;
+    return *this;
+  }
+  /// Present only in the results where `when` holds (e.g. D_A_B only with a pressure).
+  MethodColumn& only_if(bool (*when_)(const R&)) {
+    when = when_;
+    return *this;
+  }
   std::string name;
   std::string help;
   ColumnGetter<R> get;
   std::vector<std::string> words;  ///< a word column's values, in the order of their codes
+  ColumnSpan span = ColumnSpan::one;
+  bool beside = false;
+  bool (*when)(const R&) = nullptr;  ///< nullptr: always present
 };
 
 /// A method: name, one-line summary, options over O and the columns of its result R.
@@ -101,11 +152,16 @@ struct Method {
   }
 };
 
-/// The value of option `o` in `opts` as a double (a flag is 0 or 1): the default, read from O{}.
+/// The value of option `o` in `opts` as a double (a flag is 0 or 1; a text has none: NaN): the
+/// default, read from O{}.
 template <class O>
 double option_value(const MethodOption<O>& o, const O& opts) {
   O copy = opts;
-  return std::visit([&](const auto& ref) { return static_cast<double>(ref(copy)); }, o.ref);
+  return std::visit([&](const auto& ref) {
+    const auto& v = ref(copy);
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>) return std::numeric_limits<double>::quiet_NaN();
+    else return static_cast<double>(v);
+  }, o.ref);
 }
 
 }  // namespace ktc
