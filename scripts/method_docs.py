@@ -50,7 +50,7 @@ def method_section(name, m):
                   f"- precision on demand (`--target-error`, `target_error`): {m['target_what'] if m['target'] else 'no'}",
                   f"- LAMMPS engine (`--engine lammps`, `engine=\"lammps\"`): {'yes' if m['lammps'] else 'no'}"]
     else:
-        lines += [f"- Python: `ktc.{name}`; its app: docs/apps.md and docs/md_transport.md (a subcommand written by hand, "
+        lines += [f"- Python: `ktc.{name}`; its app: docs/apps.md and docs/md_transport.md (written by hand, "
                   "its options below and its columns read from the description)"]
         if any(c.get("span", "one") != "one" for c in m["columns"]):
             lines += ["- columns per species or pair: NAME, A_B in a column's name stand for the species' names"]

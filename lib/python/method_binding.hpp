@@ -40,7 +40,8 @@ void add_method_defaults(const ktc::Method<O, R>& m, py::dict& d) {
 }
 
 /// `m` as data: {"summary", "options": [{"key", "kind", "type", "default", "help", "time", "flag", "common"}],
-/// "columns": [{"name", "help", "kind", "words", "span"}]} (flag: the apps' option when not --key).
+/// "columns": [{"name", "help", "kind", "words", "span", "beside"}]} (flag: the apps' option when not
+/// --key; span, beside: a templated column's, ktc/core/method_columns.hpp).
 template <class O, class R>
 py::dict method_description(const ktc::Method<O, R>& m) {
   O defaults;
@@ -60,6 +61,7 @@ py::dict method_description(const ktc::Method<O, R>& m) {
   for (const ktc::MethodColumn<R>& c : m.columns) {
     py::dict e;
     e["name"] = c.name, e["help"] = c.help, e["words"] = c.words, e["span"] = ktc::to_string(c.span);
+    e["beside"] = c.beside;
     e["kind"] = std::visit([](auto get) -> const char* {
       using V = decltype(get(std::declval<const R&>()));
       if constexpr (std::is_same_v<V, ktc::Status>) return "status";

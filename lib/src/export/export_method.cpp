@@ -57,7 +57,8 @@ std::vector<MethodOption<ExportMethodOptions>> export_options() {
 
 const Method<ExportMethodOptions, ExportReportRow>& export_method() {
   static const Method<ExportMethodOptions, ExportReportRow> m{
-      "export", "ktc's transport coefficients written in the formats of the programs that use them, each fit with its largest error",
+      "export",
+      "the transport coefficients written in the formats of the programs that use them (ktc-export), each fit with its largest error",
       export_options(), report_columns()};
   return m;
 }

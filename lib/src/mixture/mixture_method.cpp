@@ -110,7 +110,7 @@ std::vector<MethodOption<MixtureTransportOptions>> mixture_transport_options() {
 const Method<MixtureTransportOptions, MixtureColumnCell>& mixture_transport_method() {
   static const Method<MixtureTransportOptions, MixtureColumnCell> m{
       "mixture_transport",
-      "Chapman-Enskog transport of a dilute gas mixture at Sonine order N (order: 1 ... 11, or converged; rows begin with T)",
+      "Chapman-Enskog transport of a dilute gas mixture at Sonine order N (ktc-mixture; order: 1 ... 11, or converged; rows begin with T)",
       mixture_transport_options(), mixture_transport_columns()};
   return m;
 }
