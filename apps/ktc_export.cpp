@@ -58,6 +58,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, ExportAppOptions& o
     return opt.help + " (default " + ktc::app::help_value(ktc::option_value(opt, o.method)) + ")";
   };
   co.rtol = o.method.collision.rel_tol, co.mass = o.method.collision.mass;
+  co.max_evaluations = o.method.collision.max_evaluations;
   ktc::app::add_common_options(cli, co, common_help("rtol"), common_help("m"));
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
@@ -91,7 +92,8 @@ ktc::app::Table report(const ktc::Export& e, const ktc::TransportData& d, const 
   t.meta = {{"format", e.format}, {"potential", what}, {"order", o.order_text},
             {"units", ktc::app::units_description(co, d.dim)}};
   t.columns = report_columns();
-  for (const auto& f : e.fits) t.rows.push_back(ktc::app::method_cells(ktc::export_method(), ktc::ExportReportRow{&f, o.method.fit.rel_tol}));
+  for (const auto& f : e.fits)
+    t.rows.push_back(ktc::app::method_cells(ktc::export_method(), ktc::ExportReportRow{&f, o.method.fit.rel_tol}));
   return t;
 }
 

@@ -74,6 +74,7 @@ void add_options(CLI::App& cli, ktc::app::CommonOptions& co, MixtureAppOptions& 
       ->type_name("PRESSURE");
   ktc::app::add_threads_option(cli, o.threads);
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
+  co.max_evaluations = o.method.collision.max_evaluations;  // the description's default (a common option)
   ktc::app::add_budget_option(cli, co);
   ktc::app::add_units_option(cli, co);
   cli.add_flag("--sequence", o.sequence, "print every order 1 … --max-order (not with --order)");
