@@ -18,6 +18,7 @@ namespace ktc::app {
 template <class T>
 std::string default_text(const T& value) {
   if constexpr (std::is_same_v<T, bool>) return value ? "on" : "off";
+  else if constexpr (std::is_same_v<T, std::string>) return value;
   else if constexpr (std::is_floating_point_v<T>) return help_value(value);
   else return std::to_string(value);
 }
@@ -26,10 +27,12 @@ std::string default_text(const T& value) {
 /// default; --no-key turns it off when it is on by default (the help says what it skips).
 void add_flag_option(CLI::App& sub, const std::string& name, const std::string& help, bool& target);
 
-/// Every option of `m` on `sub`, bound to the fields of `opts` (whose values are the defaults shown).
+/// Every option of `m` on `sub` (as its flag, or --key; not the apps' common options, which each
+/// app adds once), bound to the fields of `opts` (whose values are the defaults shown).
 template <class O, class R>
 void add_method_options(CLI::App& sub, const ktc::Method<O, R>& m, O& opts) {
   for (const ktc::MethodOption<O>& o : m.options) {
+    if (o.common) continue;
     std::visit(
         [&](const auto& ref) {
           auto& target = ref(opts);

@@ -1,5 +1,5 @@
-// The spellings of ktc/core/method.hpp's option kinds (the fault suite's kind names), and the
-// front ends' keys of options fields.
+// The spellings of ktc/core/method.hpp's option kinds (the fault suite's kind names) and column
+// spans, the apps' option names and the front ends' keys of options fields.
 #include <ktc/core/method.hpp>
 
 #include <algorithm>
@@ -16,6 +16,19 @@ const char* to_string(OptionKind k) noexcept {
     case OptionKind::whole: return "whole";
     case OptionKind::seed: return "seed";
     case OptionKind::flag: return "flag";
+    case OptionKind::text: return "text";
+  }
+  return "?";
+}
+
+const char* to_string(ColumnSpan s) noexcept {
+  switch (s) {
+    case ColumnSpan::one: return "one";
+    case ColumnSpan::species: return "species";
+    case ColumnSpan::pairs: return "pairs";
+    case ColumnSpan::ordered_pairs: return "ordered_pairs";
+    case ColumnSpan::all_pairs: return "all_pairs";
+    case ColumnSpan::binary: return "binary";
   }
   return "?";
 }
