@@ -4,8 +4,9 @@ numbers, differences and error bars beside the paper's; the cold/hot limits and 
 interpolation formula; the kinetic-model ratio table; Figs. 1-3 as PNG; one index.md to open.
 Beyond the paper (--only dense runs just this part): the dense fluid by MD — η, κ, D at the Tables
 2/3 state points, η(ρ) and κ(ρ) at kT = 1 against the dilute limit and Enskog (Fig. 4), the N
-dependence of the 2D Green–Kubo integrals (Fig. 5), Green–Kubo against SLLOD and heat flow, and a
-hard-disk-like potential against Enskog.
+dependence of the 2D Green–Kubo integrals (Fig. 5), Green–Kubo against SLLOD and heat flow, a
+hard-disk-like potential against Enskog, and η(k → 0) of the transverse current against Green–Kubo
+in 3D.
 
     scripts/paper.py [--build build] [--out paper] [--quick] [--threads N] [--only dense]
 
@@ -444,7 +445,28 @@ def dense_fluid(args, plt):
                          fmt(he["eta"], 4), fmt(he["kappa"], 4), fmt(he["D"], 4)],
                         ["MD / Enskog", fmt(float(hg["eta"]) / float(he["eta"]), 3), fmt(float(hg["kappa"]) / float(he["kappa"]), 3),
                          fmt(float(hg["D"]) / float(he["D"]), 3)]]))
-    return md
+    return md + eta_k_section(args)
+
+
+def eta_k_section(args):
+    """η(k) of the transverse current: its k → 0 fit against Green–Kubo, Lucy 3D ρ = 4, kT = 1 (issue 32;
+    docs/md_transport.md, "η(k)": there two seeds, here one)."""
+    q, mt, th = args.quick, "ktc-md-transport", ["--threads", args.threads, "--quiet"]
+    state = ["--potential", "lucy:dim=3", "--rho", 4, "--T", 1]
+    tc = run(args, mt, "transverse-current", *state, "--N", 500 if q else 4000, "--elongation", 4,
+             "--steps", 2000 if q else 340000, "--equilibration", 200 if q else 20000, "--blocks", 4 if q else 16,
+             "--t-max", 2 if q else 70, *th)[0]
+    gk = run(args, mt, "green-kubo", *state, "--N", 64 if q else 1000, "--runs", 2, "--blocks", 4 if q else 8,
+             "--steps", 2000 if q else 300000, "--t-max", 0.5 if q else 10, "--no-diffusion", *th)[0]
+    save(args, "eta_k_3d.csv", [tc])
+    diff = float(tc["eta0"]) - float(gk["eta"])
+    err = math.hypot(float(tc["eta0_error"]), float(gk["eta_error"]))
+    rows = [[fmt(tc[f"k{n}"], 3), pm(tc, f"eta_k{n}")] for n in (1, 2, 3)]
+    return ["\n### η(k) by the transverse current against Green–Kubo (Lucy 3D, ρ = 4, kT = 1)\n",
+            f"`transverse-current`, N = {tc['N']} in a box 4 × as long as wide: η(k) at its three smallest "
+            f"wavevectors, and the fit η0 − a k²: η0 = {pm(tc, 'eta0')} ({tc['status']}); Green–Kubo (N = {gk['N']}): "
+            f"η = {pm(gk, 'eta')}; difference {fmt(diff, 3)} ± {fmt(err, 3)}.\n",
+            md_table(["k", "η(k)"], rows)]
 
 
 if __name__ == "__main__":
