@@ -172,6 +172,11 @@ _KINDS = {
 }
 
 
+#: A described option's kind by its C++ type (ktc._ktc.methods(): the library's description).
+_TYPE_KINDS = {"int": _int, "long": _long, "double": _real, "bool": _flag, "uint64": _seed, "text": _text}
+_DESCRIBED = {name: {o["key"]: _TYPE_KINDS[o["type"]] for o in m["options"]} for name, m in _ktc.methods().items()}
+
+
 def _shown(v):
     """A value as an error message shows it."""
     text = repr(v)
@@ -193,12 +198,13 @@ def _check_keywords(name, sig, kwargs):
 
 
 def _checked(**overrides):
-    """Decorator: every argument converted by its kind (_KINDS, or `overrides` for this function)
-    before the body runs; a refusal raises ktc.InvalidArgument (ValueError) or TypeError with ktc's
+    """Decorator: every argument converted by its kind (`overrides` for this function, else its
+    description's where ktc.<name> is a described method, else _KINDS) before the body runs; a refusal raises ktc.InvalidArgument (ValueError) or TypeError with ktc's
     message: ``ktc.omega: invalid argument l = 1.5 (must be an integer)``."""
     def wrap(f):
         sig = _inspect.signature(f)
-        kinds = {name: overrides.get(name, _KINDS.get(name)) for name in sig.parameters
+        described = _DESCRIBED.get(f.__name__, {})
+        kinds = {name: overrides.get(name, described.get(name, _KINDS.get(name))) for name in sig.parameters
                  if sig.parameters[name].kind is not _inspect.Parameter.VAR_KEYWORD}
         missing = [name for name, kind in kinds.items() if kind is None]
         assert not missing, f"ktc.{f.__name__}: no kind for {missing}"

@@ -5,7 +5,7 @@ import inspect as _inspect
 import numpy as _np
 
 from . import _ktc
-from ._arguments import _D, _array, _checked, _flag, _int, _long, _optional, _real, _seed
+from ._arguments import _D, _array, _checked, _int, _optional, _real
 from ._results import Result, _summary
 from ._dilute import _broadcast
 
@@ -73,7 +73,6 @@ def sllod_shear(pot, rho, T, rate, N=_S["N"], steps=_S["steps"], dt=_S["dt"], eq
 
 # ---- the registry's state-point MD methods (ktc/methods.hpp), generated -----------------
 
-_OPTION_KINDS = {"int": _int, "long": _long, "double": _real, "bool": _flag, "uint64": _seed}
 _METHODS = _ktc.methods()
 
 
@@ -126,7 +125,7 @@ def _state_point_function(name, notes=""):
     body.__name__ = body.__qualname__ = name
     body.__signature__ = sig
     body.__doc__ = _method_doc(name, notes)
-    return _checked(**{o["key"]: _OPTION_KINDS[o["type"]] for o in _METHODS[name]["options"]})(body)
+    return _checked()(body)  # the kinds of the description's options (_arguments._DESCRIBED)
 
 
 green_kubo = _state_point_function("green_kubo", notes=(
