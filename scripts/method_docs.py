@@ -43,8 +43,9 @@ def method_section(name, m):
                   f"- precision on demand (`--target-error`, `target_error`): {m['target_what'] if m['target'] else 'no'}",
                   f"- LAMMPS engine (`--engine lammps`, `engine=\"lammps\"`): {'yes' if m['lammps'] else 'no'}"]
     else:
-        lines += [f"- Python: `ktc.{name}`; its app: docs/apps.md and docs/md_transport.md (written by hand: it takes "
-                  "the options below as their app option says, and prints the columns below among its own)"]
+        app = (f"`{m['app']}` (written by hand: it takes the options below as their app option says, and prints "
+               "the columns below among its own; docs/apps.md)") if m["app"] else "none (Python only)"
+        lines += [f"- Python: `ktc.{name}`; app: {app}"]
         if any(c.get("span", "one") != "one" for c in m["columns"]):
             lines += ["- columns per species or pair: NAME, A_B in a column's name stand for the species' names"]
     lines += ["", "| Python keyword | app option | kind | default | what |", "|---|---|---|---|---|"]

@@ -73,7 +73,7 @@ py::dict method_description(const ktc::Method<O, R>& m) {
     columns.append(e);
   }
   py::dict d;
-  d["summary"] = m.summary, d["options"] = options, d["columns"] = columns;
+  d["summary"] = m.summary, d["options"] = options, d["columns"] = columns, d["app"] = m.app;
   return d;
 }
 

@@ -43,7 +43,7 @@ const Method<EnskogMixtureOptions, EnskogMixtureCell>& enskog_mixture_method() {
            .app_flag("--order-tol"),
        MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units)", OptionKind::positive, field(&O::boltzmann))
            .common_flag("--units")},
-      enskog_columns()};
+      enskog_columns(), "ktc-mixture --enskog"};
   return m;
 }
 

@@ -96,7 +96,7 @@ const Method<ScatteringOptions, DeflectionResult>& deflection_method() {
                                              {MethodOption<O>("abs_tol", "absolute error target on chi (radians)",
                                                               OptionKind::positive, field(&O::abs_tol))
                                                   .app_flag("--tol")},
-                                             deflection_columns()};
+                                             deflection_columns(), "ktc-scatter"};
   return m;
 }
 
@@ -117,7 +117,7 @@ const Method<CollisionOptions, OmegaResult>& omega_method() {
       "omega", "the Chapman-Enskog collision integral Omega(l,s)(T) and its reduced Omega*",
       collision_option_list<CollisionOptions>(
           +[](CollisionOptions& o) -> CollisionOptions& { return o; }, "relative error target on Omega(l,s)"),
-      omega_columns()};
+      omega_columns(), "ktc-viscosity --omega"};
   return m;
 }
 
@@ -129,7 +129,7 @@ const Method<TransportOptions, SonineOrderResult>& transport_method() {
         "transport", "Chapman-Enskog eta, kappa and nD of a dilute gas at a Sonine order",
         collision_option_list<O>(
             +[](O& o) -> CollisionOptions& { return o.collision; }, "relative error target on eta, kappa and nD"),
-        transport_columns()};
+        transport_columns(), "ktc-viscosity"};
     d.options.insert(d.options.begin() + 1,
                      MethodOption<O>("tol", "relative agreement of successive orders for order converged",
                                      OptionKind::positive, field(&O::sonine, &SonineOrderOptions::order_tol))
@@ -153,7 +153,7 @@ const Method<VirialOptions, VirialResult>& virial_method() {
        MethodOption<O>("max_evaluations", "work budget of each B2 or B3 in Mayer-function evaluations (<= 0: unlimited)",
                        OptionKind::whole, field(&O::max_evaluations))
            .common_flag("--max-evaluations")},
-      virial_columns()};
+      virial_columns(), "ktc-virial"};
   return m;
 }
 

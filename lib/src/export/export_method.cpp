@@ -59,7 +59,7 @@ const Method<ExportMethodOptions, ExportReportRow>& export_method() {
   static const Method<ExportMethodOptions, ExportReportRow> m{
       "export",
       "the transport coefficients written in the formats of the programs that use them (ktc-export), each fit with its largest error",
-      export_options(), report_columns()};
+      export_options(), report_columns(), "ktc-export"};
   return m;
 }
 

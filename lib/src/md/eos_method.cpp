@@ -31,7 +31,7 @@ const Method<EosOptions, EosResult>& eos_method() {
   using O = EosOptions;
   static const Method<O, EosResult> m{"md_eos", "the equation of state by MD (isokinetic or isoenergetic)",
                                       {{"blocks", "coarsest blocking level of the errors", OptionKind::count, field(&O::blocks)}},
-                                      eos_columns()};
+                                      eos_columns(), "ktc-eos"};
   return m;
 }
 

@@ -33,7 +33,7 @@ const Method<SllodOptions, SllodResult>& sllod_method() {
   using O = SllodOptions;
   static const Method<O, SllodResult> m{"sllod_shear", "SLLOD shear flow with Lees-Edwards boundaries: eta(rate), N1, N2",
                                         {{"blocks", "coarsest blocking level of the errors", OptionKind::count, field(&O::blocks)}},
-                                        sllod_columns()};
+                                        sllod_columns(), "ktc-md-transport shear"};
   return m;
 }
 

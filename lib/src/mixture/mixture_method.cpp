@@ -111,7 +111,7 @@ const Method<MixtureTransportOptions, MixtureColumnCell>& mixture_transport_meth
   static const Method<MixtureTransportOptions, MixtureColumnCell> m{
       "mixture_transport",
       "Chapman-Enskog transport of a dilute gas mixture at Sonine order N (ktc-mixture; order: 1 ... 11, or converged; rows begin with T)",
-      mixture_transport_options(), mixture_transport_columns()};
+      mixture_transport_options(), mixture_transport_columns(), "ktc-mixture"};
   return m;
 }
 

@@ -159,6 +159,9 @@ struct Method {
   std::string summary;
   std::vector<MethodOption<O>> options;
   std::vector<MethodColumn<R>> columns;
+  /// The app (and its mode) that offers it, for the docs: "ktc-viscosity", "ktc-mixture --enskog";
+  /// empty: Python only. (A state-point method's is its ktc-md-transport subcommand.)
+  std::string app = {};
 
   /// The option called `key`, or nullptr.
   const MethodOption<O>* option(const std::string& key) const {
