@@ -108,6 +108,8 @@ target_sources(ktc PRIVATE
 )
 # sph/: the paper's scaling and viscosity fit
 target_sources(ktc PRIVATE
+  src/sph/binary_encounter.cpp
+  src/sph/equation_of_state.cpp
   src/sph/scaling.cpp
   src/sph/viscosity_fit.cpp
 )

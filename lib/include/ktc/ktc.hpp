@@ -93,6 +93,8 @@
 #include <ktc/export/transport_fit.hpp>
 
 // sph/
+#include <ktc/sph/binary_encounter.hpp>
+#include <ktc/sph/equation_of_state.hpp>
 #include <ktc/sph/scaling.hpp>
 #include <ktc/sph/viscosity_fit.hpp>
 
