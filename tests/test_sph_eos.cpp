@@ -5,6 +5,8 @@
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/sph/binary_encounter.hpp>
 #include <ktc/sph/equation_of_state.hpp>
+#include <ktc/sph/sph_fluid.hpp>
+#include <ktc/core/constants.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -114,4 +116,27 @@ TEST_CASE("binary encounter: bad input is refused", "[sph]") {
                     Catch::Contains("not a smooth-particle kernel"));
   CHECK(eos_form_from_string("Tait") == EosForm::tait);
   CHECK_THROWS_WITH(eos_form_from_string("isotermal"), Catch::Contains("did you mean"));
+}
+
+TEST_CASE("SPH fluid: PySPH's smoothing length, the mapping of docs/sph.md", "[sph]") {
+  SphFluid f;  // docs/sph.md's example: cubic spline, PySPH h = 1.3, K = m = n = 1, kT = 0.1
+  f.h = 1.3, f.eos.K = 1, f.kT = 0.1;
+  const SphMapping m = map_sph_fluid(f);
+  CHECK(m.support == Approx(2.6));
+  CHECK(m.n_star == Approx(6.76));
+  const double phi0 = 2 * 40 / (7 * pi * 2.6 * 2.6);  // 2Km² · 40/(7πR²), the table of docs/sph.md
+  CHECK(m.pair.phi0() == Approx(phi0).epsilon(1e-14));
+  CHECK(m.T_star == Approx(0.1 / phi0).epsilon(1e-14));
+  CHECK(m.pressure == Approx(1.0));
+  CHECK_FALSE(m.many_body);
+  CHECK(support_radius("m6", SmoothingConvention::pysph, 1.0) == 3.0);  // the quintic spline, by its alias
+  CHECK(support_radius("lucy", SmoothingConvention::support, 1.5) == 1.5);
+  CHECK_THROWS_WITH(support_radius("lucy", SmoothingConvention::pysph, 1.0), Catch::Contains("no PySPH counterpart"));
+  CHECK_THROWS_WITH(support_radius("lennard-jones", SmoothingConvention::support, 1.0), Catch::Contains("not a smooth-particle kernel"));
+  CHECK_THROWS_WITH(support_radius("cubic-splin", SmoothingConvention::pysph, 1.0), Catch::Contains("did you mean"));
+  f.eos = tait(true);
+  CHECK(map_sph_fluid(f).many_body);
+  f.kT = 0;
+  CHECK_THROWS_WITH(map_sph_fluid(f), Catch::Contains("kT = 0"));
+  CHECK(smoothing_convention_from_string("PySPH") == SmoothingConvention::pysph);
 }

@@ -96,6 +96,7 @@
 #include <ktc/sph/binary_encounter.hpp>
 #include <ktc/sph/equation_of_state.hpp>
 #include <ktc/sph/scaling.hpp>
+#include <ktc/sph/sph_fluid.hpp>
 #include <ktc/sph/viscosity_fit.hpp>
 
 // every method described once

@@ -20,6 +20,8 @@ struct Lucy {
   static constexpr const char* name = "lucy";
   static constexpr const char* alias = "";  ///< "" when none
   static constexpr const char* description = "Lucy (1+3r/h)(1-r/h)^3, unit integral (5/pi h^2 in 2D) [default]";
+  /// The support radius in PySPH's smoothing lengths; 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 0.0;
   static constexpr int gl_points = 2;  ///< Gauss–Legendre points integrating f' exactly per piece
   double f(double q) const {
     const double u = 1 - q;
@@ -42,6 +44,8 @@ struct HooverPosch {
   static constexpr const char* name = "hoover-posch";
   static constexpr const char* alias = "hp";  ///< "" when none
   static constexpr const char* description = "eps[1-(r/sigma)^2]^4; eps defaults to unit integral (5/pi sigma^2 in 2D)";
+  /// The support radius in PySPH's smoothing lengths; 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 0.0;
   static constexpr int gl_points = 4;  ///< Gauss–Legendre points integrating f' exactly per piece
   double f(double q) const {
     const double u = 1 - q * q;
@@ -65,6 +69,9 @@ struct CubicSpline {
   static constexpr const char* name = "cubic-spline";
   static constexpr const char* alias = "m4";  ///< "" when none
   static constexpr const char* description = "cubic B-spline M4, support radius h, unit integral";
+  /// The support radius in PySPH's smoothing lengths (its CubicSpline: W(r; h) is this kernel with
+  /// support 2 h); 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 2.0;
   static constexpr int gl_points = 2;  ///< Gauss–Legendre points integrating f' exactly per piece
   double f(double q) const {
     const double x = 2 * q;
@@ -88,6 +95,9 @@ struct QuinticSpline {
   static constexpr const char* name = "quintic-spline";
   static constexpr const char* alias = "m6";  ///< "" when none
   static constexpr const char* description = "quintic spline M6, support radius h, unit integral";
+  /// The support radius in PySPH's smoothing lengths (its QuinticSpline: W(r; h) is this kernel with
+  /// support 3 h); 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 3.0;
   static constexpr int gl_points = 3;  ///< Gauss–Legendre points integrating f' exactly per piece
   static double p5(double u) { return u > 0 ? (u * u) * (u * u) * u : 0.0; }
   static double p4(double u) { return u > 0 ? (u * u) * (u * u) : 0.0; }
@@ -108,6 +118,9 @@ struct WendlandC2 {
   static constexpr const char* name = "wendland-c2";
   static constexpr const char* alias = "";  ///< "" when none
   static constexpr const char* description = "Wendland C2 (1-q)^4(1+4q), unit integral";
+  /// The support radius in PySPH's smoothing lengths (its WendlandQuintic: W(r; h) is this kernel with
+  /// support 2 h); 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 2.0;
   static constexpr int gl_points = 3;  ///< Gauss–Legendre points integrating f' exactly per piece
   double f(double q) const {
     const double u = 1 - q;
@@ -130,6 +143,9 @@ struct WendlandC4 {
   static constexpr const char* name = "wendland-c4";
   static constexpr const char* alias = "";  ///< "" when none
   static constexpr const char* description = "Wendland C4 (1-q)^6(1+6q+35q^2/3), unit integral";
+  /// The support radius in PySPH's smoothing lengths (its WendlandQuinticC4: W(r; h) is this kernel with
+  /// support 2 h); 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 2.0;
   static constexpr int gl_points = 4;  ///< Gauss–Legendre points integrating f' exactly per piece
   double f(double q) const {
     const double u = 1 - q, u2 = u * u;
@@ -152,6 +168,9 @@ struct WendlandC6 {
   static constexpr const char* name = "wendland-c6";
   static constexpr const char* alias = "";  ///< "" when none
   static constexpr const char* description = "Wendland C6 (1-q)^8(1+8q+25q^2+32q^3), unit integral";
+  /// The support radius in PySPH's smoothing lengths (its WendlandQuinticC6: W(r; h) is this kernel with
+  /// support 2 h); 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 2.0;
   static constexpr int gl_points = 6;  ///< Gauss–Legendre points integrating f' exactly per piece
   double f(double q) const {
     const double u = 1 - q, u2 = u * u, u4 = u2 * u2;
@@ -171,6 +190,8 @@ struct TruncatedGaussian {
   static constexpr const char* name = "gaussian";
   static constexpr const char* alias = "truncated-gaussian";  ///< "" when none
   static constexpr const char* description = "exp(-(qc r/h)^2)-exp(-qc^2) for r<h (qc=3), unit integral";
+  /// The support radius in PySPH's smoothing lengths; 0: PySPH has no such kernel.
+  static constexpr double pysph_support = 0.0;
   double qc = 3;
   double f(double q) const {
     const double x = qc * q;
