@@ -6,6 +6,8 @@
 // status); shear T,rate,eta,eta_error,collisions (then pxy_over_p,normal_stress,
 // relaxation_collisions,block_relaxation_times,exact_chi,status,steps). Rows run in parallel; row k
 // uses the seed ktc::state_point_seed(--seed, k), so the output does not depend on --threads.
+// Each subcommand's --N, --collisions, --seed (shear's --step) and the common --rtol, --m are its
+// description's (ktc/bird/bird_method.hpp: help and defaults); --blocks and --equilibration the app's.
 #include "app_support.hpp"
 #include "method_options.hpp"
 #include "parallel_rows.hpp"
@@ -30,51 +32,49 @@ namespace {
 const std::vector<double> kTable4T{0.01, 0.03, 0.1, 0.3, 1, 3, 10};
 const std::vector<double> kTable4Rate{0.2, 0.1, 0.05, 0.03, 0.01, 0.001, 0.0001};
 
-/// The library's defaults of the two chains (N, collisions, blocks, seed, the shear step).
-const ktc::BirdOptions kEquilibrium{};
-const ktc::BirdShearOptions kShear{};
+/// The library's defaults of the equilibrium chain (the shear's own N and collisions: BirdShearOptions{}).
+const ktc::BirdEquilibriumMethodOptions kEquilibrium{};
 
-/// The options of a run besides the common ones; a count left out is the mode's library default.
+/// The options of a run besides the common ones: each subcommand's described options (its --N,
+/// --collisions, --seed; shear's --step) and the app's own, which both subcommands share.
 struct BirdCli {
   ktc::app::TemperatureOptions temps;
   std::string rate_list, format = "table";
-  std::optional<long> particles, collisions, equilibration;
-  int blocks = kEquilibrium.blocks;
-  std::uint64_t seed = kEquilibrium.seed;
-  double step = kShear.step;
+  std::optional<long> equilibration;
+  int blocks = kEquilibrium.estimator.blocks;
+  ktc::BirdEquilibriumMethodOptions equilibrium;
+  ktc::BirdShearMethodOptions shear;
 };
+
+/// --rtol (the χ table's tolerance) and --m among the common options, with the descriptions' help
+/// and defaults (the two estimators' agree on them: tests/test_bird_method.cpp).
+void add_described_common_options(CLI::App& cli, ktc::app::CommonOptions& co) {
+  const auto& method = ktc::bird_equilibrium_method();
+  co.rtol = ktc::option_value(*method.option("rtol"), kEquilibrium);
+  co.mass = ktc::option_value(*method.option("m"), kEquilibrium);
+  ktc::app::add_common_options(cli, co, method.option("rtol")->help + " (default " + ktc::app::help_value(co.rtol) + ")",
+                               method.option("m")->help + " (default " + ktc::app::help_value(co.mass) +
+                                   "; with --units si in kg)");
+}
 
 /// Registers the options and the two subcommands; returns `shear`.
 CLI::App* add_options(CLI::App& cli, ktc::app::CommonOptions& co, BirdCli& o) {
   cli.require_subcommand(1);
   cli.fallthrough();
-  co.rtol = ktc::ChiTableOptions{}.abs_tol;
-  ktc::app::add_common_options(cli, co,
-                               "chi table tolerance in radians (default " + ktc::app::help_value(co.rtol) +
-                                   "; cells above it use the exact chi)",
-                               "particle mass (default " + ktc::app::help_value(co.mass) + "; with --units si in kg)");
+  add_described_common_options(cli, co);
   ktc::app::add_units_option(cli, co);
   ktc::app::add_temperature_options(cli, o.temps, "temperatures: a,b,c | start:stop:n | log:start:stop:n (default: Table 4's)");
-  ktc::app::option(cli, "--N", o.particles,
-                   "particles (default " + std::to_string(kEquilibrium.particles) + " equilibrium, " +
-                       std::to_string(kShear.bird.particles) + " shear)");
-  ktc::app::option(cli, "--collisions", o.collisions,
-                   "collisions per row after equilibration (default " +
-                       ktc::app::help_value(static_cast<double>(kEquilibrium.collisions)) + " equilibrium, " +
-                       ktc::app::help_value(static_cast<double>(kShear.bird.collisions)) + " shear)");
   ktc::app::option(cli, "--equilibration", o.equilibration,
                    "collisions discarded first (default: 10 per particle / 10 relaxation times)");
   ktc::app::option(cli, "--blocks", o.blocks,
                    "coarsest blocking level of the standard error (default " + std::to_string(o.blocks) + ")");
-  ktc::app::option(cli, "--seed", o.seed, "random seed (row k uses seed + k; default " + std::to_string(o.seed) + ")");
   ktc::app::option(cli, "--format", o.format, "table | csv | json");
-  cli.add_subcommand("equilibrium", "the equilibrium collision chain (first Chapman-Enskog eta and kappa)");
+  auto* eq = cli.add_subcommand("equilibrium", "the equilibrium collision chain (first Chapman-Enskog eta and kappa)");
+  ktc::app::add_method_options(*eq, ktc::bird_equilibrium_method(), o.equilibrium);
   auto* sh = cli.add_subcommand("shear", "nonequilibrium homogeneous shear, eta at the strain rate 2 edot / Gamma1");
   ktc::app::option(*sh, "--rate", o.rate_list,
                    "rates 2 edot/Gamma1 (a list: every T at every rate; default: Table 4's rate for each T)");
-  ktc::app::option(
-      *sh, "--step", o.step,
-      "Gamma1 dt between thermostat rescalings and stress samples (default " + ktc::app::help_value(o.step) + ")");
+  ktc::app::add_method_options(*sh, ktc::bird_shear_method(), o.shear);
   cli.footer(ktc::potential_help() +
              "\nColumns: equilibrium T,eta,eta_error,collisions,kappa,kappa_error,exact_chi,status,collision_rate;\n"
              "shear T,rate,eta,eta_error,collisions,pxy_over_p,normal_stress,relaxation_collisions,"
@@ -115,21 +115,18 @@ std::vector<double> temperatures(const CLI::App& cli, const BirdCli& o, const kt
   return ktc::app::resolve_temperatures(cli, o.temps, co.boltzmann(), kTable4T);
 }
 
-/// The mode's library defaults for the counts not given, and the app's own checks.
-void apply_mode_defaults(BirdCli& o, bool shear) {
-  const ktc::BirdOptions& library_default = shear ? kShear.bird : kEquilibrium;
-  if (!o.particles) o.particles = library_default.particles;
-  if (!o.collisions) o.collisions = library_default.collisions;
+/// The app's own checks (before the rows' and the library's).
+void check_app_options(const BirdCli& o, bool shear) {
   if (o.equilibration && *o.equilibration < 0) throw ktc::app::BadInput("--equilibration must be >= 0");
-  if (!(o.step > 0)) throw ktc::app::BadInput("--step must be > 0");
+  if (shear && !(o.shear.estimator.step > 0)) throw ktc::app::BadInput("--step must be > 0");
 }
 
-/// The checked library options of every row (row k's seed is --seed + k).
-ktc::BirdOptions checked_options(const BirdCli& o, const ktc::app::CommonOptions& co) {
-  ktc::BirdOptions options;
-  options.particles = *o.particles, options.collisions = *o.collisions;
+/// The checked library options of every row: the subcommand's, with --equilibration, --blocks, --m
+/// and --units (row k's seed is --seed + k).
+ktc::BirdOptions checked_options(const BirdCli& o, const ktc::app::CommonOptions& co, bool shear) {
+  ktc::BirdOptions options = shear ? o.shear.estimator.bird : o.equilibrium.estimator;
   options.equilibration = o.equilibration.value_or(ktc::automatic_equilibration);
-  options.blocks = o.blocks, options.seed = o.seed, options.mass = co.mass, options.boltzmann = co.boltzmann();
+  options.blocks = o.blocks, options.mass = co.mass, options.boltzmann = co.boltzmann();
   ktc::validate("ktc-bird", options);
   return options;
 }
@@ -144,13 +141,13 @@ ktc::ChiTable chi_table(const ktc::Potential& pot, const std::vector<double>& Ts
 }
 
 /// The header of either mode's table.
-ktc::app::Table bird_table(const ktc::Potential& pot, const BirdCli& o, const ktc::app::CommonOptions& co, bool shear,
-                           const ktc::ChiTable& table) {
+ktc::app::Table bird_table(const ktc::Potential& pot, const ktc::BirdOptions& options, const ktc::app::CommonOptions& co,
+                           bool shear, const ktc::ChiTable& table) {
   ktc::app::Table t;
   t.meta = {{"potential", pot.spec()},
             {"method", shear ? "homogeneous shear" : "equilibrium collision chain"},
-            {"particles", std::to_string(*o.particles)},
-            {"seed", std::to_string(o.seed)},
+            {"particles", std::to_string(options.particles)},
+            {"seed", std::to_string(options.seed)},
             {"mass", ktc::format_value(co.mass)},
             {"units", ktc::app::units_description(co, pot.dim())},
             {"chi_table_error_bound", ktc::format_value(table.error_bound())},
@@ -193,7 +190,7 @@ int shear_mode(const ktc::ChiTable& table, const std::vector<std::pair<double, d
         const auto [T, rate] = rows[k];
         ktc::BirdShearOptions so;
         so.bird = row_options(options, k);
-        so.step = o.step;
+        so.step = o.shear.estimator.step;
         const ktc::BirdShearResult r = ktc::bird_shear(table, T, rate, so);
         return ktc::app::ComputedRow{ktc::app::method_cells(ktc::bird_shear_method(), r), r.status};
       });
@@ -214,11 +211,11 @@ int main(int argc, char** argv) {
     const auto fmt = ktc::app::parse_format(o.format);
     const bool shear = shear_command->parsed();
     const std::vector<double> Ts = temperatures(cli, o, co);
-    apply_mode_defaults(o, shear);
+    check_app_options(o, shear);
     const std::vector<std::pair<double, double>> rows = state_rows(shear, ktc::app::temperatures_given(cli), Ts, o.rate_list);
-    const ktc::BirdOptions options = checked_options(o, co);  // before the χ table (seconds)
+    const ktc::BirdOptions options = checked_options(o, co, shear);  // before the χ table (seconds)
     const ktc::ChiTable table = chi_table(pot, Ts, co);
-    ktc::app::Table t = bird_table(pot, o, co, shear, table);
+    ktc::app::Table t = bird_table(pot, options, co, shear, table);
     if (shear) return shear_mode(table, rows, options, o, co, t, fmt);
     return equilibrium_mode(table, rows, options, co, t, fmt);
   });

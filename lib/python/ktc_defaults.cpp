@@ -2,8 +2,6 @@
 // its signatures' defaults from here (lib/python/ktc/__init__.py), so that each default is defined
 // once — in the options structs of the library — and a test (tests/python/test_ktc.py) compares
 // every numeric default of the package with this table.
-#include <ktc/bird/bird.hpp>
-#include <ktc/bird/chi_table.hpp>
 #include <ktc/dilute/collision.hpp>
 #include <ktc/dilute/cross_section.hpp>
 #include <ktc/export/export.hpp>
@@ -30,12 +28,6 @@ namespace {
 
 py::dict collision_defaults(const ktc::CollisionOptions& o = {}) {
   return py::dict("rtol"_a = o.rel_tol, "m"_a = o.mass, "k_B"_a = o.boltzmann, "max_evaluations"_a = o.max_evaluations);
-}
-
-/// Bird's chain: the options and the χ table's tolerance (the Python `rtol`, ktc-bird's --rtol).
-py::dict bird_defaults(const ktc::BirdOptions& o) {
-  return py::dict("particles"_a = o.particles, "collisions"_a = o.collisions, "seed"_a = o.seed, "m"_a = o.mass,
-                  "k_B"_a = o.boltzmann, "rtol"_a = ktc::ChiTableOptions{}.abs_tol);
 }
 
 /// ktc.mixture_transport's: its description's (ktc::mixture_transport_method()) and the order, written
@@ -113,11 +105,8 @@ void add_dilute_defaults(py::dict& d) {
   ktcpy::add_method_defaults(ktc::enskog_mixture_method(), enskog_mixture);
   d["enskog_mixture_transport"] = enskog_mixture;
   add_described_defaults(d, ktc::virial_method());
-  d["bird_equilibrium"] = bird_defaults(ktc::BirdOptions{});
-  const ktc::BirdShearOptions shear;
-  py::dict bs = bird_defaults(shear.bird);
-  bs["step"] = shear.step;
-  d["bird_shear"] = bs;
+  add_described_defaults(d, ktc::bird_equilibrium_method());  // rtol: the χ table's tolerance
+  add_described_defaults(d, ktc::bird_shear_method());
   py::dict exp;  // the description's (k_B: units="si" or "reduced" decides it), and the order written by hand
   ktcpy::add_method_defaults(ktc::export_method(), exp);
   exp["order"] = ktc::ExportMethodOptions{}.sonine.order;

@@ -136,45 +136,44 @@ py::dict virial(const ktc::Potential& p, const Array& T, const py::dict& opt, in
 }
 
 
-/// The χ table of ktc-bird for these temperatures: energies 1e-4 min T … 40 max T.
-std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::vector<double>& t, double boltzmann, double tol,
-                                          int threads) {
+/// The χ table of ktc-bird for these temperatures (energies 1e-4 min T … 40 max T), built on `threads`.
+std::unique_ptr<ktc::ChiTable> bird_table(const ktc::Potential& p, const std::vector<double>& t, double boltzmann,
+                                          ktc::ChiTableOptions to, int threads) {
   const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
-  ktc::ChiTableOptions to;
-  to.threads = threads, to.abs_tol = tol;
+  to.threads = threads;
   return interruptible([&] { return std::make_unique<ktc::ChiTable>(ktc::bird_chi_table(p, *lo, *hi, boltzmann, to)); });
 }
 
-/// Bird's chain at each T: the columns of ktc::bird_equilibrium_method().
-py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, long particles, long collisions, std::uint64_t seed,
-                          double mass, double boltzmann, double rtol, int threads) {
+/// Bird's chain at each T: ktc::bird_equilibrium_method()'s options from `opt`, its columns (element i
+/// uses the seed of state point i).
+py::dict bird_equilibrium(const ktc::Potential& p, const Array& T, const py::dict& opt, int threads) {
   const std::vector<double> t = to_vector(T);
   const auto& method = ktc::bird_equilibrium_method();
+  ktc::BirdEquilibriumMethodOptions o;
+  apply_method_options(method, opt, o);
   if (t.empty()) return to_dict(columns(0, method.column_names()));
-  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
-  return to_dict(for_each_element(t.size(), threads, method.column_names(), [&](std::size_t i, Columns& c) {
-    ktc::BirdOptions b;
-    b.particles = particles, b.collisions = collisions, b.seed = ktc::state_point_seed(seed, i), b.mass = mass;
-    b.boltzmann = boltzmann;
-    const ktc::BirdEquilibriumResult r = ktc::bird_equilibrium(*table, t[i], b);
-    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
-  }));
+  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, o.estimator.boltzmann, o.chi_table, threads);
+  return described_elements(method, t.size(), threads, [&](std::size_t i) {
+    ktc::BirdOptions b = o.estimator;
+    b.seed = ktc::state_point_seed(o.estimator.seed, i);
+    return ktc::bird_equilibrium(*table, t[i], b);
+  });
 }
 
-/// Bird's homogeneous shear at each (T, rate): the columns of ktc::bird_shear_method().
-py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, long particles, long collisions,
-                    double step, std::uint64_t seed, double mass, double boltzmann, double rtol, int threads) {
+/// Bird's homogeneous shear at each (T, rate): ktc::bird_shear_method()'s options from `opt`, its
+/// columns (element i uses the seed of state point i).
+py::dict bird_shear(const ktc::Potential& p, const Array& T, const Array& rate, const py::dict& opt, int threads) {
   const std::vector<double> t = to_vector(T), g = to_vector(rate);
   const auto& method = ktc::bird_shear_method();
+  ktc::BirdShearMethodOptions o;
+  apply_method_options(method, opt, o);
   if (t.empty()) return to_dict(columns(0, method.column_names()));
-  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, boltzmann, rtol, threads);
-  return to_dict(for_each_element(t.size(), threads, method.column_names(), [&](std::size_t i, Columns& c) {
-    ktc::BirdShearOptions so;  // Bird's (ktc/bird/bird.hpp)
-    so.bird.particles = particles, so.bird.collisions = collisions, so.bird.seed = ktc::state_point_seed(seed, i);
-    so.bird.mass = mass, so.bird.boltzmann = boltzmann, so.step = step;
-    const ktc::BirdShearResult r = ktc::bird_shear(*table, t[i], g[i], so);
-    for (const auto& col : method.columns) c.at(col.name)[i] = ktcpy::column_code(col, r);
-  }));
+  const std::unique_ptr<ktc::ChiTable> table = bird_table(p, t, o.estimator.bird.boltzmann, o.chi_table, threads);
+  return described_elements(method, t.size(), threads, [&](std::size_t i) {
+    ktc::BirdShearOptions so = o.estimator;
+    so.bird.seed = ktc::state_point_seed(o.estimator.bird.seed, i);
+    return ktc::bird_shear(*table, t[i], g[i], so);
+  });
 }
 
 py::list catalogue() {
@@ -304,10 +303,10 @@ void bind_dilute(py::module_& m) {
   m.def("interpolation_formula", [](const Array& T, double h, double mass) {
     return elementwise(T, [&](double t) { return ktc::eta_interpolation(t, h, ktc::paper_fit_a, ktc::paper_fit_c, mass); });
   }, py::arg("T"), py::arg("h") = 1.0, py::arg("m") = 1.0);
-  m.def("bird_equilibrium", &bird_equilibrium, py::arg("pot"), py::arg("T"), py::arg("particles"), py::arg("collisions"),
-        py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("rtol"), py::arg("threads"));
-  m.def("bird_shear", &bird_shear, py::arg("pot"), py::arg("T"), py::arg("rate"), py::arg("particles"), py::arg("collisions"),
-        py::arg("step"), py::arg("seed"), py::arg("mass"), py::arg("boltzmann"), py::arg("rtol"), py::arg("threads"));
+  // Bird's (ktc/bird/bird_method.hpp): the χ table's tolerance among them, as rtol.
+  m.def("bird_equilibrium", &bird_equilibrium, py::arg("pot"), py::arg("T"), py::arg("options"), py::arg("threads"));
+  m.def("bird_shear", &bird_shear, py::arg("pot"), py::arg("T"), py::arg("rate"), py::arg("options"),
+        py::arg("threads"));
   m.def(
       "refit",
       [](const Array& T, const Array& eta, double h) {

@@ -164,7 +164,7 @@ def bird_equilibrium(pot, T, particles=_D["bird_equilibrium"]["particles"], coll
     Element i uses ``seed + i``; ``rtol`` is the χ table's tolerance in radians (ktc-bird's --rtol:
     cells above it use the exact χ)."""
     shape, (t,) = _broadcast("bird_equilibrium", T=T)
-    return Result(_ktc.bird_equilibrium(pot, t, particles, collisions, seed, m, k_B, rtol, threads), shape,
+    return Result(_ktc.bird_equilibrium(pot, t, _options("bird_equilibrium", locals()), threads), shape,
                   "bird_equilibrium")
 
 
@@ -176,7 +176,7 @@ def bird_shear(pot, T, rate, particles=_D["bird_shear"]["particles"], collisions
     .normal_stress, .relaxation_collisions, .status`` (T, rate broadcast; element i uses seed + i;
     ``rtol`` as for :func:`bird_equilibrium`)."""
     shape, (t, g) = _broadcast("bird_shear", T=T, rate=rate)
-    return Result(_ktc.bird_shear(pot, t, g, particles, collisions, step, seed, m, k_B, rtol, threads), shape, "bird_shear")
+    return Result(_ktc.bird_shear(pot, t, g, _options("bird_shear", locals()), threads), shape, "bird_shear")
 
 
 @_checked()

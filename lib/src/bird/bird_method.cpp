@@ -1,8 +1,33 @@
-// Bird's descriptions (ktc/bird/bird_method.hpp): the columns as data.
+// Bird's descriptions (ktc/bird/bird_method.hpp): the options and columns as data.
 #include <ktc/bird/bird_method.hpp>
 
 namespace ktc {
 namespace {
+
+/// The options both estimators take, over the BirdOptions `of(o)` of O and its χ table's: particles,
+/// collisions, seed, m, k_B, rtol (each read from O{}: the estimator's own defaults).
+template <class O>
+std::vector<MethodOption<O>> bird_option_list(BirdOptions& (*of)(O&)) {
+  using Count = std::function<long&(O&)>;
+  using Real = std::function<double&(O&)>;
+  return {
+      MethodOption<O>("particles", "particles N (2 ... 5e7)", OptionKind::count,
+                      Count([of](O& o) -> long& { return of(o).particles; }))
+          .app_flag("--N"),
+      MethodOption<O>("collisions", "collisions per row after the equilibration (at least these are counted)",
+                      OptionKind::count, Count([of](O& o) -> long& { return of(o).collisions; })),
+      MethodOption<O>("seed", "random seed; row (Python: element) k uses seed + k", OptionKind::seed,
+                      std::function<std::uint64_t&(O&)>([of](O& o) -> std::uint64_t& { return of(o).seed; })),
+      MethodOption<O>("m", "particle mass", OptionKind::positive, Real([of](O& o) -> double& { return of(o).mass; }))
+          .common_flag("--m"),
+      MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
+                      Real([of](O& o) -> double& { return of(o).boltzmann; }))
+          .common_flag("--units"),
+      MethodOption<O>("rtol", "the chi table's tolerance in radians (cells above it use the exact chi)",
+                      OptionKind::positive, field(&O::chi_table, &ChiTableOptions::abs_tol))
+          .common_flag("--rtol"),
+  };
+}
 
 std::vector<MethodColumn<BirdEquilibriumResult>> equilibrium_columns() {
   using R = BirdEquilibriumResult;
@@ -39,15 +64,26 @@ std::vector<MethodColumn<BirdShearResult>> shear_columns() {
 
 }  // namespace
 
-const Method<BirdOptions, BirdEquilibriumResult>& bird_equilibrium_method() {
-  static const Method<BirdOptions, BirdEquilibriumResult> m{
-      "bird_equilibrium", "Bird's equilibrium collision chain: the first Chapman-Enskog eta and kappa", {}, equilibrium_columns()};
+const Method<BirdEquilibriumMethodOptions, BirdEquilibriumResult>& bird_equilibrium_method() {
+  using O = BirdEquilibriumMethodOptions;
+  static const Method<O, BirdEquilibriumResult> m{
+      "bird_equilibrium", "Bird's equilibrium collision chain: the first Chapman-Enskog eta and kappa",
+      bird_option_list<O>(+[](O& o) -> BirdOptions& { return o.estimator; }), equilibrium_columns()};
   return m;
 }
 
-const Method<BirdShearOptions, BirdShearResult>& bird_shear_method() {
-  static const Method<BirdShearOptions, BirdShearResult> m{
-      "bird_shear", "Bird's homogeneous shear: eta at the strain rate 2 edot/Gamma1", {}, shear_columns()};
+/// The common options with the step after collisions (Python's order).
+const Method<BirdShearMethodOptions, BirdShearResult>& bird_shear_method() {
+  using O = BirdShearMethodOptions;
+  static const Method<O, BirdShearResult> m = [] {
+    Method<O, BirdShearResult> d{"bird_shear", "Bird's homogeneous shear: eta at the strain rate 2 edot/Gamma1",
+                                 bird_option_list<O>(+[](O& o) -> BirdOptions& { return o.estimator.bird; }),
+                                 shear_columns()};
+    d.options.insert(d.options.begin() + 2,
+                     MethodOption<O>("step", "Gamma1 dt between thermostat rescalings and stress samples",
+                                     OptionKind::positive, field(&O::estimator, &BirdShearOptions::step)));
+    return d;
+  }();
   return m;
 }
 
