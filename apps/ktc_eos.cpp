@@ -167,8 +167,8 @@ ktc::EosOptions row_options(const EosCli& o, const ktc::app::CommonOptions& co, 
 }
 
 /// The row of one run: the simulation's columns, then the paper's and the virial series if asked.
-/// Each value with its own status: the run's in status, the series' in virial_status; the row counts as
-/// the worse of the two (the exit status and the warning).
+/// The row's status is the worst of its values' (a value is never printed without it, --columns);
+/// the series' own is virial_status.
 ktc::app::ComputedRow eos_row(const ktc::Potential& pot, const EosCli& o, const ktc::app::CommonOptions& co,
                               const StatePoint& sp, bool with_paper, const ktc::EosResult& r) {
   ktc::VirialState vs;
@@ -179,12 +179,14 @@ ktc::app::ComputedRow eos_row(const ktc::Potential& pot, const EosCli& o, const 
     vs = ktc::virial_state(ktc::second_virial(pot, r.run.temperature, vo), ktc::third_virial(pot, r.run.temperature, vo),
                            sp.rho, co.boltzmann());
   }
+  ktc::EosResult shown = r;  // the row's status: the worse of the run's and the series' (virial_status)
+  shown.run.status = ktc::worst(r.run.status, vs.status);
   std::vector<ktc::app::Cell> row{sp.rho};
-  for (ktc::app::Cell& c : ktc::app::method_cells(ktc::eos_method(), r)) row.push_back(std::move(c));
+  for (ktc::app::Cell& c : ktc::app::method_cells(ktc::eos_method(), shown)) row.push_back(std::move(c));
   if (with_paper) row.insert(row.end(), {sp.paper_pot, sp.paper_kin, sp.paper_pv});
   if (o.virial)
     row.insert(row.end(), {vs.PV_pot_2, vs.PV_pot_3, vs.PV_pot_3_error, std::string(ktc::to_string(vs.status))});
-  return {row, ktc::worst(r.run.status, vs.status)};
+  return {row, shown.run.status};
 }
 
 /// The header and columns of the table.

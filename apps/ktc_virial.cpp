@@ -12,7 +12,6 @@
 #include <ktc/potential/potential_spec.hpp>
 #include <ktc/dilute/virial.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -78,12 +77,10 @@ std::vector<ktc::VirialResult> coefficients(const ktc::Potential& pot, const std
 /// The row of one temperature: T, the description's columns with `status` (the coefficients', or
 /// with --rho the series'), then the work.
 std::vector<ktc::app::Cell> coefficient_row(const ktc::VirialResult& r, ktc::Status status) {
-  const auto& method = ktc::virial_method();
+  ktc::VirialResult shown = r;
+  shown.status = status;
   std::vector<ktc::app::Cell> row{r.T};
-  for (ktc::app::Cell& c : ktc::app::method_cells(method, r)) row.push_back(std::move(c));
-  const std::vector<std::string> names = method.column_names();
-  row[1 + static_cast<std::size_t>(std::find(names.begin(), names.end(), "status") - names.begin())] =
-      std::string(ktc::to_string(status));
+  for (ktc::app::Cell& c : ktc::app::method_cells(ktc::virial_method(), shown)) row.push_back(std::move(c));
   row.emplace_back(r.B2.evaluations + r.B3.evaluations);
   return row;
 }

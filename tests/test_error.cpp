@@ -1,5 +1,9 @@
 #include <ktc/core/error.hpp>
 #include <ktc/core/method.hpp>
+#include <ktc/methods.hpp>
+
+#include <map>
+#include <optional>
 
 #include <catch2/catch.hpp>
 
@@ -118,5 +122,25 @@ TEST_CASE("option_key: an options field's front-end key; other arguments as they
   CHECK(ktc::option_key("opt.order_tol") == "tol");
   CHECK(ktc::option_key("state.temperature") == "T");
   CHECK(ktc::option_key("T") == "T");
-  CHECK(ktc::option_key("rel_tol") == "rel_tol");  // not a field path: a function's own argument
+  CHECK(ktc::option_key("order_tol") == "tol");  // a function's own argument, named as its key
+  CHECK(ktc::option_key("opt.particles") == "particles");  // Bird's, not an MdState's
+  CHECK(ktc::option_key("fit.rel_tol") == "fit_tol");
+  CHECK(ktc::option_key("chi_table.abs_tol") == "rtol");
+  CHECK(ktc::option_key("opt.abs_tol") == "abs_tol");
+}
+
+TEST_CASE("app_option_for_key: one spelling per key across every description", "[error][method]") {
+  std::map<std::string, std::string> seen;
+  auto check = [&](const auto& m) {
+    for (const auto& o : m.options) {
+      const auto it = seen.emplace(o.key, o.app_option).first;
+      CHECK(it->second == o.app_option);  // else the apps could not name a refused key
+    }
+  };
+  ktc::for_each_state_point_method([&](const auto& e) { check(e.description); });
+  ktc::for_each_described_method(check);
+  CHECK(ktc::app_option_for_key("tol") == std::optional<std::string>("--order-tol"));
+  CHECK(ktc::app_option_for_key("abs_tol") == std::optional<std::string>("--tol"));
+  CHECK(ktc::app_option_for_key("particles") == std::optional<std::string>("--N"));
+  CHECK_FALSE(ktc::app_option_for_key("no_such_key"));
 }

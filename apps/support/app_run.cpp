@@ -15,6 +15,7 @@
 #include <ktc/core/error.hpp>
 #include <ktc/core/interrupt.hpp>
 #include <ktc/core/method.hpp>
+#include <ktc/methods.hpp>
 #include <ktc/core/parallel.hpp>
 #include <ktc/core/suggest.hpp>
 #include <ktc/version.hpp>
@@ -57,9 +58,11 @@ void Outcome::add(Status s, const std::string& why) {
 std::string Outcome::warning(const std::string& what) const { return reason.empty() ? what : what + ": " + reason; }
 
 namespace {
-/// An InvalidArgument's argument as the apps name it: an options field as its --key.
+/// An InvalidArgument's argument as the apps name it: a described key as its app option
+/// (--order-tol for tol), another options field as --key, anything else as it is.
 std::string app_spelling(const std::string& argument) {
   const std::string key = ktc::option_key(argument);
+  if (const auto described = ktc::app_option_for_key(key)) return *described;
   return key == argument ? argument : ktc::app_option_name(key);
 }
 

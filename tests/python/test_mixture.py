@@ -60,7 +60,7 @@ def test_refusals():
         ktc.mixture_transport(m, 1.0, [0.3, 0.3, 0.4])
     with pytest.raises(ValueError, match="no mixing rule"):
         ktc.mixture(["A=lucy:h=1", "B=lucy:h=1.5"])
-    with pytest.raises(ValueError, match="mass"):
+    with pytest.raises(ValueError, match="invalid argument m = "):
         ktc.mixture(["A=lucy:h=1;m=-1", "B=lucy:h=1.5"], rule="mean-range")
     with pytest.raises(ValueError, match="mean-range"):
         ktc.mixture(["A=lucy:h=1", "B=lucy:h=1.5"], rule="lorentz-berthelot")

@@ -20,6 +20,9 @@
 #include <ktc/md/transverse_current.hpp>
 #include <ktc/mixture/mixture_method.hpp>
 
+#include <optional>
+#include <string>
+
 namespace ktc {
 
 /// Calls f(entry) for every state-point MD method, in the order the front ends list them.
@@ -46,6 +49,20 @@ void for_each_described_method(F&& f) {
   f(mixture_transport_method());
   f(enskog_mixture_method());
   f(export_method());
+}
+
+/// The apps' option for the key `key` as the descriptions spell it (MethodOption::app_option: the
+/// same in every description that has the key — a test holds them to it), or nothing when no
+/// description has it. The apps name a refused argument with it (ktc::option_key's key).
+inline std::optional<std::string> app_option_for_key(const std::string& key) {
+  std::optional<std::string> found;
+  auto look = [&](const auto& m) {
+    for (const auto& o : m.options)
+      if (!found && o.key == key) found = o.app_option;
+  };
+  for_each_state_point_method([&](const auto& e) { look(e.description); });
+  for_each_described_method(look);
+  return found;
 }
 
 }  // namespace ktc

@@ -174,7 +174,15 @@ _KINDS = {
 
 #: A described option's kind by its C++ type (ktc._ktc.methods(): the library's description).
 _TYPE_KINDS = {"int": _int, "long": _long, "double": _real, "bool": _flag, "uint64": _seed, "text": _text}
-_DESCRIBED = {name: {o["key"]: _TYPE_KINDS[o["type"]] for o in m["options"]} for name, m in _ktc.methods().items()}
+_METHODS = _ktc.methods()
+_DESCRIBED_KINDS = {name: {o["key"]: _TYPE_KINDS[o["type"]] for o in m["options"]} for name, m in _METHODS.items()}
+
+
+def _described_options(name, arguments):
+    """The options of the library's description of ktc.<name> among a function's `arguments`, by
+    key: what the compiled layer reads into the options struct (every described key: none can be
+    left out and silently keep its default)."""
+    return {o["key"]: arguments[o["key"]] for o in _METHODS[name]["options"]}
 
 
 def _shown(v):
@@ -203,7 +211,7 @@ def _checked(**overrides):
     message: ``ktc.omega: invalid argument l = 1.5 (must be an integer)``."""
     def wrap(f):
         sig = _inspect.signature(f)
-        described = _DESCRIBED.get(f.__name__, {})
+        described = _DESCRIBED_KINDS.get(f.__name__, {})
         kinds = {name: overrides.get(name, described.get(name, _KINDS.get(name))) for name in sig.parameters
                  if sig.parameters[name].kind is not _inspect.Parameter.VAR_KEYWORD}
         missing = [name for name, kind in kinds.items() if kind is None]

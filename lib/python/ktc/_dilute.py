@@ -5,7 +5,7 @@ import numbers as _numbers
 import numpy as _np
 
 from . import _ktc
-from ._arguments import InvalidArgument, Potential, TabulatedPotential, _ALIASES, _D, _Refusal, _array, _checked, _is_bool, _scalar, _shown
+from ._arguments import InvalidArgument, Potential, TabulatedPotential, _ALIASES, _D, _Refusal, _array, _checked, _described_options, _is_bool, _scalar, _shown
 from ._results import Result, _summary
 
 __all__ = ['bird_equilibrium', 'bird_shear', 'cross_section', 'deflection', 'interpolation_formula', 'limits', 'omega', 'potential', 'potentials', 'refit', 'tabulated_potential', 'transport', 'virial']
@@ -88,27 +88,18 @@ def _broadcast(what, **arrays):
     return shape, [_np.ascontiguousarray(_np.broadcast_to(a, shape)).ravel() for a in arrays.values()]
 
 
-_DESCRIBED = _ktc.methods()
-
-
-def _options(name, arguments):
-    """The options of the library's description of `name` (ktc/dilute/dilute_methods.hpp) among a
-    function's `arguments`, by key: what the compiled layer reads into the options struct."""
-    return {o["key"]: arguments[o["key"]] for o in _DESCRIBED[name]["options"]}
-
-
 @_checked()
 def deflection(pot, E, b, abs_tol=_D["deflection"]["abs_tol"], threads=None):
     """χ(E, b) with error: ``.chi, .chi_error, .r0, .status, .ok, .evaluations`` (E, b broadcast)."""
     shape, (e, bb) = _broadcast("deflection", E=E, b=b)
-    return Result(_ktc.deflection(pot, e, bb, _options("deflection", locals()), threads), shape, "deflection")
+    return Result(_ktc.deflection(pot, e, bb, _described_options("deflection", locals()), threads), shape, "deflection")
 
 
 @_checked()
 def cross_section(pot, E, l=2, rtol=_D["cross_section"]["rtol"], threads=None):
     """Q^(l)(E): ``.Q, .Q_error, .status, .ok``."""
     shape, (e,) = _broadcast("cross_section", E=E)
-    return Result(_ktc.cross_section(pot, e, l, _options("cross_section", locals()), threads), shape, "cross_section")
+    return Result(_ktc.cross_section(pot, e, l, _described_options("cross_section", locals()), threads), shape, "cross_section")
 
 
 @_checked()
@@ -118,7 +109,7 @@ def omega(pot, T, l=2, s=2, rtol=_D["omega"]["rtol"], m=_D["omega"]["m"], k_B=_D
     potential's reference diameter), ``.status, .ok``."""
     _ktc.check_unit_scales(pot, k_B, m if m != _D["omega"]["m"] else 0.0)
     shape, (t,) = _broadcast("omega", T=T)
-    return Result(_ktc.omega(pot, t, l, s, _options("omega", locals()), threads), shape, "omega")
+    return Result(_ktc.omega(pot, t, l, s, _described_options("omega", locals()), threads), shape, "omega")
 
 
 @_checked()
@@ -132,7 +123,7 @@ def transport(pot, T, order=_D["transport"]["order"], rtol=_D["transport"]["rtol
     temperatures share one cross-section table."""
     _ktc.check_unit_scales(pot, k_B, m if m != _D["transport"]["m"] else 0.0)  # SI-sized numbers in reduced units, Å/K in SI
     shape, (t,) = _broadcast("transport", T=T)
-    return Result(_ktc.transport(pot, t, order, _options("transport", locals()), threads), shape, "transport")
+    return Result(_ktc.transport(pot, t, order, _described_options("transport", locals()), threads), shape, "transport")
 
 
 @_checked()
@@ -141,7 +132,7 @@ def virial(pot, T, rtol=_D["virial"]["rtol"], k_B=_D["virial"]["k_B"], max_evalu
     """B2(T), B3(T) and their T-derivatives: ``.B2, .B2_error, .B3, .B3_error, .dB2_dT, .dB3_dT, .status, .ok``."""
     _ktc.check_unit_scales(pot, k_B, 0.0)
     shape, (t,) = _broadcast("virial", T=T)
-    return Result(_ktc.virial(pot, t, _options("virial", locals()), threads), shape, "virial")
+    return Result(_ktc.virial(pot, t, _described_options("virial", locals()), threads), shape, "virial")
 
 @_checked()
 def interpolation_formula(T, h=1.0, m=1.0):
@@ -164,7 +155,7 @@ def bird_equilibrium(pot, T, particles=_D["bird_equilibrium"]["particles"], coll
     Element i uses ``seed + i``; ``rtol`` is the χ table's tolerance in radians (ktc-bird's --rtol:
     cells above it use the exact χ)."""
     shape, (t,) = _broadcast("bird_equilibrium", T=T)
-    return Result(_ktc.bird_equilibrium(pot, t, _options("bird_equilibrium", locals()), threads), shape,
+    return Result(_ktc.bird_equilibrium(pot, t, _described_options("bird_equilibrium", locals()), threads), shape,
                   "bird_equilibrium")
 
 
@@ -176,7 +167,7 @@ def bird_shear(pot, T, rate, particles=_D["bird_shear"]["particles"], collisions
     .normal_stress, .relaxation_collisions, .status`` (T, rate broadcast; element i uses seed + i;
     ``rtol`` as for :func:`bird_equilibrium`)."""
     shape, (t, g) = _broadcast("bird_shear", T=T, rate=rate)
-    return Result(_ktc.bird_shear(pot, t, g, _options("bird_shear", locals()), threads), shape, "bird_shear")
+    return Result(_ktc.bird_shear(pot, t, g, _described_options("bird_shear", locals()), threads), shape, "bird_shear")
 
 
 @_checked()

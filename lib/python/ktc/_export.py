@@ -1,7 +1,7 @@
 """Exports (docs/export.md) and the cache of cross-section tables."""
 
 from . import _ktc
-from ._arguments import InvalidArgument, _D, _checked, _int, _integer, _optional, _potential_or_mixture, _real, _shown, _text, _units
+from ._arguments import InvalidArgument, _D, _checked, _described_options, _int, _integer, _optional, _potential_or_mixture, _real, _shown, _text, _units
 from ._dilute import _broadcast
 
 # export and export_formats are ktc.export(_formats) but not in ktc.__all__ (as before the split; tests/python/test_faults.py
@@ -33,14 +33,15 @@ def export(format, pot, T, units="reduced", m=_X["m"], order=_X["order"], rtol=_
     :func:`mixture` (for ``cantera``): every species' fits and the unlike pairs' binary diffusion
     at the first approximation; its species carry their masses (``m`` and ``name`` do not apply)."""
     shape, (t,) = _broadcast("export", T=T)
-    options = dict(rtol=rtol, max_evaluations=max_evaluations, tol=tol, fit_tol=fit_tol, coefficients=coefficients)
+    options = _described_options("export", locals())  # every key of ktc::export_method()
     if isinstance(pot, _ktc.Mixture):
         for key, value, default in (("m", m, _X["m"]), ("name", name, _X["name"]), ("T_ref", T_ref, _X["T_ref"])):
             if value != default:
                 raise InvalidArgument(_ktc.invalid_argument_message("ktc.export", key, _shown(value),
                                                                     "does not apply to a mixture (its species carry theirs)"))
+        for key in ("m", "T_ref", "name"):
+            del options[key]
         return _ktc.export_mixture(format, pot, list(t), order, options, output or "", units == "si", threads)
-    options.update(m=m, T_ref=T_ref, name=name)  # the keys of the library's description (ktc::export_method())
     return _ktc.export(format, pot, list(t), order, options, output or "", units == "si", threads)
 
 

@@ -125,7 +125,7 @@ def _state_point_function(name, notes=""):
     body.__name__ = body.__qualname__ = name
     body.__signature__ = sig
     body.__doc__ = _method_doc(name, notes)
-    return _checked()(body)  # the kinds of the description's options (_arguments._DESCRIBED)
+    return _checked()(body)  # the kinds of the description's options (_arguments._DESCRIBED_KINDS)
 
 
 green_kubo = _state_point_function("green_kubo", notes=(

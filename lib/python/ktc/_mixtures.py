@@ -3,7 +3,7 @@
 import numpy as _np
 
 from . import _ktc
-from ._arguments import InvalidArgument, _D, _checked, _shown
+from ._arguments import InvalidArgument, _D, _checked, _described_options, _shown
 from ._results import Result
 from ._arguments import Potential
 
@@ -56,7 +56,7 @@ def mixture_transport(mix, T, x, order=_D["mixture_transport"]["order"], max_ord
     xs = _np.atleast_2d(x)
     if xs.ndim != 2:
         raise InvalidArgument(_ktc.invalid_argument_message("ktc.mixture_transport", "x", _shown(x), "must be 1-D or 2-D"))
-    options = dict(max_order=max_order, tol=tol, rtol=rtol, k_B=k_B, max_evaluations=max_evaluations)  # the description's keys
+    options = _described_options("mixture_transport", locals())
     cols = _ktc.mixture_transport(mix, t.ravel().tolist(), xs.tolist(), order, options, threads, p)
     shape = _np.shape(T) + ((xs.shape[0],) if _np.ndim(x) == 2 else ())
     return Result(cols, shape if shape else (1,), "mixture_transport")

@@ -22,9 +22,6 @@ def _warn_status(what, status):
 
 
 _METHOD_COUNTS = {name: {c["name"] for c in m["columns"] if c["kind"] == "count"} for name, m in _ktc.methods().items()}
-# mixture_transport's cross_sections is a count the apps print as one, but its Python array has
-# always been float64: kept so (its other counts, the orders and evaluations, are int64 by name).
-_METHOD_COUNTS["mixture_transport"].discard("cross_sections")
 # The word columns of the described methods other than stop (e.g. md_eos's ensemble): their words by code.
 _METHOD_WORDS = {name: {c["name"]: c["words"] for c in m["columns"] if c["kind"] == "word" and c["name"] != "stop"}
                  for name, m in _ktc.methods().items()}

@@ -13,19 +13,19 @@ std::vector<MethodOption<O>> bird_option_list(BirdOptions& (*of)(O&)) {
   return {
       MethodOption<O>("particles", "particles N (2 ... 5e7)", OptionKind::count,
                       Count([of](O& o) -> long& { return of(o).particles; }))
-          .app_flag("--N"),
+          .app_name("--N"),
       MethodOption<O>("collisions", "collisions per row after the equilibration (at least these are counted)",
                       OptionKind::count, Count([of](O& o) -> long& { return of(o).collisions; })),
       MethodOption<O>("seed", "random seed; row (Python: element) k uses seed + k", OptionKind::seed,
                       std::function<std::uint64_t&(O&)>([of](O& o) -> std::uint64_t& { return of(o).seed; })),
       MethodOption<O>("m", "particle mass", OptionKind::positive, Real([of](O& o) -> double& { return of(o).mass; }))
-          .common_flag("--m"),
+          .common_option("--m"),
       MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
                       Real([of](O& o) -> double& { return of(o).boltzmann; }))
-          .common_flag("--units"),
+          .common_option("--units"),
       MethodOption<O>("rtol", "the chi table's tolerance in radians (cells above it use the exact chi)",
                       OptionKind::positive, field(&O::chi_table, &ChiTableOptions::abs_tol))
-          .common_flag("--rtol"),
+          .common_option("--rtol"),
   };
 }
 
@@ -68,7 +68,7 @@ const Method<BirdEquilibriumMethodOptions, BirdEquilibriumResult>& bird_equilibr
   using O = BirdEquilibriumMethodOptions;
   static const Method<O, BirdEquilibriumResult> m{
       "bird_equilibrium", "Bird's equilibrium collision chain: the first Chapman-Enskog eta and kappa",
-      bird_option_list<O>(+[](O& o) -> BirdOptions& { return o.estimator; }), equilibrium_columns()};
+      bird_option_list<O>(+[](O& o) -> BirdOptions& { return o.estimator; }), equilibrium_columns(), "ktc-bird equilibrium"};
   return m;
 }
 
@@ -78,7 +78,7 @@ const Method<BirdShearMethodOptions, BirdShearResult>& bird_shear_method() {
   static const Method<O, BirdShearResult> m = [] {
     Method<O, BirdShearResult> d{"bird_shear", "Bird's homogeneous shear: eta at the strain rate 2 edot/Gamma1",
                                  bird_option_list<O>(+[](O& o) -> BirdOptions& { return o.estimator.bird; }),
-                                 shear_columns()};
+                                 shear_columns(), "ktc-bird shear"};
     d.options.insert(d.options.begin() + 2,
                      MethodOption<O>("step", "Gamma1 dt between thermostat rescalings and stress samples",
                                      OptionKind::positive, field(&O::estimator, &BirdShearOptions::step)));

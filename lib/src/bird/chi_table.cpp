@@ -68,7 +68,7 @@ ChiTable::ChiTable(const Potential& p, double E_min, double E_max, const ChiTabl
     throw InvalidArgument(fn, "potential", p.spec(), "needs a finite range (impact parameters uniform over it)");
   if (opt.energy_nodes < 16) throw InvalidArgument(fn, "opt.energy_nodes", format_value(opt.energy_nodes), "must be ≥ 16");
   if (opt.b_nodes < 8) throw InvalidArgument(fn, "opt.b_nodes", format_value(opt.b_nodes), "must be ≥ 8");
-  require_relative_tolerance(fn, "opt.abs_tol", opt.abs_tol);  // radians: an error of 1 or more is no table
+  require_relative_tolerance(fn, "chi_table.abs_tol", opt.abs_tol);  // radians: an error of 1 or more is no table
   b_max_ = p.range();
   phi0_ = p.phi0();
   if (p.core() >= p.range()) {  // a pure hard core: χ in closed form

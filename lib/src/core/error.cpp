@@ -46,9 +46,11 @@ std::vector<std::string> texts(const std::vector<InvalidArgument::Refusal>& part
 }
 }  // namespace
 
-InvalidArgument::InvalidArgument(std::vector<Refusal> parts)
-    : Error(joined(texts(distinct(parts)), distinct(parts).front().function)),
-      parts_(distinct(parts)),
+InvalidArgument::InvalidArgument(std::vector<Refusal> parts) : InvalidArgument(distinct(parts), 0) {}
+
+InvalidArgument::InvalidArgument(std::vector<Refusal> distinct_parts, int)
+    : Error(joined(texts(distinct_parts), distinct_parts.front().function)),
+      parts_(std::move(distinct_parts)),
       refusals_(texts(parts_)) {}
 
 InvalidArgument::InvalidArgument(const std::vector<InvalidArgument>& all)

@@ -51,14 +51,18 @@ std::string app_option_name(const std::string& key, bool flag_on_by_default) {
 }
 
 std::string option_key(const std::string& argument) {
+  // By the path below the options struct: a field's key where it differs from its name, and
+  // where one C++ name has two keys, by its struct (an MdState's particles are N, Bird's are particles).
   static const std::map<std::string, std::string> renamed{
-      {"rel_tol", "rtol"}, {"order_tol", "tol"}, {"mass", "m"}, {"boltzmann", "k_B"}, {"particles", "N"},
-      {"temperature", "T"}, {"density", "rho"}, {"target.error", "target_error"}, {"target.max_steps", "max_steps"}};
+      {"rel_tol", "rtol"}, {"order_tol", "tol"}, {"mass", "m"}, {"boltzmann", "k_B"},
+      {"state.particles", "N"}, {"state.temperature", "T"}, {"state.density", "rho"}, {"state.mass", "m"},
+      {"state.boltzmann", "k_B"}, {"target.error", "target_error"}, {"target.max_steps", "max_steps"},
+      {"fit.rel_tol", "fit_tol"}, {"chi_table.abs_tol", "rtol"}, {"collision.rel_tol", "rtol"}};
   std::string path = argument;
   const bool in_options = strip(path, "opt.") || strip(path, "options.");
-  if (!(strip(path, "state.") || in_options)) return argument;
-  const auto it = renamed.find(path);
-  return it != renamed.end() ? it->second : path;
+  if (const auto it = renamed.find(path); it != renamed.end()) return it->second;
+  if (strip(path, "state.") || strip(path, "collision.") || in_options) return path;
+  return argument;
 }
 
 }  // namespace ktc

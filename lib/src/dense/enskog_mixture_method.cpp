@@ -40,9 +40,9 @@ const Method<EnskogMixtureOptions, EnskogMixtureCell>& enskog_mixture_method() {
       {MethodOption<O>("order", "the Sonine orders 1 ... order (ktc-mixture --enskog: also converged)", OptionKind::count, field(&O::order)),
        MethodOption<O>("tol", "relative agreement of successive orders, which marks the converged order", OptionKind::positive,
                        field(&O::order_tol))
-           .app_flag("--order-tol"),
+           .app_name("--order-tol"),
        MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units)", OptionKind::positive, field(&O::boltzmann))
-           .common_flag("--units")},
+           .common_option("--units")},
       enskog_columns(), "ktc-mixture --enskog"};
   return m;
 }

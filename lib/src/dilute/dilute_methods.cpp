@@ -16,15 +16,15 @@ std::vector<MethodOption<O>> collision_option_list(CollisionOptions& (*of)(O&), 
   using Real = std::function<double&(O&)>;
   return {
       MethodOption<O>("rtol", rtol_help, OptionKind::positive, Real([of](O& o) -> double& { return of(o).rel_tol; }))
-          .common_flag("--rtol"),
+          .common_option("--rtol"),
       MethodOption<O>("m", "particle mass", OptionKind::positive, Real([of](O& o) -> double& { return of(o).mass; }))
-          .common_flag("--m"),
+          .common_option("--m"),
       MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
                       Real([of](O& o) -> double& { return of(o).boltzmann; }))
-          .common_flag("--units"),
+          .common_option("--units"),
       MethodOption<O>("max_evaluations", budget_help, OptionKind::whole,
                       std::function<long&(O&)>([of](O& o) -> long& { return of(o).max_evaluations; }))
-          .common_flag("--max-evaluations"),
+          .common_option("--max-evaluations"),
   };
 }
 
@@ -95,7 +95,7 @@ const Method<ScatteringOptions, DeflectionResult>& deflection_method() {
                                              "the classical deflection angle chi(E, b) with its error",
                                              {MethodOption<O>("abs_tol", "absolute error target on chi (radians)",
                                                               OptionKind::positive, field(&O::abs_tol))
-                                                  .app_flag("--tol")},
+                                                  .app_name("--tol")},
                                              deflection_columns(), "ktc-scatter"};
   return m;
 }
@@ -133,7 +133,7 @@ const Method<TransportOptions, SonineOrderResult>& transport_method() {
     d.options.insert(d.options.begin() + 1,
                      MethodOption<O>("tol", "relative agreement of successive orders for order converged",
                                      OptionKind::positive, field(&O::sonine, &SonineOrderOptions::order_tol))
-                         .app_flag("--order-tol"));
+                         .app_name("--order-tol"));
     return d;
   }();
   return m;
@@ -146,13 +146,13 @@ const Method<VirialOptions, VirialResult>& virial_method() {
       "the second and third virial coefficients B2(T), B3(T) and their T-derivatives",
       {MethodOption<O>("rtol", "relative error target (B3: relative to max(|B3|, 1e-3 B2^2))", OptionKind::positive,
                        field(&O::rel_tol))
-           .common_flag("--rtol"),
+           .common_option("--rtol"),
        MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units reduced | si)", OptionKind::positive,
                        field(&O::boltzmann))
-           .common_flag("--units"),
+           .common_option("--units"),
        MethodOption<O>("max_evaluations", "work budget of each B2 or B3 in Mayer-function evaluations (<= 0: unlimited)",
                        OptionKind::whole, field(&O::max_evaluations))
-           .common_flag("--max-evaluations")},
+           .common_option("--max-evaluations")},
       virial_columns(), "ktc-virial"};
   return m;
 }

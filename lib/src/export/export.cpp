@@ -149,7 +149,7 @@ void require_species_name(const std::string& name) {
 
 void check_export_request(const ExportFormatInfo& f, const ExportOptions& o, int dim, bool si, std::size_t points) {
   const std::string& name = f.name;
-  require_relative_tolerance("export", "rel_tol", o.rel_tol);
+  require_relative_tolerance("export", "fit.rel_tol", o.rel_tol);  // the fit's (ExportMethodOptions::fit): fit_tol
   require_nonnegative("export", "T_ref", o.T_ref);
   require_species_name(o.name);
   if (o.T_ref > 0 && !f.uses_T_ref) throw InvalidArgument(name, "T_ref", format_value(o.T_ref), "does not apply to this format");

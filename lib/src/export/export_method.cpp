@@ -34,16 +34,16 @@ std::vector<MethodOption<ExportMethodOptions>> export_options() {
   using E = ExportOptions;
   return {
       MethodOption<O>("rtol", "relative error target on the computed values", OptionKind::positive, field(&O::collision, &Co::rel_tol))
-          .common_flag("--rtol"),
+          .common_option("--rtol"),
       MethodOption<O>("m", "particle mass (SI: kg; a mixture's species carry theirs)", OptionKind::positive,
                       field(&O::collision, &Co::mass))
-          .common_flag("--m"),
+          .common_option("--m"),
       MethodOption<O>("max_evaluations", "work budget in potential evaluations (0: unlimited)", OptionKind::whole,
                       field(&O::collision, &Co::max_evaluations))
-          .common_flag("--max-evaluations"),
+          .common_option("--max-evaluations"),
       MethodOption<O>("tol", "agreement of successive orders for converged", OptionKind::positive,
                       field(&O::sonine, &SonineOrderOptions::order_tol))
-          .app_flag("--order-tol"),
+          .app_name("--order-tol"),
       MethodOption<O>("fit_tol", "the largest relative error a fit may have against ktc's values; a fit above it is refused and nothing is written",
                       OptionKind::positive, field(&O::fit, &E::rel_tol)),
       {"coefficients", "terms of the polynomial fits, at most what the consumer reads (0: the format's, --list)", OptionKind::whole,

@@ -95,13 +95,13 @@ std::vector<MethodOption<MixtureTransportOptions>> mixture_transport_options() {
   return {
       {"max_order", "highest Sonine order of converged (order 0) and of --sequence", OptionKind::count, field(&O::sonine, &S::max_order)},
       MethodOption<O>("tol", "relative agreement of successive orders for converged", OptionKind::positive, field(&O::sonine, &S::order_tol))
-          .app_flag("--order-tol"),
+          .app_name("--order-tol"),
       {"rtol", "relative error target on every collision integral", OptionKind::positive, field(&O::collision, &Co::rel_tol)},
       MethodOption<O>("k_B", "Boltzmann's constant (the apps: --units)", OptionKind::positive, field(&O::collision, &Co::boltzmann))
-          .common_flag("--units"),
+          .common_option("--units"),
       MethodOption<O>("max_evaluations", "work budget in potential evaluations (0: unlimited)", OptionKind::whole,
                       field(&O::collision, &Co::max_evaluations))
-          .common_flag("--max-evaluations"),
+          .common_option("--max-evaluations"),
   };
 }
 

@@ -42,6 +42,7 @@ class InvalidArgument : public Error {
 
  private:
   explicit InvalidArgument(std::vector<Refusal> parts);
+  InvalidArgument(std::vector<Refusal> distinct_parts, int);  ///< parts already distinct (the tag: no dedup)
   std::vector<Refusal> parts_;
   std::vector<std::string> refusals_;
 };

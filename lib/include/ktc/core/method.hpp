@@ -8,7 +8,7 @@
 /// a getter a function of the result, both checked by the compiler; no macro layer.
 ///
 /// Naming: an option's key is its Python keyword and, with '_' written '-', the apps' --key (unless
-/// the option names its app flag: MethodOption::flag); a column's name is the apps' header word and
+/// the option names its app option: MethodOption::app_name); a column's name is the apps' header word and
 /// the Python result's key — for a column per species or pair (MethodColumn::span) a template
 /// whose NAME (species) or A_B (pairs) the species' names replace (ktc/core/method_columns.hpp).
 #include <ktc/core/error.hpp>
@@ -24,12 +24,13 @@
 
 namespace ktc {
 
-/// The front ends' key of the options field an InvalidArgument names (its argument): the path
-/// without its struct ("opt.t_max" → "t_max", "opt.state.steps" and "state.steps" → "steps",
-/// "opt.target.error" → "target_error"), the fields whose key differs by their key ("rel_tol" →
-/// "rtol", "order_tol" → "tol", "mass" → "m", "boltzmann" → "k_B", "particles" → "N",
-/// "temperature" → "T", "density" → "rho"); an argument that is not a field path ("T", "pot") as
-/// it is. The apps write the key --key ('_' as '-'), Python key= (docs/design.md, "Names").
+/// The front ends' key of what an InvalidArgument names (its argument): an options field by its
+/// path without the struct ("opt.t_max" → "t_max", "opt.state.steps" and "state.steps" → "steps",
+/// "opt.target.error" → "target_error"), a field or argument whose key differs from its C++ name
+/// by its key ("rel_tol" → "rtol", "order_tol" → "tol", "mass" → "m", "boltzmann" → "k_B",
+/// "state.particles" → "N", "fit.rel_tol" → "fit_tol", "chi_table.abs_tol" → "rtol"; the table in
+/// method.cpp); anything else ("T", "pot") as it is. The apps write a key as its description's
+/// app_option (ktc::app_option_for_key), Python as the keyword (docs/design.md, "Names").
 std::string option_key(const std::string& argument);
 
 /// The apps' option for the key `key`: "--t-max" for "t_max"; for a flag that is on by default,
@@ -65,22 +66,22 @@ struct MethodOption {
       : key(std::move(key_)), help(std::move(help_)), kind(kind_), ref(std::move(ref_)), time(time_),
         app_option(app_option_name(key, kind == OptionKind::flag && on_by_default(ref))) {}
   /// The apps take it as `name` rather than --key (e.g. --order-tol for Python's tol).
-  MethodOption& app_flag(std::string name) {
+  MethodOption& app_name(std::string name) {
     app_option = std::move(name);
     return *this;
   }
   /// The apps take it among their common options, as `name` (e.g. --units for k_B,
   /// --max-evaluations): add_method_options leaves it to them.
-  MethodOption& common_flag(std::string name) {
+  MethodOption& common_option(std::string name) {
     app_option = std::move(name), common = true;
     return *this;
   }
-  std::string key;  ///< Python keyword; the apps' --key with '_' as '-' unless app_flag says otherwise
+  std::string key;  ///< Python keyword; the apps' --key with '_' as '-' unless app_name says otherwise
   std::string help;
   OptionKind kind;
   OptionRef<O> ref;
   bool time;  ///< a time (in the potential's time scale τ; its SI default is scaled by τ)
-  /// The apps' option: app_option_name(key) (a flag on by default: its --no-key), or app_flag's.
+  /// The apps' option: app_option_name(key) (a flag on by default: its --no-key), or app_name's.
   std::string app_option;
   bool common = false;  ///< one of the apps' common options (app_option), not added per method
 

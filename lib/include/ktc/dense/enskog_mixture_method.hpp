@@ -1,8 +1,8 @@
 #pragma once
 /// \file dense/enskog_mixture_method.hpp
 /// Enskog's hard-body mixture described once (ktc/core/method.hpp): the options of
-/// ktc.enskog_mixture_transport (ktc-mixture --enskog takes them as ktc-mixture's own --order,
-/// --max-order and --order-tol, with the same defaults) and the columns of one row of
+/// ktc.enskog_mixture_transport (ktc-mixture --enskog takes them as ktc-mixture's own --order and
+/// --order-tol, with the same defaults) and the columns of one row of
 /// ktc-mixture --enskog as templates per species and pair (K_eta_NAME, chi_A_B, …), which
 /// enskog_mixture_columns expands for the species' names. (Python's function returns the
 /// sequences over the orders and the per-species arrays instead: its docstring.)

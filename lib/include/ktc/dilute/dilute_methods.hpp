@@ -9,8 +9,9 @@
 ///   - the arguments that say which element is computed (E, b, l, s, T) and are not options;
 ///   - transport's Sonine `order` (1 … max_sonine_order, or "converged" / 0: not a plain number),
 ///     and ktc-viscosity's --max-order (Python's transport takes the library's);
-///   - the apps' spellings that differ from --key (ktc-scatter --tol for abs_tol, ktc-viscosity
-///     --order-tol for tol, --units for k_B) and their run-wide --max-evaluations budget;
+///   - the apps' run-wide --max-evaluations budget (the descriptions give the apps' spellings that
+///     differ from --key: ktc-scatter --tol for abs_tol, ktc-viscosity --order-tol for tol, --units
+///     for k_B);
 ///   - the apps' own columns: the inputs of a row (ktc-scatter's E, b; ktc-virial's T), the work
 ///     counters Python never returned (ktc-viscosity's cross_sections, chi_evaluations; ktc-virial's
 ///     evaluations), the paper's fit, the virial series, and ktc-viscosity --omega's table of
