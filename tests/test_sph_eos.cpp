@@ -85,20 +85,26 @@ TEST_CASE("binary encounter: Tait's two-particle energy relative to apart, and i
 }
 
 TEST_CASE("binary encounter: Chapman-Enskog of 2Km^2 W is the kernel's, through the generic path", "[sph]") {
-  const Potential w = parse_potential("lucy:dim=2,h=1");
   EquationOfState e;
   e.K = 0.5;  // A = 2Km² = 1: the same potential as the kernel, computed as a caller's callables
-  const Potential phi = binary_encounter_potential(w, 1.0, e);
   CollisionOptions o;
   o.rel_tol = 1e-9;
-  for (double T : {0.1, 1.0}) {
-    const TransportResult a = first_order_transport(w, T, o), b = first_order_transport(phi, T, o);
-    REQUIRE(a.status == Status::ok);
-    REQUIRE(b.status == Status::ok);
-    CHECK(b.eta == Approx(a.eta).epsilon(1e-7));
-    CHECK(b.kappa == Approx(a.kappa).epsilon(1e-7));
+  // the cubic spline ended max_iterations before the pair potential had its own increment
+  for (const char* spec : {"lucy:dim=2,h=1", "cubic-spline:dim=2,h=2.6"}) {
+    const Potential w = parse_potential(spec), phi = binary_encounter_potential(w, 1.0, e);
+    for (double T : {0.1, 1.0}) {
+      const TransportResult a = first_order_transport(w, T, o), b = first_order_transport(phi, T, o);
+      REQUIRE(a.status == Status::ok);
+      REQUIRE(b.status == Status::ok);
+      CHECK(b.eta == Approx(a.eta).epsilon(1e-7));
+      CHECK(b.kappa == Approx(a.kappa).epsilon(1e-7));
+    }
+    for (double r0 : {0.05, 0.7, 1.29}) {  // the increment: the difference where that keeps its digits
+      CHECK(phi.phi_increment(r0, 0.1) == Approx(phi.phi(r0 + 0.1) - phi.phi(r0)).epsilon(1e-12));
+      CHECK(phi.phi_increment(r0, 1e-9) == Approx(phi.dphi(r0) * 1e-9).epsilon(1e-6));
+    }
   }
-  const TransportResult t = first_order_transport(binary_encounter_potential(w, 0.1, tait(true)), 1.0, o);
+  const TransportResult t = first_order_transport(binary_encounter_potential(parse_potential("cubic-spline:dim=2,h=2.6"), 1.0, tait(true)), 1.0, o);
   CHECK(t.status == Status::ok);
   CHECK(t.eta > 0);
 }

@@ -35,6 +35,13 @@ Potential binary_encounter_potential(const Potential& kernel, double mass, const
   s.dphi = [kernel, mass, eos, rho_apart](double r) {
     return 2 * mass * mass * eos.energy_derivative(rho_apart + mass * kernel.phi(r)) * kernel.dphi(r);
   };
+  // φ(r0 + dr) − φ(r0) from the kernel's own cancellation-free increment: the turning point and
+  // the orbit integrals near it need it (the plain difference loses the digits there).
+  s.increment = [kernel, mass, eos, rho_apart](double r0, double dr, long* evals) {
+    const double w = kernel.phi(r0), dw = kernel.phi_increment(r0, dr, evals);
+    if (evals) ++*evals;
+    return 2 * mass * eos.energy_increment(rho_apart + mass * w, mass * dw);
+  };
   s.range = kernel.range();
   s.dim = kernel.dim();
   s.monotone = repulsive(eos, rho_apart);

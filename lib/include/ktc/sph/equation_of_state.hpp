@@ -30,7 +30,7 @@ struct EquationOfState {
   double pressure(double rho) const;
   /// du/dρ = P/ρ².
   double energy_derivative(double rho) const { return pressure(rho) / (rho * rho); }
-  /// u(ρ + dρ) − u(ρ) without the cancellation of subtracting two energies (dρ ≥ 0, ρ > 0).
+  /// u(ρ + dρ) − u(ρ) without the cancellation of subtracting two energies (ρ > 0, ρ + dρ > 0).
   double energy_increment(double rho, double drho) const;
   /// The sound speed squared dP/dρ at ρ.
   double sound_speed_squared(double rho) const;
