@@ -112,6 +112,7 @@ target_sources(ktc PRIVATE
   src/sph/equation_of_state.cpp
   src/sph/scaling.cpp
   src/sph/sph_fluid.cpp
+  src/sph/sph_transport.cpp
   src/sph/viscosity_fit.cpp
 )
 add_library(ktc::ktc ALIAS ktc)

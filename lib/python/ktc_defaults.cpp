@@ -92,6 +92,7 @@ void add_described_defaults(py::dict& d, const ktc::Method<O, R>& m) {
 
 /// Adds the dilute-gas entries to `d`.
 void add_dilute_defaults(py::dict& d) {
+  add_described_defaults(d, ktc::sph_dilute_method());
   add_described_defaults(d, ktc::deflection_method());
   add_described_defaults(d, ktc::cross_section_method());
   add_described_defaults(d, ktc::omega_method());

@@ -242,6 +242,7 @@ void bind_dense(py::module_& m);     // ktc_md.cpp: the MD functions, Enskog
 void bind_defaults(py::module_& m);  // ktc_defaults.cpp: ktc._ktc.defaults()
 void bind_mixture(py::module_& m);   // ktc_mixture.cpp: ktc._ktc.mixture(), mixture_transport()
 void bind_export(py::module_& m);    // ktc_export.cpp: ktc._ktc.export(), export_formats()
+void bind_sph(py::module_& m);       // ktc_sph.cpp: ktc._ktc.sph_dilute()
 
 namespace {
 
@@ -348,6 +349,7 @@ PYBIND11_MODULE(_ktc, m) {
   bind_defaults(m);
   bind_mixture(m);
   bind_export(m);
+  bind_sph(m);
   m.def("cache_info", [] {
     using namespace pybind11::literals;
     const ktc::CrossSectionCacheStats c = ktc::cross_section_cache_stats();

@@ -252,6 +252,17 @@ for _name, _m in ktc._ktc.methods().items():
         BAD[_name].update({k: MD_TRANSPORT[k] for k in ("engine", "lmp", "lmp_timeout")})
 
 
+# ktc.sph_dilute: every keyword described (ktc/sph/sph_transport.hpp); its bad values by kind, a
+# text's by its words.
+_SPH = ktc._ktc.methods()["sph_dilute"]
+BASE["sph_dilute"] = {o["key"]: o["default"] for o in _SPH["options"]}
+BAD["sph_dilute"] = {o["key"]: _KIND_BAD[o["kind"]]() if o["kind"] != "text" else [bad("nope", V), bad(1, T_), bad(None, T_)]
+                     for o in _SPH["options"]}
+BAD["sph_dilute"]["dim"] += [bad(1, V), bad(4, V)]
+BAD["sph_dilute"]["gamma"] += [bad(0.5, V)]
+BAD["sph_dilute"]["rtol"] += [bad(1.0, V)]
+
+
 def public_functions():
     return {n: getattr(ktc, n) for n in ktc.__all__ if inspect.isfunction(getattr(ktc, n))}
 

@@ -97,6 +97,7 @@
 #include <ktc/sph/equation_of_state.hpp>
 #include <ktc/sph/scaling.hpp>
 #include <ktc/sph/sph_fluid.hpp>
+#include <ktc/sph/sph_transport.hpp>
 #include <ktc/sph/viscosity_fit.hpp>
 
 // every method described once

@@ -19,6 +19,7 @@
 #include <ktc/md/sllod_method.hpp>
 #include <ktc/md/transverse_current.hpp>
 #include <ktc/mixture/mixture_method.hpp>
+#include <ktc/sph/sph_transport.hpp>
 
 #include <optional>
 #include <string>
@@ -49,6 +50,7 @@ void for_each_described_method(F&& f) {
   f(mixture_transport_method());
   f(enskog_mixture_method());
   f(export_method());
+  f(sph_dilute_method());
 }
 
 /// The apps' option for the key `key` as the descriptions spell it (MethodOption::app_option: the

@@ -27,9 +27,10 @@ from ._dilute import *  # noqa: F401,F403
 from ._mixtures import *  # noqa: F401,F403
 from ._md import *  # noqa: F401,F403
 from ._export import *  # noqa: F401,F403
-from . import _results, _dilute, _mixtures, _md, _export
+from ._sph import *  # noqa: F401,F403
+from . import _results, _dilute, _mixtures, _md, _export, _sph
 from ._arguments import TabulatedPotential
 from ._export import export, export_formats  # public, not in __all__ (as before)
 
 __all__ = (["Potential", "Mixture", "k_B", "u"] + _results.__all__ + _dilute.__all__ + _mixtures.__all__ + _md.__all__
-           + _export.__all__)
+           + _export.__all__ + _sph.__all__)

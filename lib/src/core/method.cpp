@@ -57,11 +57,12 @@ std::string option_key(const std::string& argument) {
       {"rel_tol", "rtol"}, {"order_tol", "tol"}, {"mass", "m"}, {"boltzmann", "k_B"},
       {"state.particles", "N"}, {"state.temperature", "T"}, {"state.density", "rho"}, {"state.mass", "m"},
       {"state.boltzmann", "k_B"}, {"target.error", "target_error"}, {"target.max_steps", "max_steps"},
-      {"fit.rel_tol", "fit_tol"}, {"chi_table.abs_tol", "rtol"}, {"collision.rel_tol", "rtol"}};
+      {"fit.rel_tol", "fit_tol"}, {"chi_table.abs_tol", "rtol"}, {"collision.rel_tol", "rtol"},
+      {"number_density", "n"}};
   std::string path = argument;
   const bool in_options = strip(path, "opt.") || strip(path, "options.");
   if (const auto it = renamed.find(path); it != renamed.end()) return it->second;
-  if (strip(path, "state.") || strip(path, "collision.") || in_options) return path;
+  if (strip(path, "state.") || strip(path, "collision.") || strip(path, "eos.") || in_options) return path;
   return argument;
 }
 

@@ -70,19 +70,16 @@ double EquationOfState::sound_speed_squared(double rho) const {
   return 0;
 }
 
+// Every parameter, whichever form reads it: a bad value is refused, not ignored because another
+// form was chosen (each has a valid default).
 void validate(const char* function, const EquationOfState& eos) {
-  switch (eos.form) {
-    case EosForm::quadratic: require_positive(function, "eos.K", eos.K); return;
-    case EosForm::tait:
-      require_positive(function, "eos.rho0", eos.rho0);
-      require_positive(function, "eos.c0", eos.c0);
-      require_finite(function, "eos.background", eos.background);
-      if (!(eos.gamma >= 1) || !std::isfinite(eos.gamma))
-        throw InvalidArgument(function, "eos.gamma", format_value(eos.gamma),
-                              "must be >= 1 (Tait's exponent: below 1 the sound speed falls as the fluid is compressed)");
-      return;
-    case EosForm::isothermal: require_positive(function, "eos.c0", eos.c0); return;
-  }
+  require_positive(function, "eos.K", eos.K);
+  require_positive(function, "eos.rho0", eos.rho0);
+  require_positive(function, "eos.c0", eos.c0);
+  require_finite(function, "eos.background", eos.background);
+  if (!(eos.gamma >= 1) || !std::isfinite(eos.gamma))
+    throw InvalidArgument(function, "eos.gamma", format_value(eos.gamma),
+                          "must be >= 1 (Tait's exponent: below 1 the sound speed falls as the fluid is compressed)");
 }
 
 }  // namespace ktc

@@ -102,6 +102,10 @@ template <class O, class S, class T>
 OptionRef<O> field(S O::*outer, T S::*member) {
   return std::function<T&(O&)>([outer, member](O& o) -> T& { return (o.*outer).*member; });
 }
+template <class O, class S, class U, class T>
+OptionRef<O> field(S O::*outer, U S::*middle, T U::*member) {
+  return std::function<T&(O&)>([outer, middle, member](O& o) -> T& { return ((o.*outer).*middle).*member; });
+}
 
 /// What a column's getter returns: a number, a count, a status, or a word (one of the column's
 /// `words`, e.g. the `stop` column's). Each front end spells these its own way: the apps print

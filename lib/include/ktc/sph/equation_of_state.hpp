@@ -36,8 +36,8 @@ struct EquationOfState {
   double sound_speed_squared(double rho) const;
 };
 
-/// Throws InvalidArgument unless the parameters its form reads are valid: K > 0; ρ₀, c₀ > 0 and
-/// γ ≥ 1 (γ < 1 has no stable sound speed) with a finite p_b; c₀ > 0.
+/// Throws InvalidArgument unless every parameter is valid (whichever form reads it: each has a
+/// valid default): K, ρ₀, c₀ > 0, γ ≥ 1 (below 1 the sound speed falls under compression), p_b finite.
 void validate(const char* function, const EquationOfState& eos);
 
 }  // namespace ktc
