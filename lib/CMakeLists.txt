@@ -69,6 +69,7 @@ target_sources(ktc PRIVATE
   src/md/green_kubo.cpp
   src/md/green_kubo_analysis.cpp
   src/md/green_kubo_binary.cpp
+  src/md/green_kubo_binary_method.cpp
   src/md/green_kubo_method.cpp
   src/md/heat_flow.cpp
   src/md/heat_flow_method.cpp

@@ -56,7 +56,7 @@ BASE = {
                        t_max=0.2, t_cut=0.0, points=16, diffusion=True, seed=1, m=1.0, k_B=1.0, skin=0.3, target_error=0.0, max_steps=2_000_000,
                        target_coefficients=None, engine="native", lmp="lmp", lmp_timeout=None, threads=1),
     "green_kubo_binary": dict(mix=LUCYMIX, rho=0.5, T=1.0, x=[0.5, 0.5], N=64, steps=200, dt=0.01, equilibration=None, runs=2,
-                              blocks=4, t_max=0.2, t_cut=0.0, diffusion=True, seed=1, k_B=1.0, skin=0.3, threads=1),
+                              blocks=4, t_max=0.2, t_cut=0.0, points=16, diffusion=True, seed=1, k_B=1.0, skin=0.3, threads=1),
     "sllod_shear": dict(pot=LUCY, rho=4.0, T=1.0, rate=0.5, N=64, steps=100, dt=0.01, equilibration=None, blocks=4,
                         thermostat="gaussian", seed=1, m=1.0, k_B=1.0, skin=0.3, target_error=0.0, max_steps=2_000_000,
                         engine="native", lmp="lmp", lmp_timeout=None, threads=1),
@@ -198,6 +198,7 @@ BAD = {
                           "x": ARRAY_TYPES + [bad([0.5, 0.6], V), bad([0.5], V), bad([-0.5, 1.5], V), bad([math.nan, 0.5], V),
                                               bad([0.001, 0.999], V)],
                           "skin": nonnegative_real(), "runs": positive_int(), "blocks": positive_int(),
+                          "points": positive_int() + [bad(1, V), bad(3, V)],
                           "t_max": positive_real() + [bad(100.0, V)], "t_cut": nonnegative_real() + [bad(10.0, V)],
                           "diffusion": [bad(1, T_), bad("yes", T_), bad(None, T_)]},
     "sllod_shear": {**MD_TRANSPORT, "rate": ARRAY_TYPES + [bad(math.nan, V), bad(math.inf, V)],  # rate 0 is equilibrium SLLOD (eta NaN by definition, documented)

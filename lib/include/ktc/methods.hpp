@@ -14,6 +14,7 @@
 #include <ktc/dense/enskog_mixture_method.hpp>
 #include <ktc/export/export_method.hpp>
 #include <ktc/md/eos_method.hpp>
+#include <ktc/md/green_kubo_binary_method.hpp>
 #include <ktc/md/green_kubo_method.hpp>
 #include <ktc/md/heat_flow_method.hpp>
 #include <ktc/md/sllod_method.hpp>
@@ -39,6 +40,7 @@ void for_each_state_point_method(F&& f) {
 template <class F>
 void for_each_described_method(F&& f) {
   f(sllod_method());
+  f(green_kubo_binary_method());
   f(eos_method());
   f(bird_equilibrium_method());
   f(bird_shear_method());

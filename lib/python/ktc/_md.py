@@ -40,18 +40,19 @@ def md_eos(pot, rho, T, N=_E["N"], steps=_E["steps"], dt=_E["dt"], equilibration
 
 @_checked()
 def green_kubo_binary(mix, rho, T, x, N=_GB["N"], steps=_GB["steps"], dt=_GB["dt"], equilibration=None, runs=_GB["runs"],
-                      blocks=_GB["blocks"], t_max=_GB["t_max"], t_cut=_GB["t_cut"], diffusion=True, seed=_GB["seed"],
+                      blocks=_GB["blocks"], t_max=_GB["t_max"], t_cut=_GB["t_cut"], points=_GB["points"], diffusion=True,
+                      seed=_GB["seed"],
                       k_B=_GB["k_B"], skin=_GB["skin"], threads=None):
     """A binary mixture ``mix`` (ktc.mixture, two species) at mole fractions ``x`` by Green–Kubo
     (ktc-md-transport binary): ``.D12`` (Maxwell–Stefan, from the interdiffusion current), ``.eta``,
     ``.kappa`` (at zero diffusion flux), ``.D_A, .D_B`` (each species' self-diffusion) with
     ``_error`` and ``t_cut_``, ``.x_A, .x_B`` (the counts' fractions: round(x N)),
-    ``.energy_per_current``, ``.T_measured, .PV_pot, .energy_drift, .steps, .status``. The species'
-    masses are the mixture's; rho and T broadcast, state points one after the other, the runs of
+    ``.energy_per_current``, ``.T_measured, .PV_pot, .energy_drift, .steps, .status`` (its description's
+    columns, docs/method_reference.md; its options are green_kubo's). The species' masses are the mixture's; rho and T broadcast, state points one after the other, the runs of
     each on ``threads`` (element i's run r: seed ``seed + i·runs + r``). See docs/md_transport.md ("Mixtures")."""
     shape, (d, t) = _broadcast("green_kubo_binary", rho=rho, T=T)
     o = _md_options(N, steps, dt, equilibration, seed, 1.0, k_B, skin, 1.0, runs=runs, blocks=blocks, t_max=t_max,
-                    t_cut=t_cut, diffusion=diffusion)
+                    t_cut=t_cut, points=points, diffusion=diffusion)
     return Result(_ktc.green_kubo_binary(mix, d, t, _np.ravel(x).tolist(), o, threads), shape, "green_kubo_binary")
 
 

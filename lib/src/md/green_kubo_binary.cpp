@@ -256,30 +256,6 @@ void validate_binary(const PairTable& t, const MdMixture& m, const GreenKuboOpti
 
 }  // namespace
 
-std::vector<NamedValue> binary_columns(const BinaryGreenKuboResult& r, const std::string& A, const std::string& B) {
-  return {{"x_" + A, r.x1},
-          {"x_" + B, r.x2},
-          {"D12", r.D12.value},
-          {"D12_error", r.D12.error},
-          {"t_cut_D12", r.D12.t_cut},
-          {"D_" + A, r.D1.value},
-          {"D_" + A + "_error", r.D1.error},
-          {"D_" + B, r.D2.value},
-          {"D_" + B + "_error", r.D2.error},
-          {"eta", r.eta.value},
-          {"eta_error", r.eta.error},
-          {"t_cut_eta", r.eta.t_cut},
-          {"kappa", r.kappa.value},
-          {"kappa_error", r.kappa.error},
-          {"t_cut_kappa", r.kappa.t_cut},
-          {"energy_per_current", r.energy_per_current},
-          {"T_measured", r.run.temperature},
-          {"PV_pot", r.PV_pot},
-          {"PV_pot_error", r.PV_pot_error},
-          {"energy_drift", r.run.energy_drift},
-          {"steps", static_cast<double>(r.run.steps), true}};
-}
-
 BinaryGreenKuboResult green_kubo_binary(const PairTable& table, const MdMixture& mixture, const GreenKuboOptions& opt) {
   validate_binary(table, mixture, opt);
   std::vector<BinaryBlocks> runs(static_cast<std::size_t>(opt.runs));

@@ -68,8 +68,9 @@ BinaryGreenKuboResult green_kubo_binary(const PairTable& table, const MdMixture&
 /// The result as named numbers, in the order and with the names `ktc-md-transport binary` prints
 /// and Python's ktc.green_kubo_binary returns (species names A, B): x_A, x_B, D12, D12_error,
 /// t_cut_D12, D_A, D_A_error, D_B, D_B_error, eta, eta_error, t_cut_eta, kappa, kappa_error,
-/// t_cut_kappa, energy_per_current, T_measured, PV_pot, PV_pot_error, energy_drift, steps. (The
-/// status is not a number: r.run.status.)
+/// t_cut_kappa, energy_per_current, T_measured, PV_pot, PV_pot_error, energy_drift, steps: the
+/// expansion of green_kubo_binary_method()'s columns (ktc/md/green_kubo_binary_method.hpp, where
+/// each name and help is written once). (The status is not a number: r.run.status.)
 std::vector<NamedValue> binary_columns(const BinaryGreenKuboResult& r, const std::string& A, const std::string& B);
 
 }  // namespace ktc
