@@ -28,8 +28,9 @@ namespace ktc {
 /// path without the struct ("opt.t_max" → "t_max", "opt.state.steps" and "state.steps" → "steps",
 /// "opt.target.error" → "target_error"), a field or argument whose key differs from its C++ name
 /// by its key ("rel_tol" → "rtol", "order_tol" → "tol", "mass" → "m", "boltzmann" → "k_B",
-/// "state.particles" → "N", "fit.rel_tol" → "fit_tol", "chi_table.abs_tol" → "rtol"; the table in
-/// method.cpp); anything else ("T", "pot") as it is. The apps write a key as its description's
+/// "state.particles" → "N", "fit.rel_tol" → "fit_tol", "chi_table.abs_tol" → "rtol",
+/// "number_density" → "n"; an equation of state's "eos.K" → "K"; the table in method.cpp);
+/// anything else ("T", "pot") as it is. The apps write a key as its description's
 /// app_option (ktc::app_option_for_key), Python as the keyword (docs/design.md, "Names").
 std::string option_key(const std::string& argument);
 
