@@ -14,9 +14,8 @@ if(KTC_PYTHON_IPO)
   set_target_properties(_ktc PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON INTERPROCEDURAL_OPTIMIZATION_MINSIZEREL ON)
 endif()
 target_link_libraries(_ktc PRIVATE ktc::ktc)
-# One translation unit for the six binding sources: each would instantiate pybind11 on its own
-# (the slowest compiles of the build, twice in CI).
-set_target_properties(_ktc PROPERTIES UNITY_BUILD ON)
+# Not a unity build: one translation unit of the six binding sources made the sanitizer build
+# 47 s slower in CI (it compiles alone at the end, one core idle), the Release build 10 s faster.
 set_target_properties(_ktc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/ktc)
 # The package's Python files: __init__.py (the public names) and its private modules.
 set(KTC_PYTHON_FILES ktc/__init__.py ktc/_arguments.py ktc/_results.py ktc/_dilute.py ktc/_mixtures.py ktc/_md.py ktc/_export.py ktc/_sph.py)
