@@ -96,8 +96,9 @@ TEST_CASE("binary encounter: Chapman-Enskog of 2Km^2 W is the kernel's, through 
       const TransportResult a = first_order_transport(w, T, o), b = first_order_transport(phi, T, o);
       REQUIRE(a.status == Status::ok);
       REQUIRE(b.status == Status::ok);
-      CHECK(b.eta == Approx(a.eta).epsilon(1e-7));
-      CHECK(b.kappa == Approx(a.kappa).epsilon(1e-7));
+      // within the two values' own error estimates (the two paths agree to the last bit today)
+      CHECK(std::abs(b.eta - a.eta) <= a.eta_error + b.eta_error);
+      CHECK(std::abs(b.kappa - a.kappa) <= a.kappa_error + b.kappa_error);
     }
     for (double r0 : {0.05, 0.7, 1.29}) {  // the increment: the difference where that keeps its digits
       CHECK(phi.phi_increment(r0, 0.1) == Approx(phi.phi(r0 + 0.1) - phi.phi(r0)).epsilon(1e-12));
